@@ -1,0 +1,1 @@
+"""The btsynth command-line front end: parses arguments, calls the library, prints."""

@@ -1,0 +1,51 @@
+"""`btsynth COMMAND ...`: the table of contents of the command line.
+
+Each command lives in its own module with `register(subparsers)`; this file lists them, and
+maps btsynth's one exception family to exit codes in one place.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from btsynth.errors import EXIT_BAD_INPUT, BtsynthError, InputError
+from btsynth_cli import (cmd_check, cmd_compare, cmd_export_pddl, cmd_generate, cmd_render,
+                         cmd_show, cmd_simulate, cmd_validate, cmd_verify)
+
+COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, cmd_render,
+            cmd_show, cmd_export_pddl, cmd_check)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse's own errors: usage + exit 2
+        self.print_usage(sys.stderr)
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                                parser_class=_Parser)
+    for command in COMMANDS:
+        command.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        code = args.run(args)
+    except BtsynthError as error:
+        print(f"btsynth: {error}", file=sys.stderr) if not isinstance(error, InputError) \
+            else print(error, file=sys.stderr)
+        return error.exit_code
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    return code or 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

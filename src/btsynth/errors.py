@@ -1,0 +1,57 @@
+"""The one exception family of btsynth, and the exit code each member maps to.
+
+Every error a user can cause or meet is one of these. The CLI catches `BtsynthError`
+in one place and exits with `error.exit_code`; nothing else prints a traceback.
+"""
+
+from __future__ import annotations
+
+EXIT_OK = 0
+EXIT_NEGATIVE = 1  # the tree does not converge, or synthesis found no tree, or a limit was reached
+EXIT_BAD_INPUT = 2
+EXIT_TOOL_FAILED = 3
+
+
+class BtsynthError(Exception):
+    """Base of every error btsynth reports to a user."""
+
+    exit_code = EXIT_BAD_INPUT
+
+
+class InputError(BtsynthError):
+    """Bad input (spec, PDDL, XML, command line): reported as `file:line: message`."""
+
+    exit_code = EXIT_BAD_INPUT
+
+    def __init__(self, message: str, file: str | None = None, line: int | None = None,
+                 column: int | None = None):
+        self.message = message
+        self.file = file
+        self.line = line
+        self.column = column
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        if self.file is None:
+            return self.message
+        if self.line is None:
+            return f"{self.file}: {self.message}"
+        return f"{self.file}:{self.line}: {self.message}"
+
+
+class NoTreeError(BtsynthError):
+    """Synthesis found no tree (the goal is unreachable, proven)."""
+
+    exit_code = EXIT_NEGATIVE
+
+
+class LimitReached(BtsynthError):
+    """A search stopped at a limit (time, nodes, configurations) before it proved anything."""
+
+    exit_code = EXIT_NEGATIVE
+
+
+class ToolError(BtsynthError):
+    """A planner or another external tool failed, crashed or timed out."""
+
+    exit_code = EXIT_TOOL_FAILED

@@ -1,0 +1,1 @@
+"""Skill specifications: the model, and the loaders that produce it."""
