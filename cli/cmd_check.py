@@ -1,12 +1,67 @@
-"""`btsynth check`."""
+"""`btsynth check [DIR] [--domains DIR] [--update]`: the CI gate for checked-in trees."""
 
 from __future__ import annotations
 
+import sys
+
+from btsynth import check as gate
+from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
+
 
 def register(sub) -> None:
-    p = sub.add_parser("check", help="(being written)")
+    p = sub.add_parser(
+        "check",
+        help="regenerate every tree in DIR from its domain, diff it, verify it (for CI)",
+        description="Read DIR/manifest.yaml, regenerate each generated tree from its domain "
+                    "and diff the XML byte for byte, then verify every tree listed (generated "
+                    "or hand-written) under the regime its entry states (default: the "
+                    "domain's verify: block). One line per tree; stops at the first problem "
+                    "with the unified diff or the counterexample, exit 1.")
+    p.add_argument("directory", nargs="?", default="generated", metavar="DIR",
+                   help="directory holding manifest.yaml and the trees (default generated/)")
+    p.add_argument("--domains", metavar="DIR", default=None,
+                   help="root of the manifest's domain paths (default: its `domains:` key)")
+    p.add_argument("--update", action="store_true",
+                   help="first rewrite every generated tree, picture and compare report "
+                        "in DIR from its domain, then check")
     p.set_defaults(run=run)
 
 
+def _print_problem(outcome: gate.TreeCheck) -> None:
+    if outcome.missing:
+        print(f"\n{outcome.entry.tree}: the file is missing; `btsynth check --update` writes "
+              f"generated trees, hand-written ones must be added by hand")
+    if outcome.diff:
+        print(f"\n{outcome.entry.tree}: the checked-in tree differs from the one regenerated "
+              f"from its domain (run `btsynth check --update` if the change is intended):")
+        sys.stdout.write(outcome.diff)
+    if outcome.no_tree:
+        print(f"\n{outcome.entry.tree}: no tree can be generated from its domain any more: "
+              f"{outcome.no_tree}")
+    if outcome.empty_region:
+        print(f"\n{outcome.entry.tree}: converges only vacuously: the goal cannot be reached "
+              f"from any start state ({outcome.regime.describe()})")
+    if outcome.unreadable:
+        print(f"\n{outcome.unreadable}")
+    if outcome.counterexample:
+        print(f"\n{outcome.entry.tree}: does not converge ({outcome.regime.describe()}):")
+        sys.stdout.write(outcome.counterexample)
+
+
 def run(args) -> int:
-    raise NotImplementedError("check is being written")
+    manifest = gate.load_manifest(args.directory, args.domains)
+    if args.update:
+        written = gate.update(manifest, lambda m: print(f"check: {m}", file=sys.stderr,
+                                                        flush=True))
+        print(f"updated {len(written)} file(s) in {manifest.directory}")
+    result = gate.run_check(manifest, lambda outcome: print(outcome.line(), flush=True))
+    problem = result.first_problem
+    if problem is None:
+        print(f"{result.total} tree(s) checked: all identical to their regeneration and "
+              f"converging")
+        return EXIT_OK
+    _print_problem(problem)
+    unchecked = result.total - len(result.checked)
+    print(f"\ncheck failed at {problem.entry.tree}"
+          + (f"; {unchecked} later tree(s) not checked" if unchecked else ""))
+    return EXIT_BAD_INPUT if problem.unreadable and not problem.diff else EXIT_NEGATIVE

@@ -1,12 +1,25 @@
-"""`btsynth show`."""
+"""`btsynth show TREE.xml`: a tree as indented text."""
 
 from __future__ import annotations
 
+import sys
+
+from btsynth.bt.show import show_text
+from btsynth.bt.xml import read_xml
+
 
 def register(sub) -> None:
-    p = sub.add_parser("show", help="(being written)")
+    p = sub.add_parser("show", help="print a tree as indented text",
+                       description="Print a BehaviorTree.CPP v4 tree as indented text: "
+                                   "(condition), [action], not (condition), → sequence, "
+                                   "? fallback, ⇉ parallel, R→/R? reactive variants.")
+    p.add_argument("tree", metavar="TREE.xml", help="a BehaviorTree.CPP v4 XML file")
+    p.add_argument("--meta", action="store_true",
+                   help="also show the _ metadata (provenance) of each node")
     p.set_defaults(run=run)
 
 
 def run(args) -> int:
-    raise NotImplementedError("show is being written")
+    tree = read_xml(args.tree)
+    sys.stdout.write(show_text(tree, with_meta=args.meta))
+    return 0

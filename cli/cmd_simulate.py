@@ -1,12 +1,83 @@
-"""`btsynth simulate`."""
+"""`btsynth simulate DOMAIN TREE.xml`: seeded Monte-Carlo runs, tick by tick."""
 
 from __future__ import annotations
 
+from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth_cli.cmd_verify import split_paths
+
 
 def register(sub) -> None:
-    p = sub.add_parser("simulate", help="(being written)")
+    from btsynth.sim import (DEFAULT_DISTURBANCE_PROBABILITY, DEFAULT_FAILURE_PROBABILITY,
+                             DEFAULT_MAX_TICKS)
+
+    p = sub.add_parser("simulate", help="Monte-Carlo runs of a tree in the symbolic world",
+                       description="Tick the tree in the symbolic world with seeded random "
+                                   "skill outcomes and disturbances.")
+    p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
+                   help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
+    p.add_argument("--runs", type=int, default=100, metavar="N")
+    p.add_argument("--seed", type=int, default=0, metavar="S")
+    p.add_argument("--trace", action="store_true", help="print every tick of every run")
+    p.add_argument("--engine", choices=("ours", "btcpp"), default="ours",
+                   help="tick with btsynth's engine or with BehaviorTree.CPP (behaviortreepy)")
+    p.add_argument("--max-ticks", type=int, default=DEFAULT_MAX_TICKS, metavar="N",
+                   help="a run still RUNNING after N ticks is a timeout")
+    p.add_argument("--failure-probability", type=float, default=DEFAULT_FAILURE_PROBABILITY,
+                   metavar="P", help="probability that an action fails, for failures the "
+                                     "spec gives no probability (shared among them)")
+    p.add_argument("--disturbance-probability", type=float,
+                   default=DEFAULT_DISTURBANCE_PROBABILITY, metavar="P",
+                   help="per tick, per applicable disturbance without a spec probability")
+    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+                   help="start every run from the initial state (default) or a random "
+                        "reachable state")
+    p.add_argument("--failures", choices=("none", "declared", "any"), default=None)
+    p.add_argument("--disturbances", choices=("none", "declared"), default=None)
     p.set_defaults(run=run)
 
 
+def format_report(report) -> str:
+    runs = len(report.runs)
+    lines = [f"engine: {report.engine}, seed {report.seed}, {runs} run(s), "
+             f"at most {report.max_ticks} ticks each; {report.regime.describe()}"]
+    for outcome in ("success", "failed", "false_success", "timeout"):
+        n = report.count(outcome)
+        if n or outcome == "success":
+            mean = report.mean_ticks(outcome)
+            ticks = f", mean {mean:.1f} ticks" if mean is not None else ""
+            lines.append(f"  {outcome}: {n} ({100.0 * n / runs:.1f}%){ticks}")
+    return "\n".join(lines)
+
+
+def format_run(run) -> str:
+    lines = [f"run {run.index}: start [{run.start}]"]
+    lines += [f"  {record.render()}" for record in run.trace]
+    lines.append(f"  => {run.outcome} after {run.ticks} tick(s), final [{run.final}]")
+    return "\n".join(lines)
+
+
 def run(args) -> int:
-    raise NotImplementedError("simulate is being written")
+    from btsynth.bt.xml import read_xml
+    from btsynth.ground import ground
+    from btsynth.regime import regime_for
+    from btsynth.sim import ProgressBar, Probabilities, make_engine, simulate
+    from btsynth.spec.load import load_domain
+
+    domain, tree_path = split_paths(args.paths)
+    if args.runs < 1:
+        raise InputError(f"--runs must be at least 1; found {args.runs}")
+    spec = load_domain(domain)
+    task = ground(spec)
+    tree = read_xml(tree_path)
+    regime = regime_for(spec, args.start, args.failures, args.disturbances)
+    probabilities = Probabilities(args.failure_probability, args.disturbance_probability)
+    engine = make_engine(args.engine, tree, task, regime, probabilities, source=tree_path)
+    bar = ProgressBar(args.runs)
+    report = simulate(engine, task, regime, runs=args.runs, seed=args.seed,
+                      probabilities=probabilities, max_ticks=args.max_ticks, trace=args.trace,
+                      progress=bar.update)
+    if args.trace:
+        for result in report.runs:
+            print(format_run(result))
+    print(format_report(report))
+    return EXIT_OK if report.count("success") == len(report.runs) else EXIT_NEGATIVE

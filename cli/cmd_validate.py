@@ -1,12 +1,22 @@
-"""`btsynth validate`."""
+"""`btsynth validate DOMAIN...`: check a spec and print its summary."""
 
 from __future__ import annotations
 
+from btsynth.errors import EXIT_OK
+from btsynth.ground import ground
+from btsynth.spec.load import load_domain
+from btsynth.spec.summary import summary
+
 
 def register(sub) -> None:
-    p = sub.add_parser("validate", help="(being written)")
+    p = sub.add_parser("validate", help="check a spec (YAML, or PDDL domain + problem) and"
+                                        " print a summary")
+    p.add_argument("domain", nargs="+", metavar="DOMAIN",
+                   help="a YAML spec, or a PDDL domain file followed by a problem file")
     p.set_defaults(run=run)
 
 
 def run(args) -> int:
-    raise NotImplementedError("validate is being written")
+    spec = load_domain(args.domain)
+    print(summary(spec, ground(spec)), end="")
+    return EXIT_OK

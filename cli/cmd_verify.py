@@ -1,12 +1,89 @@
-"""`btsynth verify`."""
+"""`btsynth verify DOMAIN TREE.xml`: prove convergence or print a counterexample."""
 
 from __future__ import annotations
 
+import json
+
+from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+
 
 def register(sub) -> None:
-    p = sub.add_parser("verify", help="(being written)")
+    p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
+                       description="Explore every run of the tree in the symbolic world (all "
+                                   "outcomes, all disturbances) and decide whether it "
+                                   "converges to the goal.")
+    p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
+                   help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
+    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+                   help="start from the initial state (default) or every reachable state")
+    p.add_argument("--failures", choices=("none", "declared", "any"), default=None,
+                   help="which skill failures can happen (default: declared)")
+    p.add_argument("--disturbances", choices=("none", "declared"), default=None,
+                   help="whether declared disturbances fire between ticks (default: declared)")
+    p.add_argument("--json", metavar="FILE", default=None, help="also write the result as JSON")
+    p.add_argument("--max-configurations", type=int, metavar="N", default=None,
+                   help="stop (exit 1, no verdict) after exploring N configurations")
     p.set_defaults(run=run)
 
 
+def split_paths(paths: list[str]) -> tuple[list[str], str]:
+    """DOMAIN paths and the tree path from the positional arguments."""
+    if len(paths) < 2:
+        raise InputError(f"expected DOMAIN (one YAML, or a PDDL domain and problem) and then "
+                         f"TREE.xml; found {len(paths)} path(s)")
+    return paths[:-1], paths[-1]
+
+
+def format_step(number: int, step) -> str:
+    world = ", ".join(step.world) or "(nothing true)"
+    if step.event == "disturbance":
+        return f"  {number:>3}. [{world}]\n       disturbance {step.action}"
+    what = f"{step.action}: {step.outcome}" if step.action else "no action ticked"
+    return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
+
+
+def format_verification(result) -> str:
+    lines = [f"verdict: {result.verdict}",
+             f"regime: {result.regime.describe()}",
+             f"configurations explored: {result.configurations} "
+             f"({result.configurations_per_second:,.0f}/s)",
+             f"world states in R: {result.world_states}",
+             f"region of attraction: {result.region_of_attraction} of "
+             f"{result.states_considered} start state(s)",
+             f"unrecoverable states met: {result.unrecoverable_states}"]
+    if result.converges:
+        ticks = result.worst_case_ticks
+        lines.append("worst-case ticks to goal: "
+                     + (str(ticks) if ticks is not None else "unbounded, fair"))
+    lines.append(f"time: {result.seconds:.3f} s")
+    for violation in result.violations:
+        lines.append(f"violation: {violation.kind} ({violation.count} found)")
+        lines.append(f"  {violation.explanation}")
+        lines.append(f"  shortest counterexample, {len(violation.counterexample)} step(s):")
+        lines += [format_step(i, s) for i, s in enumerate(violation.counterexample, 1)]
+    return "\n".join(lines)
+
+
 def run(args) -> int:
-    raise NotImplementedError("verify is being written")
+    from btsynth.bt.xml import read_xml
+    from btsynth.ground import ground
+    from btsynth.io import write_atomic
+    from btsynth.regime import regime_for
+    from btsynth.spec.load import load_domain
+    from btsynth.verify import DEFAULT_MAX_CONFIGURATIONS, verify
+
+    domain, tree_path = split_paths(args.paths)
+    limit = args.max_configurations if args.max_configurations is not None \
+        else DEFAULT_MAX_CONFIGURATIONS
+    if limit < 1:
+        raise InputError(f"--max-configurations must be at least 1; found {limit}")
+    spec = load_domain(domain)
+    task = ground(spec)
+    tree = read_xml(tree_path)
+    regime = regime_for(spec, args.start, args.failures, args.disturbances)
+    result = verify(task, tree, regime, max_configurations=limit, source=tree_path)
+    if args.json:
+        write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
+                     inputs=tuple(args.paths))
+    print(format_verification(result))
+    return EXIT_OK if result.converges else EXIT_NEGATIVE

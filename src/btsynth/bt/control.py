@@ -1,0 +1,408 @@
+"""The one implementation of BehaviorTree.CPP v4 control-node semantics (DESIGN §4).
+
+A tree is compiled once into closures over a flat memory: a list of ints, one slot per
+stateful node, all 0 when fresh. Bit 0 of a slot is "this node's status is RUNNING"; the
+higher bits hold the node's own state (current child, Parallel results, retry count, action
+progress). Leaves come from a *binding* (scripted statuses for the differential test, or the
+world model of DESIGN §5), so every binding runs the same control code.
+
+Semantics follow BehaviorTree.CPP 4.x, checked against the real engine (behaviortreepy):
+- Sequence / Fallback resume at their RUNNING child and reset when they complete; halting
+  resets them.
+- SequenceWithMemory keeps its current child on FAILURE and on halt; it resets only when
+  all children succeeded. When a child that was not RUNNING before the tick succeeds and
+  more children follow, it returns RUNNING (BT.CPP's wake-up yield) and resumes there.
+- ReactiveSequence / ReactiveFallback tick from child 0 every tick; when child i returns
+  RUNNING, or completes the node, every other child that is RUNNING (necessarily one with
+  index > i) is halted after child i was ticked. Several children may become RUNNING on
+  successive ticks (BT.CPP's exception for that is off by default).
+- Parallel keeps finished children's results and does not tick them again; thresholds are
+  checked after every child (success_count / failure_count < 0 mean n + 1 + value); on
+  completion the running children are halted in order.
+- RetryUntilSuccessful / Repeat loop within one tick, but yield RUNNING after a child that
+  completed without having been RUNNING (wake-up), like SequenceWithMemory.
+- Halting a node halts its RUNNING descendants in child order; a halted action loses its
+  progress.
+
+Memory is a canonical value: equal behaviour, equal tuple (unbounded counters of
+RetryUntilSuccessful(-1)/Repeat(-1) are not kept).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Protocol
+
+from btsynth.bt.nodes import BUILTINS, Category, Node
+from btsynth.errors import InputError
+
+RUNNING, SUCCESS, FAILURE = 1, 2, 3
+
+TickFn = Callable[[list, object], int]
+HaltFn = Callable[[list, object], None]
+
+
+@dataclass(frozen=True)
+class Compiled:
+    """A compiled subtree: `tick(memory, context) -> status`; `halt` only if it can run."""
+
+    tick: TickFn
+    halt: HaltFn | None = None
+    slot: int | None = None  # bit 0 of memory[slot] says "RUNNING"; None: never RUNNING
+
+
+class LeafBinding(Protocol):
+    def leaf(self, node: Node, allocate: Callable[[], int]) -> Compiled:
+        """Compile a domain Condition or Action leaf."""
+
+
+def _running_kids(kids: tuple[Compiled, ...], start: int = 0) -> tuple[tuple[int, int, HaltFn], ...]:
+    """(index, slot, halt) of the children from `start` on that can be RUNNING."""
+    return tuple((i, k.slot, k.halt) for i, k in enumerate(kids)
+                 if i >= start and k.slot is not None and k.halt is not None)
+
+
+def _halter(kids: tuple[Compiled, ...]) -> Callable[[list, object, int], None]:
+    """halt_after(m, c, i): halt every RUNNING child with index > i, in order."""
+    runnable = _running_kids(kids)
+
+    def halt_after(m: list, c, i: int) -> None:
+        for j, slot, halt in runnable:
+            if j > i and m[slot] & 1:
+                halt(m, c)
+    return halt_after
+
+
+def _halt_all(kids: tuple[Compiled, ...], slot: int, keep_mask: int = 0) -> HaltFn:
+    runnable = tuple((k.slot, k.halt) for k in kids if k.slot is not None and k.halt is not None)
+
+    def halt(m: list, c) -> None:
+        m[slot] &= keep_mask
+        for s, h in runnable:
+            if m[s] & 1:
+                h(m, c)
+    return halt
+
+
+def _int_port(node: Node, key: str) -> int:
+    default = dict(BUILTINS[node.kind][1])[key]
+    raw = node.port(key, default)
+    try:
+        return int(raw)
+    except (TypeError, ValueError):
+        raise InputError(f"{node.kind} {node.name or ''}: port {key} must be an integer, "
+                         f"found {raw!r}") from None
+
+
+def _sequence(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    ticks = tuple(k.tick for k in kids)
+    n = len(ticks)
+
+    def tick(m: list, c) -> int:
+        i = m[slot] >> 1
+        while i < n:
+            status = ticks[i](m, c)
+            if status == SUCCESS:
+                i += 1
+                continue
+            if status == RUNNING:
+                m[slot] = (i << 1) | 1
+                return RUNNING
+            m[slot] = 0
+            return FAILURE
+        m[slot] = 0
+        return SUCCESS
+    return Compiled(tick, _halt_all(kids, slot), slot)
+
+
+def _fallback(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    ticks = tuple(k.tick for k in kids)
+    n = len(ticks)
+
+    def tick(m: list, c) -> int:
+        i = m[slot] >> 1
+        while i < n:
+            status = ticks[i](m, c)
+            if status == FAILURE:
+                i += 1
+                continue
+            if status == RUNNING:
+                m[slot] = (i << 1) | 1
+                return RUNNING
+            m[slot] = 0
+            return SUCCESS
+        m[slot] = 0
+        return FAILURE
+    return Compiled(tick, _halt_all(kids, slot), slot)
+
+
+def _running_probe(kid: Compiled) -> Callable[[list], int]:
+    if kid.slot is None:
+        return lambda m: 0
+    s = kid.slot
+    return lambda m: m[s] & 1
+
+
+def _sequence_with_memory(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    ticks = tuple(k.tick for k in kids)
+    probes = tuple(_running_probe(k) for k in kids)
+    n = len(ticks)
+
+    def tick(m: list, c) -> int:
+        i = m[slot] >> 1
+        while i < n:
+            was_running = probes[i](m)
+            status = ticks[i](m, c)
+            if status == RUNNING:
+                m[slot] = (i << 1) | 1
+                return RUNNING
+            if status == FAILURE:
+                m[slot] = i << 1  # keeps its place: resumes at this child
+                return FAILURE
+            i += 1
+            if not was_running and i < n:
+                m[slot] = (i << 1) | 1  # BT.CPP's wake-up yield
+                return RUNNING
+        m[slot] = 0
+        return SUCCESS
+    # halting keeps the current child (BT.CPP does not reset it)
+    return Compiled(tick, _halt_all(kids, slot, keep_mask=~1), slot)
+
+
+def _reactive_sequence(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    ticks = tuple(k.tick for k in kids)
+    halt_after = _halter(kids)
+
+    def tick(m: list, c) -> int:
+        for i, child in enumerate(ticks):
+            status = child(m, c)
+            if status == SUCCESS:
+                continue
+            halt_after(m, c, i)
+            if status == RUNNING:
+                m[slot] = 1
+                return RUNNING
+            m[slot] = 0
+            return FAILURE
+        m[slot] = 0
+        return SUCCESS
+    return Compiled(tick, _halt_all(kids, slot), slot)
+
+
+def _reactive_fallback(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    ticks = tuple(k.tick for k in kids)
+    halt_after = _halter(kids)
+
+    def tick(m: list, c) -> int:
+        for i, child in enumerate(ticks):
+            status = child(m, c)
+            if status == FAILURE:
+                continue
+            halt_after(m, c, i)
+            if status == RUNNING:
+                m[slot] = 1
+                return RUNNING
+            m[slot] = 0
+            return SUCCESS
+        m[slot] = 0
+        return FAILURE
+    return Compiled(tick, _halt_all(kids, slot), slot)
+
+
+def _threshold(node: Node, key: str, n: int) -> int:
+    value = _int_port(node, key)
+    threshold = n + 1 + value if value < 0 else value
+    if threshold < 0 or threshold > n:
+        raise InputError(f"Parallel {node.name or ''}: {key}={value} does not fit "
+                         f"{n} children")
+    return threshold
+
+
+def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    ticks = tuple(k.tick for k in kids)
+    n = len(ticks)
+    need_success = _threshold(node, "success_count", n)
+    need_failure = _threshold(node, "failure_count", n)
+    full = (1 << n) - 1
+    halt_after = _halter(kids)
+
+    def tick(m: list, c) -> int:
+        v = m[slot]
+        succeeded = (v >> 1) & full
+        failed = v >> (n + 1)
+        n_success = succeeded.bit_count()
+        n_failure = failed.bit_count()
+        for i in range(n):
+            bit = 1 << i
+            if not (succeeded | failed) & bit:
+                status = ticks[i](m, c)
+                if status == SUCCESS:
+                    succeeded |= bit
+                    n_success += 1
+                elif status == FAILURE:
+                    failed |= bit
+                    n_failure += 1
+            if n_success >= need_success:
+                m[slot] = 0
+                halt_after(m, c, -1)
+                return SUCCESS
+            if n - n_failure < need_success or n_failure == need_failure:
+                m[slot] = 0
+                halt_after(m, c, -1)
+                return FAILURE
+        m[slot] = 1 | (succeeded << 1) | (failed << (n + 1))
+        return RUNNING
+    return Compiled(tick, _halt_all(kids, slot), slot)
+
+
+def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: str) -> Compiled:
+    """RetryUntilSuccessful (stop_on SUCCESS) and Repeat (stop_on FAILURE)."""
+    limit = _int_port(node, port)
+    forever = limit == -1
+    child = kid.tick
+    probe = _running_probe(kid)
+    again = FAILURE if stop_on == SUCCESS else SUCCESS  # the status that loops
+    exhausted = again  # both return the looping status once the count is used up
+
+    def tick(m: list, c) -> int:
+        count = m[slot] >> 1
+        while forever or count < limit:
+            was_running = probe(m)
+            status = child(m, c)
+            if status == RUNNING:
+                m[slot] = (count << 1) | 1
+                return RUNNING
+            if status == stop_on:
+                m[slot] = 0
+                return stop_on
+            if not forever:
+                count += 1
+            if (forever or count < limit) and not was_running:
+                m[slot] = (count << 1) | 1  # BT.CPP's wake-up yield
+                return RUNNING
+        m[slot] = 0
+        return exhausted
+    return Compiled(tick, _halt_all((kid,), slot), slot)
+
+
+def _retry(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    return _loop_decorator(node, kids[0], slot, SUCCESS, "num_attempts")
+
+
+def _repeat(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    return _loop_decorator(node, kids[0], slot, FAILURE, "num_cycles")
+
+
+def _keep_running_until_failure(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    child = kids[0].tick
+
+    def tick(m: list, c) -> int:
+        status = child(m, c)
+        if status == FAILURE:
+            m[slot] = 0
+            return FAILURE
+        m[slot] = 1
+        return RUNNING
+    return Compiled(tick, _halt_all(kids, slot), slot)
+
+
+_FLIP = (0, RUNNING, FAILURE, SUCCESS)
+_FORCE_SUCCESS = (0, RUNNING, SUCCESS, SUCCESS)
+_FORCE_FAILURE = (0, RUNNING, FAILURE, FAILURE)
+
+
+def _mapping_decorator(table: tuple[int, ...]):
+    """Decorators that only map the child's status share the child's slot and halt."""
+    def build(node: Node, kids: tuple[Compiled, ...]) -> Compiled:
+        kid = kids[0]
+        child = kid.tick
+
+        def tick(m: list, c) -> int:
+            return table[child(m, c)]
+        return Compiled(tick, kid.halt, kid.slot)
+    return build
+
+
+def _constant(status: int):
+    def build(node: Node, kids: tuple[Compiled, ...]) -> Compiled:
+        return Compiled(lambda m, c: status)
+    return build
+
+
+def _subtree(node: Node, kids: tuple[Compiled, ...]) -> Compiled:
+    return kids[0]
+
+
+# kind -> builder that owns a memory slot
+_STATEFUL = {
+    "Sequence": _sequence,
+    "Fallback": _fallback,
+    "SequenceWithMemory": _sequence_with_memory,
+    "ReactiveSequence": _reactive_sequence,
+    "ReactiveFallback": _reactive_fallback,
+    "Parallel": _parallel,
+    "RetryUntilSuccessful": _retry,
+    "Repeat": _repeat,
+    "KeepRunningUntilFailure": _keep_running_until_failure,
+}
+# kind -> builder without memory of its own
+_STATELESS = {
+    "Inverter": _mapping_decorator(_FLIP),
+    "ForceSuccess": _mapping_decorator(_FORCE_SUCCESS),
+    "ForceFailure": _mapping_decorator(_FORCE_FAILURE),
+    "AlwaysSuccess": _constant(SUCCESS),
+    "AlwaysFailure": _constant(FAILURE),
+    "SubTree": _subtree,
+}
+
+
+@dataclass(frozen=True)
+class Program:
+    root: Compiled
+    slots: int
+
+
+class _SlotCounter:
+    def __init__(self) -> None:
+        self.count = 0
+
+    def __call__(self) -> int:
+        self.count += 1
+        return self.count - 1
+
+
+def _check_shape(node: Node) -> None:
+    category = BUILTINS[node.kind][0]
+    n = len(node.children)
+    if category is Category.DECORATOR and n != 1:
+        raise InputError(f"decorator {node.kind} must have exactly one child, found {n}")
+    if category is Category.SUBTREE and n != 1:
+        raise InputError(f"SubTree {node.port('ID')} must have exactly one child, found {n}")
+    if category is Category.CONTROL and n == 0:
+        raise InputError(f"control node {node.kind} must have at least one child")
+    if category is Category.ACTION and n:
+        raise InputError(f"{node.kind} is a leaf, found {n} children")
+
+
+def compile_program(tree: Node, binding: LeafBinding) -> Program:
+    """Compile `tree`'s control structure, with leaves from `binding`."""
+    allocate = _SlotCounter()
+
+    def build(node: Node) -> Compiled:
+        if node.kind not in BUILTINS:
+            if node.children or node.category not in (Category.CONDITION, Category.ACTION):
+                raise InputError(f"unknown node kind {node.kind}")
+            return binding.leaf(node, allocate)
+        _check_shape(node)
+        if node.kind in _STATELESS:
+            return _STATELESS[node.kind](node, tuple(build(c) for c in node.children))
+        slot = allocate()  # pre-order slot numbering: deterministic
+        kids = tuple(build(c) for c in node.children)
+        return _STATEFUL[node.kind](node, kids, slot)
+
+    root = build(tree)
+    return Program(root, allocate.count)
+
+
+def supported_kinds() -> tuple[str, ...]:
+    return tuple(sorted(set(_STATEFUL) | set(_STATELESS)))

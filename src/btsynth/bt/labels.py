@@ -1,0 +1,58 @@
+"""How a node is called in pictures and text views: symbols and readable labels."""
+
+from __future__ import annotations
+
+from btsynth.bt.nodes import Category, Node
+
+SYMBOLS = {
+    "Sequence": "→",
+    "SequenceWithMemory": "M→",
+    "ReactiveSequence": "R→",
+    "Fallback": "?",
+    "ReactiveFallback": "R?",
+    "Parallel": "⇉",
+}
+DECORATOR_SYMBOL = "◇"
+
+
+def leaf_text(node: Node) -> str:
+    """`robot_at(goal)` for a named leaf, else `RobotAt(l=goal)`."""
+    if node.name:
+        return node.name
+    if not node.ports:
+        return node.kind
+    return f"{node.kind}({', '.join(f'{k}={v}' for k, v in node.ports)})"
+
+
+def is_negation(node: Node) -> bool:
+    """An Inverter directly over a condition: shown as `not condition`."""
+    return (node.kind == "Inverter" and len(node.children) == 1
+            and node.children[0].category is Category.CONDITION)
+
+
+def port_text(node: Node) -> str:
+    return ", ".join(f"{k}={v}" for k, v in node.ports)
+
+
+def composite_text(node: Node) -> str:
+    """`R? ReactiveFallback "goal"` / `◇ RetryUntilSuccessful(num_attempts=3)`."""
+    symbol = SYMBOLS.get(node.kind, DECORATOR_SYMBOL if node.category is not Category.CONTROL
+                         else "•")
+    if node.kind == "SubTree":
+        text = f"{DECORATOR_SYMBOL} SubTree {node.port('ID')}"
+    else:
+        ports = port_text(node)
+        text = f"{symbol} {node.kind}" + (f"({ports})" if ports else "")
+    if node.name:
+        text += f' "{node.name}"'
+    return text
+
+
+def short_symbol(node: Node) -> str:
+    """The symbol alone (pictures): →, R→, ?, R?, ⇉; decorators by name."""
+    if node.kind in SYMBOLS:
+        return SYMBOLS[node.kind]
+    if node.kind == "SubTree":
+        return f"SubTree {node.port('ID')}"
+    ports = port_text(node)
+    return node.kind + (f"({ports})" if ports else "")

@@ -1,0 +1,242 @@
+"""The world-model binding of the tick engine (DESIGN §5) against a GroundTask.
+
+    exe = compile_tree(tree, task, failures="declared")
+    status, world, memory = exe.tick(world, exe.initial_memory, choose, log)
+
+Conditions test bits of the world state; actions start, run for their duration and complete
+with one of their outcomes, chosen by `choose(action_index, n_outcomes)` (called only when an
+action completes with more than one possible outcome). Control semantics are in `control`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from btsynth.bt.control import FAILURE, RUNNING, SUCCESS, Compiled, compile_program
+from btsynth.bt.nodes import Category, Node, Status
+from btsynth.errors import InputError
+from btsynth.ground import GroundSkill, GroundTask
+from btsynth.spec.model import Atom
+
+FAILURE_REGIMES = ("none", "declared", "any")
+SUCCESS_OUTCOME = "success"
+NO_EFFECT_OUTCOME = "failed_no_effect"
+STATUS = (Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE)
+
+Choose = Callable[[int, int], int]
+
+
+@dataclass(frozen=True)
+class ActionInfo:
+    index: int
+    node: Node
+    skill: GroundSkill | None  # None: the ground skill does not exist (pruned): always fails
+    outcomes: tuple[str, ...]  # outcome 0 is "success"
+    slot: int = -1  # memory slot of this action
+
+
+class _Context:
+    """Mutable state of one tick call (never shared between calls)."""
+
+    __slots__ = ("world", "choose", "log")
+
+    def __init__(self, world: int, choose: Choose, log: list | None):
+        self.world = world
+        self.choose = choose
+        self.log = log
+
+
+def _outcome_effects(skill: GroundSkill, failures: str) -> tuple[tuple[str, int, int, int], ...]:
+    """(name, add, delete, status) per outcome, success first."""
+    effects = [(SUCCESS_OUTCOME, skill.add, skill.delete, SUCCESS)]
+    if failures != "none":
+        effects += [(f.name, f.add, f.delete, FAILURE) for f in skill.failures]
+    if failures == "any":
+        effects.append((NO_EFFECT_OUTCOME, 0, 0, FAILURE))
+    return tuple(effects)
+
+
+def _args(node: Node, parameters, what: str, source: str | None) -> tuple[str, ...]:
+    expected = tuple(p.name for p in parameters)
+    given = tuple(k for k, _ in node.ports)
+    if given != expected:
+        raise InputError(f"node {node.kind} ({what}) needs ports ({', '.join(expected)}) "
+                         f"in this order, found ({', '.join(given)})", source)
+    return tuple(v for _, v in node.ports)
+
+
+class _WorldBinding:
+    def __init__(self, task: GroundTask, failures: str, source: str | None):
+        spec = task.spec
+        self.task = task
+        self.failures = failures
+        self.source = source
+        self.predicates = {p.node_id: p for p in spec.predicates}
+        self.skills = {s.node_id: s for s in spec.skills}
+        self.objects = {o.name for o in spec.objects}
+        self.actions: list[ActionInfo] = []
+
+    def _check_objects(self, node: Node, args: tuple[str, ...]) -> None:
+        for value in args:
+            if value not in self.objects:
+                raise InputError(f"node {node.kind} {node.name or ''}: {value!r} is not an "
+                                 f"object of domain {self.task.spec.domain}", self.source)
+
+    def leaf(self, node: Node, allocate) -> Compiled:
+        if node.category is Category.CONDITION:
+            return self.condition(node)
+        return self.action(node, allocate())
+
+    def condition(self, node: Node) -> Compiled:
+        predicate = self.predicates.get(node.kind)
+        if predicate is None:
+            raise InputError(f"condition {node.kind} is not a predicate node of domain "
+                             f"{self.task.spec.domain}", self.source)
+        args = _args(node, predicate.parameters, f"predicate {predicate.name}", self.source)
+        self._check_objects(node, args)
+        bit = self.task.bit(Atom(predicate.name, args))
+        if bit is True or bit is False:
+            constant = SUCCESS if bit else FAILURE
+            return Compiled(lambda m, c: constant)
+        mask = bit
+
+        def tick(m: list, c: _Context) -> int:
+            return SUCCESS if c.world & mask else FAILURE
+        return Compiled(tick)
+
+    def action(self, node: Node, slot: int) -> Compiled:
+        skill = self.skills.get(node.kind)
+        if skill is None:
+            raise InputError(f"action {node.kind} is not a skill node of domain "
+                             f"{self.task.spec.domain}", self.source)
+        args = _args(node, skill.parameters, f"skill {skill.name}", self.source)
+        self._check_objects(node, args)
+        ground = self.task.skill(skill.name, args)
+        index = len(self.actions)
+        if ground is None:
+            self.actions.append(ActionInfo(index, node, None, (SUCCESS_OUTCOME,), slot))
+            return _never_starts(index, slot)
+        outcomes = _outcome_effects(ground, self.failures)
+        self.actions.append(ActionInfo(index, node, ground, tuple(o[0] for o in outcomes), slot))
+        return _ground_action(index, slot, ground, outcomes)
+
+
+def _never_starts(index: int, slot: int) -> Compiled:
+    def tick(m: list, c: _Context) -> int:
+        if c.log is not None:
+            c.log.append(("fail_start", index))
+        return FAILURE
+
+    def halt(m: list, c: _Context) -> None:  # never RUNNING; kept for a uniform shape
+        m[slot] = 0
+    return Compiled(tick, halt, slot)
+
+
+def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes) -> Compiled:
+    pre_pos, pre_neg, duration = skill.pre_pos, skill.pre_neg, skill.duration
+    n_outcomes = len(outcomes)
+    single = outcomes[0]
+
+    def complete(c: _Context) -> int:
+        world = c.world
+        if world & pre_pos != pre_pos or world & pre_neg:
+            if c.log is not None:
+                c.log.append(("fail_complete", index))
+            return FAILURE
+        k = c.choose(index, n_outcomes) if n_outcomes > 1 else 0
+        _, add, delete, status = outcomes[k] if n_outcomes > 1 else single
+        c.world = (world & ~delete) | add
+        if c.log is not None:
+            c.log.append(("complete", index, k))
+        return status
+
+    def tick(m: list, c: _Context) -> int:
+        v = m[slot]
+        if not v:
+            world = c.world
+            if world & pre_pos != pre_pos or world & pre_neg:
+                if c.log is not None:
+                    c.log.append(("fail_start", index))
+                return FAILURE
+            if c.log is not None:
+                c.log.append(("start", index))
+            if duration <= 0:
+                return complete(c)
+            m[slot] = 3  # progress 1, RUNNING
+            return RUNNING
+        progress = v >> 1
+        if progress < duration:
+            m[slot] = ((progress + 1) << 1) | 1
+            if c.log is not None:
+                c.log.append(("running", index))
+            return RUNNING
+        m[slot] = 0
+        return complete(c)
+
+    def halt(m: list, c: _Context) -> None:
+        m[slot] = 0
+        if c.log is not None:
+            c.log.append(("halt", index))
+    return Compiled(tick, halt, slot)
+
+
+@dataclass(frozen=True)
+class Executable:
+    """A tree compiled against a ground task; `tick` is pure (memory in, memory out)."""
+
+    tree: Node
+    task: GroundTask
+    failures: str
+    actions: tuple[ActionInfo, ...]
+    initial_memory: tuple[int, ...]
+    root: Compiled
+
+    def tick(self, world: int, memory: tuple[int, ...], choose: Choose,
+             log: list | None = None) -> tuple[Status, int, tuple[int, ...]]:
+        m = list(memory)
+        c = _Context(world, choose, log)
+        status = self.root.tick(m, c)
+        return STATUS[status], c.world, tuple(m)
+
+    def running_actions(self, memory: tuple[int, ...]) -> tuple[int, ...]:
+        return tuple(a.index for a in self.actions if memory[a.slot] & 1)
+
+    def progress(self, memory: tuple[int, ...], action_index: int) -> int:
+        """Ticks the action has returned RUNNING since it started (0: not running)."""
+        return memory[self.actions[action_index].slot] >> 1
+
+    def halt(self, world: int, memory: tuple[int, ...], log: list | None = None
+             ) -> tuple[int, tuple[int, ...]]:
+        """Halt the whole tree (BehaviorTree.CPP's haltTree)."""
+        m = list(memory)
+        c = _Context(world, _no_choice, log)
+        root = self.root
+        if root.slot is not None and root.halt is not None and m[root.slot] & 1:
+            root.halt(m, c)
+        return c.world, tuple(m)
+
+
+def _no_choice(index: int, n: int) -> int:
+    raise AssertionError("halting never completes an action")
+
+
+def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
+                 source: str | None = None) -> Executable:
+    """Compile `tree` for ticking in `task`'s world (DESIGN §5).
+
+    InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
+    or a port value is not an object; `source` names the tree file in such messages.
+    """
+    if failures not in FAILURE_REGIMES:
+        raise InputError(f"failures must be one of {', '.join(FAILURE_REGIMES)}, "
+                         f"found {failures!r}")
+    binding = _WorldBinding(task, failures, source)
+    try:
+        program = compile_program(tree, binding)
+    except InputError as error:
+        if error.file is None and source is not None:
+            raise InputError(error.message, source) from None
+        raise
+    return Executable(tree, task, failures, tuple(binding.actions), (0,) * program.slots,
+                      program.root)

@@ -1,0 +1,244 @@
+"""BehaviorTree.CPP v4 XML reader (DESIGN §7): writer output and hand-written trees.
+
+Accepts the compact form (`<RobotAt l="goal"/>`) and the explicit form
+(`<Condition ID="RobotAt" l="goal"/>`), attributes in any order, several `<BehaviorTree>`s
+with `<SubTree ID=.../>` references (inlined as a SubTree node whose one child is the
+referenced tree). Domain nodes must be declared in `<TreeNodesModel>`; every error names the
+file and line.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from lxml import etree
+
+from btsynth.bt.nodes import BUILTINS, Category, Node
+from btsynth.errors import InputError
+
+_EXPLICIT_TAGS = {"Action": Category.ACTION, "Condition": Category.CONDITION,
+                  "Control": Category.CONTROL, "Decorator": Category.DECORATOR}
+_MODEL_CATEGORIES = {"Action": Category.ACTION, "Condition": Category.CONDITION}
+_PORT_TAGS = ("input_port", "output_port", "inout_port")
+_INTEGER_PORTS = frozenset({"success_count", "failure_count", "num_attempts", "num_cycles"})
+
+
+@dataclass(frozen=True)
+class _Declared:
+    category: Category
+    ports: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class _Document:
+    filename: str
+    trees: dict  # ID -> <BehaviorTree> element
+    models: dict  # kind -> _Declared
+
+
+def _error(filename: str, element, message: str) -> InputError:
+    line = getattr(element, "sourceline", None)
+    return InputError(message, filename, line)
+
+
+def _elements(parent) -> list:
+    """Child elements, without comments and processing instructions."""
+    return [c for c in parent if isinstance(c.tag, str)]
+
+
+def _read_models(filename: str, root) -> dict:
+    models: dict[str, _Declared] = {}
+    for block in _elements(root):
+        if block.tag != "TreeNodesModel":
+            continue
+        for decl in _elements(block):
+            tag = decl.tag
+            if tag not in _MODEL_CATEGORIES and tag not in ("Control", "Decorator", "SubTree"):
+                raise _error(filename, decl, f"TreeNodesModel: expected Action, Condition, "
+                                             f"Control, Decorator or SubTree, found <{tag}>")
+            kind = decl.get("ID")
+            if not kind:
+                raise _error(filename, decl, f"TreeNodesModel: <{tag}> needs an ID attribute")
+            if tag not in _MODEL_CATEGORIES:
+                continue  # Groot declares custom controls/subtrees here; we do not run them
+            ports = []
+            for port in _elements(decl):
+                if port.tag not in _PORT_TAGS or not port.get("name"):
+                    raise _error(filename, port, f"TreeNodesModel {kind}: expected "
+                                                 f"<input_port name=...>, found <{port.tag}>")
+                ports.append(port.get("name"))
+            if kind in models:
+                raise _error(filename, decl, f"TreeNodesModel declares {kind} twice")
+            if kind in BUILTINS:
+                raise _error(filename, decl, f"TreeNodesModel declares {kind}, "
+                                             f"which is a built-in node")
+            models[kind] = _Declared(_MODEL_CATEGORIES[tag], tuple(ports))
+    return models
+
+
+def _split_attributes(element, skip: tuple[str, ...]):
+    ports, meta, name = [], [], None
+    for key, value in element.attrib.items():
+        if key in skip:
+            continue
+        if key == "name":
+            name = value
+        elif key.startswith("_"):
+            meta.append((key, value))
+        else:
+            ports.append((key, value))
+    return ports, tuple(meta), name
+
+
+class _Reader:
+    def __init__(self, document: _Document):
+        self.doc = document
+
+    def error(self, element, message: str) -> InputError:
+        return _error(self.doc.filename, element, message)
+
+    def tree(self, tree_id: str, element, active: tuple[str, ...]) -> Node:
+        if tree_id in active:
+            raise self.error(element, f"SubTree {tree_id} includes itself "
+                                      f"({' -> '.join(active + (tree_id,))})")
+        body = self.doc.trees.get(tree_id)
+        if body is None:
+            known = ", ".join(sorted(self.doc.trees)) or "none"
+            raise self.error(element, f"no BehaviorTree with ID {tree_id!r} (found: {known})")
+        children = _elements(body)
+        if len(children) != 1:
+            raise self.error(body, f"BehaviorTree {tree_id} must have exactly one root node, "
+                                   f"found {len(children)}")
+        return self.node(children[0], active + (tree_id,))
+
+    def node(self, element, active: tuple[str, ...]) -> Node:
+        tag = element.tag
+        skip: tuple[str, ...] = ()
+        kind = tag
+        if tag in _EXPLICIT_TAGS:
+            kind = element.get("ID")
+            if not kind:
+                raise self.error(element, f"<{tag}> needs an ID attribute")
+            skip = ("ID",)
+        if kind == "SubTree":
+            return self.subtree(element, active)
+        if kind in BUILTINS:
+            return self.builtin(element, kind, skip, active)
+        declared = self.doc.models.get(kind)
+        if declared is None:
+            raise self.error(element, f"unknown node {kind}: not a built-in btsynth supports "
+                                      f"and not declared in TreeNodesModel")
+        return self.domain(element, kind, declared, skip)
+
+    def builtin(self, element, kind: str, skip, active) -> Node:
+        category, allowed = BUILTINS[kind]
+        ports, meta, name = _split_attributes(element, skip)
+        order = {k: i for i, (k, _) in enumerate(allowed)}
+        for key, value in ports:
+            if key not in order:
+                expected = ", ".join(k for k, _ in allowed) or "none"
+                raise self.error(element, f"{kind} has no port {key!r} (ports: {expected})")
+            if key in _INTEGER_PORTS:
+                try:
+                    int(value)
+                except ValueError:
+                    raise self.error(element, f"{kind}: port {key} must be an integer, "
+                                              f"found {value!r}") from None
+        ports.sort(key=lambda kv: order[kv[0]])
+        children = tuple(self.node(c, active) for c in _elements(element))
+        if category is Category.DECORATOR and len(children) != 1:
+            raise self.error(element, f"decorator {kind} must have exactly one child, "
+                                      f"found {len(children)}")
+        if category is Category.CONTROL and not children:
+            raise self.error(element, f"control node {kind} must have at least one child")
+        if category is Category.ACTION and children:
+            raise self.error(element, f"{kind} is a leaf; found {len(children)} children")
+        return Node(kind, category, children, tuple(ports), name, meta)
+
+    def domain(self, element, kind: str, declared: _Declared, skip) -> Node:
+        if _elements(element):
+            raise self.error(element, f"{kind} is a {declared.category.value} leaf; "
+                                      f"it cannot have children")
+        ports, meta, name = _split_attributes(element, skip)
+        given = dict(ports)
+        extra = [k for k in given if k not in declared.ports]
+        if extra:
+            raise self.error(element, f"{kind} has no port {extra[0]!r} "
+                                      f"(declared: {', '.join(declared.ports) or 'none'})")
+        missing = [k for k in declared.ports if k not in given]
+        if missing:
+            raise self.error(element, f"{kind} is missing port {missing[0]!r} "
+                                      f"(declared: {', '.join(declared.ports)})")
+        tag = element.tag
+        if tag in _EXPLICIT_TAGS and _EXPLICIT_TAGS[tag] is not declared.category:
+            raise self.error(element, f"{kind} is declared as a {declared.category.value}, "
+                                      f"used as <{tag}>")
+        ordered = tuple((k, given[k]) for k in declared.ports)
+        return Node(kind, declared.category, (), ordered, name, meta)
+
+    def subtree(self, element, active) -> Node:
+        if _elements(element):
+            raise self.error(element, "SubTree cannot have children; it refers to a "
+                                      "BehaviorTree by ID")
+        tree_id = element.get("ID")
+        if not tree_id:
+            raise self.error(element, "SubTree needs an ID attribute")
+        _, meta, name = _split_attributes(element, ("ID",))
+        body = self.tree(tree_id, element, active)
+        return Node("SubTree", Category.SUBTREE, (body,), (("ID", tree_id),), name, meta)
+
+
+def _parse(text: str | bytes, filename: str):
+    data = text.encode("utf-8") if isinstance(text, str) else text
+    parser = etree.XMLParser(remove_comments=True, resolve_entities=False, no_network=True)
+    try:
+        return etree.fromstring(data, parser)
+    except etree.XMLSyntaxError as error:
+        line = error.position[0] if error.position else None
+        raise InputError(f"malformed XML: {error.msg}", filename, line) from None
+
+
+def read_xml_text(text: str | bytes, filename: str = "<string>") -> Node:
+    """The main tree of a BehaviorTree.CPP v4 XML document."""
+    root = _parse(text, filename)
+    if root.tag != "root":
+        raise _error(filename, root, f"expected <root> as the document element, "
+                                     f"found <{root.tag}>")
+    version = root.get("BTCPP_format")
+    if version is not None and version != "4":
+        raise _error(filename, root, f'expected BTCPP_format="4", found "{version}"')
+    trees: dict = {}
+    for element in _elements(root):
+        if element.tag == "BehaviorTree":
+            tree_id = element.get("ID")
+            if not tree_id:
+                raise _error(filename, element, "<BehaviorTree> needs an ID attribute")
+            if tree_id in trees:
+                raise _error(filename, element, f"two BehaviorTrees with ID {tree_id!r}")
+            trees[tree_id] = element
+        elif element.tag not in ("TreeNodesModel", "include"):
+            raise _error(filename, element, f"expected <BehaviorTree> or <TreeNodesModel> "
+                                            f"under <root>, found <{element.tag}>")
+        elif element.tag == "include":
+            raise _error(filename, element, "<include> is not supported; put every "
+                                            "BehaviorTree in one file")
+    if not trees:
+        raise _error(filename, root, "no <BehaviorTree> in the file")
+    main = root.get("main_tree_to_execute")
+    if main is None:
+        if len(trees) != 1:
+            raise _error(filename, root, f"{len(trees)} BehaviorTrees and no "
+                                         f"main_tree_to_execute attribute on <root>")
+        main = next(iter(trees))
+    reader = _Reader(_Document(filename, trees, _read_models(filename, root)))
+    return reader.tree(main, root, ())
+
+
+def read_xml(path) -> Node:
+    """Read a tree file; a missing or unreadable file is an InputError."""
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read()
+    except OSError as error:
+        raise InputError(f"cannot read tree file: {error.strerror}", str(path)) from None
+    return read_xml_text(data, str(path))

@@ -1,0 +1,41 @@
+"""A spec as PDDL text: unified-planning's PDDLWriter over `to_problem(spec)`."""
+
+from __future__ import annotations
+
+import os
+import warnings
+from pathlib import Path
+
+from unified_planning.io import PDDLWriter
+
+from btsynth.errors import InputError
+from btsynth.io import write_atomic
+from btsynth.spec.model import Spec
+from btsynth.spec.up_bridge import to_problem
+
+
+def pddl_texts(spec: Spec) -> tuple[str, str]:
+    """(domain.pddl text, problem.pddl text). PDDL is case-insensitive and has reserved
+    words: the writer lower-cases names and renames clashing ones (`goal` -> `goal_`)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        writer = PDDLWriter(to_problem(spec))
+        return writer.get_domain(), writer.get_problem()
+
+
+def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tuple[str, str]:
+    """Write DIRECTORY/domain.pddl and DIRECTORY/problem.pddl (atomically); their paths."""
+    target = Path(directory)
+    if target.exists() and not target.is_dir():
+        raise InputError("expected an output directory, found a file", directory)
+    domain_text, problem_text = pddl_texts(spec)
+    paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
+    for path in paths:  # refuse before writing anything: no half-written export
+        for source in inputs:
+            if Path(path).exists() and Path(source).exists() and os.path.samefile(path, source):
+                raise InputError(f"output {path} is also an input; refusing to overwrite it",
+                                 path)
+    target.mkdir(parents=True, exist_ok=True)
+    for path, text in zip(paths, (domain_text, problem_text)):
+        write_atomic(path, text, inputs)
+    return paths

@@ -1,0 +1,152 @@
+"""A PDDL domain file and problem file -> Spec, through unified-planning's PDDL reader.
+
+Supported: STRIPS with :typing, :negative-preconditions, :equality and constants. Every
+other requirement, and every other feature found in the parsed problem, is refused by name
+with its file and line; nothing is silently dropped.
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+
+import pyparsing
+from unified_planning.exceptions import UPException
+from unified_planning.io import PDDLReader
+
+from btsynth.errors import InputError
+from btsynth.spec.model import Spec, Where
+from btsynth.spec.source import line_of, read_text
+from btsynth.spec.up_bridge import planning_environment, from_problem
+
+SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")
+REFUSED_REQUIREMENTS = {
+    ":numeric-fluents": "numeric fluents", ":fluents": "numeric fluents",
+    ":object-fluents": "object fluents", ":conditional-effects": "conditional effects",
+    ":existential-preconditions": "existential quantifiers (exists)",
+    ":universal-preconditions": "universal quantifiers (forall)",
+    ":quantified-preconditions": "quantified preconditions (exists, forall)",
+    ":disjunctive-preconditions": "disjunctive preconditions (or, imply)",
+    ":adl": "ADL (conditional effects, quantifiers, disjunctions)",
+    ":durative-actions": "durative actions", ":duration-inequalities": "durative actions",
+    ":continuous-effects": "continuous effects", ":derived-predicates": "derived predicates",
+    ":timed-initial-literals": "timed initial literals", ":preferences": "preferences",
+    ":constraints": "trajectory constraints", ":action-costs": "action costs",
+    ":hierarchy": "hierarchical tasks (HTN)", ":method-preconditions": "hierarchical tasks (HTN)",
+    ":non-deterministic": "non-deterministic effects",
+    ":probabilistic-effects": "probabilistic effects", ":contingent": "contingent planning",
+    ":multi-agent": "multi-agent planning", ":time": "continuous time",
+}
+
+# where a refused UP problem-kind feature is most likely written
+_FEATURE_PATTERNS = {
+    "CONDITIONAL_EFFECTS": r"\(\s*when\b",
+    "EXISTENTIAL_CONDITIONS": r"\(\s*exists\b",
+    "UNIVERSAL_CONDITIONS": r"\(\s*forall\b",
+    "FORALL_EFFECTS": r"\(\s*forall\b",
+    "DISJUNCTIVE_CONDITIONS": r"\(\s*(or|imply)\b",
+    "INT_FLUENTS": r"\(\s*:functions\b", "REAL_FLUENTS": r"\(\s*:functions\b",
+    "NUMERIC_FLUENTS": r"\(\s*:functions\b", "OBJECT_FLUENTS": r"\(\s*:functions\b",
+    "INCREASE_EFFECTS": r"\(\s*increase\b", "DECREASE_EFFECTS": r"\(\s*decrease\b",
+    "CONTINUOUS_TIME": r"\(\s*:durative-action\b", "DISCRETE_TIME": r"\(\s*:durative-action\b",
+    "ACTIONS_COST": r"\(\s*:metric\b", "PLAN_LENGTH": r"\(\s*:metric\b",
+    "FINAL_VALUE": r"\(\s*:metric\b", "MAKESPAN": r"\(\s*:metric\b",
+}
+
+
+def load_pddl(domain_path: str, problem_path: str) -> Spec:
+    domain_text = _without_comments(read_text(domain_path)).lower()
+    problem_text = _without_comments(read_text(problem_path)).lower()
+    _check_requirements(domain_text, domain_path)
+    domain = _domain_name(domain_text, domain_path)
+    _check_problem_domain(problem_text, problem_path, domain)
+    reader = PDDLReader(planning_environment())
+    _parse(reader, domain_path, domain_text)  # a domain error is reported in the domain file
+    problem = _parse(reader, problem_path, domain_text, problem_text)
+
+    def locate(kind: str, name: str) -> Where | None:
+        return _locate(kind, name, domain_path, domain_text, problem_path, problem_text)
+
+    def locate_feature(feature: str) -> int | None:
+        pattern = _FEATURE_PATTERNS.get(feature)
+        match = re.search(pattern, domain_text) if pattern else None
+        return line_of(domain_text, match.start()) if match else None
+
+    return from_problem(problem, problem_path, domain=domain, locate=locate,
+                        locate_feature=locate_feature)
+
+
+def _without_comments(text: str) -> str:
+    """`;` comments blanked out; lines and columns stay where they were."""
+    return re.sub(r";[^\n]*", lambda m: " " * len(m.group(0)), text)
+
+
+def _check_requirements(text: str, file: str) -> None:
+    for block in re.finditer(r"\(\s*:requirements\b([^)]*)\)", text):
+        for token in re.finditer(r"\S+", block.group(1)):
+            requirement = token.group(0)
+            line = line_of(text, block.start(1) + token.start())
+            if requirement in REFUSED_REQUIREMENTS:
+                name = REFUSED_REQUIREMENTS[requirement]
+                raise InputError(f"{name} ({requirement}) {'is' if name.endswith('ing') or name.startswith('ADL') else 'are'}"
+                                 f" not supported; btsynth reads STRIPS with"
+                                 f" {', '.join(SUPPORTED_REQUIREMENTS[1:])} and constants",
+                                 file, line)
+            if requirement not in SUPPORTED_REQUIREMENTS:
+                raise InputError(f"unknown PDDL requirement '{requirement}'; expected some of"
+                                 f" {', '.join(SUPPORTED_REQUIREMENTS)}", file, line)
+
+
+def _domain_name(text: str, file: str) -> str:
+    match = re.search(r"\(\s*define\s*\(\s*domain\s+([^\s()]+)", text)
+    if match is None:
+        raise InputError("expected a PDDL domain, '(define (domain NAME) ...)', found none",
+                         file, 1)
+    return match.group(1)
+
+
+def _check_problem_domain(text: str, file: str, domain: str) -> None:
+    match = re.search(r"\(\s*:domain\s+([^\s()]+)", text)
+    if match is None:
+        if re.search(r"\(\s*define\s*\(\s*domain\b", text):
+            raise InputError("expected a PDDL problem file after the domain file, found a"
+                             " second domain", file, 1)
+        raise InputError("expected a PDDL problem with '(:domain NAME)', found none", file, 1)
+    if match.group(1) != domain:
+        raise InputError(f"the problem is for domain '{match.group(1)}', but the domain file"
+                         f" defines '{domain}'", file, line_of(text, match.start(1)))
+
+
+def _parse(reader: PDDLReader, file: str, domain_text: str, problem_text: str | None = None):
+    """UP's reader, with its errors turned into InputErrors at `file:line`."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return reader.parse_problem_string(domain_text, problem_text)
+    except pyparsing.ParseBaseException as error:
+        raise InputError(f"PDDL syntax error: {error.msg} (column {error.col})", file,
+                         error.lineno) from None
+    except (SyntaxError, UPException, KeyError, ValueError, TypeError, AssertionError,
+            IndexError, AttributeError) as error:
+        message = str(error) or type(error).__name__
+        match = re.search(r"line:?\s*(\d+)", message)
+        first = message.split("\n")[0].strip()
+        raise InputError(f"PDDL error: {first}", file,
+                         int(match.group(1)) if match else None) from None
+
+
+def _locate(kind: str, name: str, domain_path: str, domain_text: str, problem_path: str,
+            problem_text: str) -> Where | None:
+    name_pattern = re.escape(name) + r"(?=[\s()])"
+    if kind == "action":
+        match = re.search(r"\(\s*:action\s+" + name_pattern, domain_text)
+        return Where(domain_path, line_of(domain_text, match.start())) if match else None
+    if kind == "predicate":
+        section = re.search(r"\(\s*:predicates\b", domain_text)
+        start = section.end() if section else 0
+        match = re.compile(r"\(\s*" + name_pattern).search(domain_text, start)
+        return Where(domain_path, line_of(domain_text, match.start())) if match else None
+    if kind == "goal":
+        match = re.search(r"\(\s*:goal\b", problem_text)
+        return Where(problem_path, line_of(problem_text, match.start())) if match else None
+    return None

@@ -1,0 +1,256 @@
+"""Tree synthesis front door: an explicit table of methods, and the planner method itself.
+
+The planner method (DESIGN §0 step 3, planner variant, and step 4):
+1. one plan from the initial state to the goal, from a unified-planning engine;
+2. shaped as an RLDC (default), a plain Sequence (the good-weather baseline, no contingencies)
+   or a parallel RLDC;
+3. `complete=True` (RLDC only): the mission also gets a plan from every world state reachable
+   with the domain's skills, declared failures and disturbances that no step covers yet, all
+   chained into one RLDC (see `rldc.merge_chains`); states from which the planner proves the
+   goal unreachable are skipped and counted;
+4. contingencies (RLDC and parallel shapes) go to the left of the mission. The recovery of a
+   contingency is itself a chained RLDC of planner plans to its `achieve` condition, one plan
+   for every reachable state where it triggers that no step covers yet. The mission is then
+   also planned from the state each recovery plan ends in, so the mission continues after a
+   recovery even without `complete`.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+from btsynth.bt.nodes import Node, depth, size
+from btsynth.errors import InputError, LimitReached, NoTreeError, ToolError
+from btsynth.ground import GroundTask
+from btsynth.spec.model import Literal
+from btsynth.statespace import reachable_states, recoverable
+from btsynth.synth import planner as planners
+from btsynth.synth import rldc
+from btsynth.synth.result import Synthesis
+
+SHAPES = ("rldc", "sequence", "parallel")
+MAX_STATES = 100_000  # reachable world states enumerated for covering plans
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    engine: str = planners.DEFAULT_ENGINE
+    shape: str = "rldc"
+    timeout: float | None = None  # seconds for all planner calls together
+    complete: bool = False
+
+
+@dataclass(frozen=True)
+class Deadline:
+    """The time left for planner calls (None: unlimited)."""
+
+    end: float | None
+
+    @staticmethod
+    def after(seconds: float | None) -> "Deadline":
+        return Deadline(None if seconds is None else time.monotonic() + seconds)
+
+    def left(self, engine: str) -> float | None:
+        if self.end is None:
+            return None
+        remaining = self.end - time.monotonic()
+        if remaining <= 0:
+            raise ToolError(f"planner {engine} timed out: the --timeout budget is spent")
+        return remaining
+
+
+@dataclass(frozen=True)
+class Covering:
+    """Plans chained into one RLDC, and what covering them took."""
+
+    plans: tuple[tuple, ...]  # each a tuple of GroundSkill
+    planner_calls: int
+    unrecoverable: int  # states the planner proved cannot reach the target
+
+
+# -- reachable states --------------------------------------------------------------------------
+
+def covered_states(task: GroundTask) -> tuple[int, ...]:
+    """World states reachable with skills, declared failures and disturbances, sorted."""
+    states = reachable_states(task, "declared", True)
+    if len(states) > MAX_STATES:
+        raise LimitReached(f"{len(states)} reachable world states (more than {MAX_STATES}); "
+                           "covering every one with a plan is not attempted")
+    return states
+
+
+# -- covering ------------------------------------------------------------------------------
+
+def cover(task: GroundTask, target: tuple[Literal, ...], states, first: tuple[tuple, ...],
+          options: PlannerOptions, deadline: Deadline) -> Covering:
+    """Plans to `target` from every state in `states` not yet covered by a step of `first`."""
+    mask = planners.goal_masks(task, target)
+    plans = list(first)
+    conditions = [step.condition for p in plans for step in rldc.chain_steps(p, mask)]
+    calls = unrecoverable = 0
+    hopeful = recoverable(task, states) if tuple(target) == task.spec.goal else None
+    for state in sorted(states):
+        if rldc.holds(mask, state) or any(rldc.holds(c, state) for c in conditions):
+            continue
+        if hopeful is not None and state not in hopeful:
+            unrecoverable += 1
+            continue
+        calls += 1
+        try:
+            found = planners.plan(task, engine=options.engine, start=state, goal=target,
+                                  timeout=deadline.left(options.engine))
+        except NoTreeError:
+            unrecoverable += 1
+            continue
+        plans.append(found.steps)
+        conditions.extend(step.condition for step in rldc.chain_steps(found.steps, mask))
+    return Covering(tuple(plans), calls, unrecoverable)
+
+
+# -- contingencies -------------------------------------------------------------------------
+
+def _contingency_recoveries(task: GroundTask, options: PlannerOptions, deadline: Deadline,
+                            states) -> dict[str, tuple[Covering, tuple[int, ...]]]:
+    """Per contingency name: its covering plans, and the states they start from."""
+    found = {}
+    grounded = {c.name: c for c in task.contingencies}
+    for contingency in task.spec.contingencies:
+        ground = grounded.get(contingency.name)  # absent: its trigger can never hold
+        triggered = tuple(s for s in states if ground is not None and ground.triggered(s))
+        found[contingency.name] = (cover(task, contingency.achieve, triggered, (), options,
+                                         deadline), triggered)
+    return found
+
+
+def _recovery_ends(task: GroundTask, achieve: tuple[Literal, ...], recovery: Covering,
+                   starts) -> tuple[int, ...]:
+    """The states the recovery's chained RLDC ends in (good weather), from its trigger states."""
+    mask = planners.goal_masks(task, achieve)
+    steps = rldc.merge_chains([rldc.chain_steps(p, mask) for p in recovery.plans])
+    ends = {rldc.good_weather_end(steps, mask, start) for start in starts}
+    return tuple(sorted(e for e in ends if e is not None))
+
+
+# -- the planner method --------------------------------------------------------------------
+
+def _check_options(task: GroundTask, options: PlannerOptions) -> None:
+    if options.shape not in SHAPES:
+        raise InputError(f"--shape must be one of {', '.join(SHAPES)}, found '{options.shape}'")
+    if options.complete and options.shape != "rldc":
+        raise InputError(f"--complete needs --shape rldc (found --shape {options.shape})")
+
+
+def _mission_tree(task: GroundTask, options: PlannerOptions, plans) -> Node:
+    goal = task.spec.goal
+    mask = planners.goal_masks(task, goal)
+    if options.shape == "sequence":
+        return rldc.sequence_tree(task, plans[0])
+    if options.shape == "parallel":
+        return rldc.parallel_tree(task, goal, mask, plans[0])
+    return rldc.rldc_tree(task, goal, mask, plans)
+
+
+def synthesize_planner(task: GroundTask, options: PlannerOptions = PlannerOptions()) -> Synthesis:
+    """The planner method: plan, shape, cover (optionally), add contingencies."""
+    _check_options(task, options)
+    began = time.monotonic()
+    deadline = Deadline.after(options.timeout)
+    first = planners.plan(task, engine=options.engine, timeout=deadline.left(options.engine))
+    plans: tuple[tuple, ...] = (first.steps,)
+    calls, unrecoverable = 1, 0
+    uses_contingencies = bool(task.contingencies) and options.shape != "sequence"
+    states = covered_states(task) if (options.complete or uses_contingencies) else ()
+    if options.complete:
+        mission = cover(task, task.spec.goal, states, plans, options, deadline)
+        plans, calls, unrecoverable = mission.plans, calls + mission.planner_calls, \
+            mission.unrecoverable
+    recoveries = _contingency_recoveries(task, options, deadline, states) \
+        if uses_contingencies else {}
+    if options.shape == "rldc" and recoveries:
+        achieve = {c.name: c.achieve for c in task.spec.contingencies}
+        ends = sorted({e for name, (covering, starts) in recoveries.items()
+                       for e in _recovery_ends(task, achieve[name], covering, starts)})
+        mission = cover(task, task.spec.goal, ends, plans, options, deadline)
+        plans, calls = mission.plans, calls + mission.planner_calls
+    tree = _mission_tree(task, options, plans)
+    if recoveries:
+        tree = _with_contingencies(task, tree, recoveries)
+        calls += sum(c.planner_calls for c, _ in recoveries.values())
+    details = (("planner", options.engine), ("shape", options.shape),
+               ("plan", "; ".join(s.name for s in first.steps)),
+               ("plan_length", str(len(first.steps))), ("plans", str(len(plans))),
+               ("planner_calls", str(calls)), ("unrecoverable_states", str(unrecoverable)),
+               ("optimal", "yes" if first.optimal else "no"))
+    return Synthesis("planner", tree, time.monotonic() - began, details)
+
+
+def _recovery_tree(task: GroundTask, achieve: tuple[Literal, ...], covering: Covering) -> Node:
+    mask = planners.goal_masks(task, achieve)
+    return rldc.rldc_tree(task, achieve, mask, covering.plans)
+
+
+def _with_contingencies(task: GroundTask, mission: Node, recoveries) -> Node:
+    from btsynth.synth.contingency import with_contingencies
+
+    by_achieve = {tuple(c.achieve): recoveries[c.name][0] for c in task.spec.contingencies}
+
+    def recover(achieve: tuple[Literal, ...]) -> Node:
+        return _recovery_tree(task, tuple(achieve), by_achieve[tuple(achieve)])
+
+    return with_contingencies(task, task.spec, mission, recover)
+
+
+# -- the table -----------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Request:
+    """Everything `generate` may be asked; each method reads what applies to it."""
+
+    method: str = "backchain"
+    engine: str | None = None
+    shape: str | None = None
+    timeout: float | None = None
+    complete: bool = False
+
+
+def _run_backchain(task: GroundTask, request: Request) -> Synthesis:
+    from btsynth.synth.backchain import synthesize
+
+    for flag, value in (("--planner", request.engine), ("--shape", request.shape)):
+        if value is not None:
+            raise InputError(f"{flag} applies to --method planner, not --method backchain")
+    return synthesize(task, complete=request.complete, timeout=request.timeout)
+
+
+def _run_planner(task: GroundTask, request: Request) -> Synthesis:
+    options = PlannerOptions(engine=request.engine or planners.DEFAULT_ENGINE,
+                             shape=request.shape or "rldc", timeout=request.timeout,
+                             complete=request.complete)
+    return synthesize_planner(task, options)
+
+
+METHODS: dict[str, Callable[[GroundTask, Request], Synthesis]] = {
+    "backchain": _run_backchain,
+    "planner": _run_planner,
+}
+
+
+def generate(task: GroundTask, request: Request = Request()) -> Synthesis:
+    """Synthesize a tree for the task with the requested method."""
+    method = METHODS.get(request.method)
+    if method is None:
+        raise InputError(f"--method must be one of {', '.join(METHODS)}, found "
+                         f"'{request.method}'")
+    return method(task, request)
+
+
+def summary(result: Synthesis) -> str:
+    """The one-line report: method, nodes, depth, seconds."""
+    extra = dict(result.details)
+    label = result.method
+    if "shape" in extra:
+        label = f"{label} ({extra['planner']}, {extra['shape']})"
+    return (f"{label}: {size(result.tree)} nodes, depth {depth(result.tree)}, "
+            f"{result.seconds:.2f} s")

@@ -1,0 +1,436 @@
+"""The convergence verifier (DESIGN §6): every run, every outcome, every disturbance.
+
+`verify(task, tree, regime)` explores R, the configurations reachable from the start
+configurations (`explore.py`), and decides:
+
+- a tick whose root status is FAILURE in a recoverable world state is a **dead end**;
+- a tick whose root status is SUCCESS while the goal is false is a **false success**;
+- a configuration with a recoverable world from which no run of ticks alone reaches
+  goal-SUCCESS, and which cannot run into one of the two above either, is a **livelock**.
+
+The tree converges when there is none of them. Each violation comes with the shortest run
+from a start configuration that shows it (re-enacted tick by tick with the recorded choices,
+so every step says which action was ticked and with which outcome). Speed and memory: see
+`explore.py` (about 200-250 bytes per configuration; the tick engine dominates the time).
+"""
+
+from __future__ import annotations
+
+import time
+from array import array
+from collections import deque
+from dataclasses import dataclass, field
+
+from btsynth.bt.nodes import Node, Status
+from btsynth.bt.tick import compile_tree
+from btsynth.explore import ConfigGraph, NO_PARENT, explore, replay_choices
+from btsynth.ground import GroundTask
+from btsynth.regime import Regime
+from btsynth.statespace import reachable_states, recoverable
+
+CONVERGES = "converges"
+DOES_NOT_CONVERGE = "does_not_converge"
+DEAD_END = "dead_end"
+FALSE_SUCCESS = "false_success"
+LIVELOCK = "livelock"
+DEFAULT_MAX_CONFIGURATIONS = 5_000_000
+_LASSO_LIMIT = 200
+
+
+@dataclass(frozen=True)
+class Step:
+    """One event of a counterexample run."""
+
+    world: tuple[str, ...]  # atoms true before the event
+    event: str  # "tick" | "disturbance"
+    action: str  # the action(s) ticked, " | "-separated, or the disturbance; "" if none
+    outcome: str  # what happened to each of them, in the same order
+    status: str  # root status after a tick (RUNNING, SUCCESS, FAILURE); "" for a disturbance
+    world_after: tuple[str, ...]
+    choices: tuple[int, ...] = ()  # outcome indices drawn during the tick, in order
+    disturbance: int | None = None  # index into task.disturbances
+
+    def to_json(self) -> dict:
+        return {"world": list(self.world), "event": self.event, "action": self.action,
+                "outcome": self.outcome, "status": self.status,
+                "world_after": list(self.world_after), "choices": list(self.choices),
+                "disturbance": self.disturbance}
+
+
+@dataclass(frozen=True)
+class Violation:
+    kind: str  # dead_end | false_success | livelock
+    count: int  # configurations (livelock) or ticks (dead end, false success) showing it
+    explanation: str
+    counterexample: tuple[Step, ...]
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "count": self.count, "explanation": self.explanation,
+                "counterexample": [s.to_json() for s in self.counterexample]}
+
+
+@dataclass(frozen=True)
+class Verification:
+    verdict: str
+    regime: Regime
+    configurations: int
+    world_states: int  # distinct world states in R
+    region_of_attraction: int  # start world states from which the tree converges
+    states_considered: int  # start world states
+    worst_case_ticks: int | None  # None: the tick graph on R has a cycle (unbounded, fair)
+    seconds: float
+    violations: tuple[Violation, ...]
+    counterexample: tuple[Step, ...]  # the shortest of the violations' counterexamples
+    unrecoverable_states: int  # world states met in R from which the goal is unreachable
+    unrecoverable_examples: tuple[str, ...] = ()
+    tick_edges: int = 0
+    acyclic: bool = False
+    details: tuple[tuple[str, str], ...] = field(default=())
+
+    @property
+    def converges(self) -> bool:
+        return self.verdict == CONVERGES
+
+    @property
+    def configurations_per_second(self) -> float:
+        return self.configurations / self.seconds if self.seconds > 0 else float("inf")
+
+    def to_json(self) -> dict:
+        return {"verdict": self.verdict,
+                "regime": {"start": self.regime.start, "failures": self.regime.failures,
+                           "disturbances": self.regime.disturbances},
+                "configurations": self.configurations, "world_states": self.world_states,
+                "region_of_attraction": self.region_of_attraction,
+                "states_considered": self.states_considered,
+                "worst_case_ticks": self.worst_case_ticks, "acyclic": self.acyclic,
+                "seconds": round(self.seconds, 6), "tick_edges": self.tick_edges,
+                "unrecoverable_states": self.unrecoverable_states,
+                "unrecoverable_examples": list(self.unrecoverable_examples),
+                "violations": [v.to_json() for v in self.violations],
+                "counterexample": [s.to_json() for s in self.counterexample]}
+
+
+def start_worlds(task: GroundTask, regime: Regime) -> tuple[int, ...]:
+    if regime.start == "init":
+        return (task.initial,)
+    return reachable_states(task, regime.failures, regime.with_disturbances)
+
+
+def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
+           max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+           source: str | None = None) -> Verification:
+    """Prove that `tree` converges in `task` under `regime`, or find the shortest violation.
+
+    `source` names the tree file in error messages. LimitReached when R has more than
+    `max_configurations` configurations (no verdict is claimed then).
+    """
+    began = time.perf_counter()
+    exe = compile_tree(tree, task, regime.failures, source)
+    return verify_executable(exe, task, regime, max_configurations, began)
+
+
+def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
+                      max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                      began: float | None = None) -> Verification:
+    """`verify` for an already compiled tree (anything with the `compile_tree` interface)."""
+    began = time.perf_counter() if began is None else began
+    starts = start_worlds(task, regime)
+    graph = explore(exe, task, starts, regime.with_disturbances, max_configurations)
+    result = _analyse(exe, task, regime, graph)
+    seconds = time.perf_counter() - began
+    return Verification(seconds=seconds, **result)
+
+
+# ---------------------------------------------------------------- analysis
+
+
+def _reverse(n: int, first: array, count: array, target: array) -> tuple[array, array]:
+    """Predecessor lists in CSR form for the configuration-to-configuration edges."""
+    degree = array("i", bytes(4 * (n + 1)))
+    for t in target:
+        if t >= 0:
+            degree[t + 1] += 1
+    for i in range(n):
+        degree[i + 1] += degree[i]
+    fill = array("i", degree)
+    preds = array("i", bytes(4 * degree[n]))
+    for c in range(n):
+        f = first[c]
+        for t in target[f:f + count[c]]:
+            if t >= 0:
+                preds[fill[t]] = c
+                fill[t] += 1
+    return degree, preds
+
+
+def _backward(seeds, offsets: array, preds: array, n: int) -> bytearray:
+    marked = bytearray(n)
+    queue = deque()
+    for c in seeds:
+        if not marked[c]:
+            marked[c] = 1
+            queue.append(c)
+    while queue:
+        c = queue.popleft()
+        for p in preds[offsets[c]:offsets[c + 1]]:
+            if not marked[p]:
+                marked[p] = 1
+                queue.append(p)
+    return marked
+
+
+def _classify_terminals(task: GroundTask, graph: ConfigGraph, rec: frozenset[int]) -> list[str | None]:
+    kinds: list[str | None] = []
+    for term in graph.terminals:
+        if term.status == Status.SUCCESS:
+            kinds.append(None if task.goal_holds(term.world) else FALSE_SUCCESS)
+        else:
+            kinds.append(DEAD_END if term.world in rec else None)
+    return kinds
+
+
+def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph) -> dict:
+    n = graph.size
+    worlds = graph.world
+    seen_worlds = set(worlds) | {t.world for t in graph.terminals}
+    rec = recoverable(task, seen_worlds)
+    kinds = _classify_terminals(task, graph, rec)
+    goal_terminals = {t for t, term in enumerate(graph.terminals)
+                      if term.status == Status.SUCCESS and kinds[t] is None}
+
+    reaches_goal_seed, bad_terminal_source = [], {DEAD_END: [], FALSE_SUCCESS: []}
+    tick_target, tick_first, tick_count = graph.tick_target, graph.tick_first, graph.tick_count
+    for c in range(n):
+        f = tick_first[c]
+        for t in tick_target[f:f + tick_count[c]]:
+            if t < 0:
+                t = -1 - t
+                if t in goal_terminals:
+                    reaches_goal_seed.append(c)
+                elif kinds[t] is not None:
+                    bad_terminal_source[kinds[t]].append(c)
+    offsets, preds = _reverse(n, tick_first, tick_count, tick_target)
+    good = _backward(reaches_goal_seed, offsets, preds, n)
+    terminal_sources = bad_terminal_source[DEAD_END] + bad_terminal_source[FALSE_SUCCESS]
+    doomed = _backward(terminal_sources, offsets, preds, n)
+    livelocked = [c for c in range(n) if worlds[c] in rec and not good[c] and not doomed[c]]
+
+    bad = set(terminal_sources) | {c for c in range(n) if worlds[c] in rec and not good[c]}
+    region_worlds = _region(graph, bad, rec, offsets, preds)
+
+    violations = []
+    for kind in (DEAD_END, FALSE_SUCCESS):
+        ts = [t for t, k in enumerate(kinds) if k == kind]
+        if ts:
+            violations.append(_terminal_violation(exe, task, graph, kind, ts))
+    if livelocked:
+        violations.append(_livelock_violation(exe, task, graph, livelocked, good))
+    counterexample = min((v.counterexample for v in violations), key=len, default=())
+
+    acyclic, longest = _longest_ticks(graph, goal_terminals, offsets, preds)
+    unrecoverable = sorted(w for w in seen_worlds if w not in rec)
+    return dict(
+        verdict=DOES_NOT_CONVERGE if violations else CONVERGES, regime=regime,
+        configurations=n, world_states=len(set(worlds)),
+        region_of_attraction=len(region_worlds), states_considered=len(set(worlds[c] for c in graph.starts)),
+        worst_case_ticks=longest if (acyclic and not violations) else None,
+        violations=tuple(violations), counterexample=counterexample,
+        unrecoverable_states=len(unrecoverable),
+        unrecoverable_examples=tuple(task.describe(w) for w in unrecoverable[:5]),
+        tick_edges=len(tick_target), acyclic=acyclic)
+
+
+def _region(graph: ConfigGraph, bad: set[int], rec: frozenset[int], offsets: array,
+            preds: array) -> set[int]:
+    """Start worlds, recoverable, whose start node cannot reach a bad configuration."""
+    n = graph.size
+    dist_offsets, dist_preds = _reverse(n, graph.dist_first, graph.dist_count, graph.dist_target)
+    seen = graph.node_parent
+    marked = bytearray(2 * n)
+    queue = deque()
+    for c in bad:
+        for node in (2 * c, 2 * c + 1):
+            if seen[node] != -2:
+                marked[node] = 1
+                queue.append(node)
+    while queue:
+        node = queue.popleft()
+        c = node >> 1
+        if node & 1:  # reached by a tick: from either node of each tick predecessor
+            for p in preds[offsets[c]:offsets[c + 1]]:
+                for q in (2 * p, 2 * p + 1):
+                    if not marked[q] and seen[q] != -2:
+                        marked[q] = 1
+                        queue.append(q)
+        else:  # reached by a disturbance: from the tick-reached node of its predecessor
+            for p in dist_preds[dist_offsets[c]:dist_offsets[c + 1]]:
+                q = 2 * p + 1
+                if not marked[q] and seen[q] != -2:
+                    marked[q] = 1
+                    queue.append(q)
+    bad_start_worlds = {graph.world[c] for c in graph.starts if marked[2 * c]}
+    return {graph.world[c] for c in graph.starts
+            if graph.world[c] in rec and graph.world[c] not in bad_start_worlds}
+
+
+def _longest_ticks(graph: ConfigGraph, goal_terminals: set[int], offsets: array,
+                   preds: array) -> tuple[bool, int | None]:
+    """(acyclic?, the most ticks any configuration of R needs to reach goal-SUCCESS)."""
+    n = graph.size
+    out_degree = array("i", bytes(4 * n))
+    for c in range(n):
+        f = graph.tick_first[c]
+        out_degree[c] = sum(1 for t in graph.tick_target[f:f + graph.tick_count[c]] if t >= 0)
+    order = [c for c in range(n) if out_degree[c] == 0]
+    longest: list[int | None] = [None] * n
+    i = 0
+    while i < len(order):  # Kahn's algorithm backwards: sinks first
+        c = order[i]
+        i += 1
+        best = None
+        for t, _ in graph.ticks(c):
+            if t >= 0:
+                value = None if longest[t] is None else longest[t] + 1
+            else:
+                value = 1 if -1 - t in goal_terminals else None
+            if value is not None and (best is None or value > best):
+                best = value
+        longest[c] = best
+        for p in preds[offsets[c]:offsets[c + 1]]:
+            out_degree[p] -= 1
+            if out_degree[p] == 0:
+                order.append(p)
+    if len(order) < n:
+        return False, None
+    values = [v for v in longest if v is not None]
+    return True, max(values) if values else None
+
+
+# ---------------------------------------------------------------- counterexamples
+
+
+def _action_name(info) -> str:
+    skill = getattr(info, "skill", None)
+    name = getattr(skill, "name", None)
+    if isinstance(name, str):
+        return name
+    node = info.node
+    return node.name or node.kind
+
+
+_EVENT_TEXT = {"start": "started", "running": "running", "fail_start":
+               "failed at start (preconditions false)", "fail_complete":
+               "failed on completion (preconditions no longer hold)", "halt": "halted"}
+
+
+def describe_tick(exe, task: GroundTask, world: int, memory, choices: tuple[int, ...]):
+    """Re-run one tick with the recorded choices: (Step, memory after)."""
+    log: list = []
+    status, new_world, new_memory = exe.tick(world, memory, replay_choices(choices), log)
+    order: list[int] = []
+    texts: dict[int, list[str]] = {}
+    for event in log:
+        index = event[1]
+        if index not in texts:
+            order.append(index)
+            texts[index] = []
+        if event[0] == "complete":
+            texts[index].append(exe.actions[index].outcomes[event[2]])
+        else:
+            texts[index].append(_EVENT_TEXT.get(event[0], event[0]))
+    names = [_action_name(exe.actions[i]) for i in order]
+    step = Step(tuple(map(str, task.true_atoms(world))), "tick", " | ".join(names),
+                " | ".join(", ".join(texts[i]) for i in order), Status(status).name,
+                tuple(map(str, task.true_atoms(new_world))), tuple(choices))
+    return step, new_world, new_memory
+
+
+def _disturbance_step(task: GroundTask, world: int, index: int) -> tuple[Step, int]:
+    d = task.disturbances[index]
+    after = d.apply(world)
+    return Step(tuple(map(str, task.true_atoms(world))), "disturbance", d.label, "fired", "",
+                tuple(map(str, task.true_atoms(after))), (), index), after
+
+
+def _path_to(graph: ConfigGraph, node: int) -> list[int]:
+    path = [node]
+    while graph.node_parent[path[-1]] != NO_PARENT:
+        path.append(graph.node_parent[path[-1]])
+    return path[::-1]
+
+
+def _replay_path(exe, task: GroundTask, graph: ConfigGraph, nodes: list[int]) -> list[Step]:
+    steps = []
+    for parent, child in zip(nodes, nodes[1:]):
+        pc = parent >> 1
+        if child & 1:
+            step, _, _ = describe_tick(exe, task, graph.world[pc],
+                                       graph.memories[graph.memory_id[pc]],
+                                       graph.labels[graph.node_label[child]])
+        else:
+            step, _ = _disturbance_step(task, graph.world[pc], graph.node_label[child])
+        steps.append(step)
+    return steps
+
+
+def _goal_text(task: GroundTask) -> str:
+    return ", ".join(str(g) for g in task.spec.goal) or "(empty goal)"
+
+
+def _terminal_violation(exe, task: GroundTask, graph: ConfigGraph, kind: str,
+                        terminals: list[int]) -> Violation:
+    t = min(terminals, key=lambda t: graph.node_depth[graph.terminal_parent[t]])
+    source = graph.terminal_parent[t]
+    steps = _replay_path(exe, task, graph, _path_to(graph, source))
+    c = source >> 1
+    last, _, _ = describe_tick(exe, task, graph.world[c], graph.memories[graph.memory_id[c]],
+                               graph.labels[graph.terminal_label[t]])
+    steps.append(last)
+    final = task.describe(graph.terminals[t].world)
+    if kind == DEAD_END:
+        why = (f"dead end: the root returned FAILURE in a recoverable state ({final}); "
+               f"the goal {_goal_text(task)} can still be reached with the domain's skills")
+    else:
+        why = (f"false success: the root returned SUCCESS but the goal {_goal_text(task)} "
+               f"does not hold in ({final})")
+    count = sum(1 for c in range(graph.size) for tt, _ in graph.ticks(c) if tt < 0 and -1 - tt in terminals)
+    return Violation(kind, count, why, tuple(steps))
+
+
+def _livelock_violation(exe, task: GroundTask, graph: ConfigGraph, livelocked: list[int],
+                        good: bytearray) -> Violation:
+    def depth(c: int) -> int:
+        ds = [graph.node_depth[node] for node in (2 * c, 2 * c + 1) if graph.node_depth[node] >= 0]
+        return min(ds)
+
+    c = min(livelocked, key=lambda c: (depth(c), c))
+    node = min((nd for nd in (2 * c, 2 * c + 1) if graph.node_depth[nd] >= 0),
+               key=lambda nd: graph.node_depth[nd])
+    steps = _replay_path(exe, task, graph, _path_to(graph, node))
+    on_path = {c: 0}
+    current = c
+    ending = "it cannot progress further"
+    for _ in range(_LASSO_LIMIT):
+        edges = list(graph.ticks(current))
+        back = [(t, lab) for t, lab in edges if t >= 0 and t in on_path]
+        forward = [(t, lab) for t, lab in edges if t >= 0 and t not in on_path]
+        terminal = [(t, lab) for t, lab in edges if t < 0]
+        target, label = (back or forward or terminal)[0]
+        step, _, _ = describe_tick(exe, task, graph.world[current],
+                                   graph.memories[graph.memory_id[current]], graph.labels[label])
+        steps.append(step)
+        if target < 0:
+            ending = (f"the run ends with root {graph.terminals[-1 - target].status.name} in a "
+                      f"state from which the goal is unreachable")
+            break
+        if target in on_path:
+            ending = f"the last {len(on_path) - on_path[target]} tick(s) repeat forever"
+            break
+        on_path[target] = len(on_path)
+        current = target
+    else:
+        ending = f"the run continues for more than {_LASSO_LIMIT} ticks without reaching the goal"
+    why = (f"livelock: from ({task.describe(graph.world[c])}) the goal {_goal_text(task)} is "
+           f"reachable with the domain's skills, but no run of ticks reaches goal-SUCCESS; "
+           f"{ending}")
+    return Violation(LIVELOCK, len(livelocked), why, tuple(steps))

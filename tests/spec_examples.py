@@ -1,0 +1,113 @@
+"""Spec texts shared by the foundation tests (spec loaders, grounding, UP bridge)."""
+
+# DESIGN §2's example, exactly as written there.
+DESIGN_EXAMPLE = """\
+domain: pick_and_place
+types: [location, object]            # optional: `subtype: parent` maps are allowed too
+objects:
+  location: [origin, goal, charger]
+  object: [box]
+predicates:
+  robot_at: {l: location}
+  object_at: {o: object, l: location}
+  holding: {o: object}
+  hand_empty: {}
+  battery_ok: {}
+skills:
+  MoveTo:
+    parameters: {from: location, to: location}
+    preconditions: [robot_at(from), battery_ok]
+    effects: [robot_at(to), not robot_at(from)]
+    duration: 3                      # ticks in simulation, default 1
+    cost: 2                          # for cost-ordered synthesis, default 1
+  Pick:
+    parameters: {o: object, l: location}
+    preconditions: [robot_at(l), object_at(o, l), hand_empty]
+    effects: [holding(o), not object_at(o, l), not hand_empty]
+    failures:                        # optional outcomes besides success
+      - name: grasp_missed           # FAILURE, no change
+        effects: []
+  # Place, Charge ...
+initial: [robot_at(origin), object_at(box, origin), hand_empty, battery_ok]
+goal: [object_at(box, goal)]
+contingencies:                        # step 4 of the method: reactive, before the plan
+  - name: recharge
+    when: [not battery_ok]
+    achieve: [battery_ok]
+disturbances:                         # external agents, applied between ticks
+  - name: human_takes_box
+    parameters: {o: object, l: location}
+    preconditions: [object_at(o, l)]
+    effects: [not object_at(o, l), object_at(o, origin)]
+  - name: battery_drains
+    effects: [not battery_ok]
+"""
+
+# The example completed with Place and Charge, so that the goal is reachable.
+PICK_AND_PLACE = DESIGN_EXAMPLE.replace("  # Place, Charge ...\n", """\
+  Place:
+    parameters: {o: object, l: location}
+    preconditions: [robot_at(l), holding(o)]
+    effects: [object_at(o, l), hand_empty, not holding(o)]
+  Charge:
+    preconditions: [robot_at(charger)]
+    effects: [battery_ok]
+""")
+
+# A small well-formed spec that error tests mutate line by line.
+#   line 1: domain ... line 13: goal
+SMALL = """\
+domain: small
+types: [room, item]
+objects:
+  room: [a, b]
+  item: [cup]
+predicates:
+  at: {r: room}
+  has: {i: item, r: room}
+skills:
+  Go:
+    parameters: {x: room, y: room}
+    preconditions: [at(x)]
+    effects: [at(y), not at(x)]
+initial: [at(a), has(cup, a)]
+goal: [at(b)]
+"""
+
+
+def blocksworld_yaml(n: int) -> str:
+    """Blocksworld with n blocks as a YAML spec (all on the table; goal: a tower)."""
+    blocks = [f"b{i}" for i in range(n)]
+    initial = [f"ontable({b})" for b in blocks] + [f"clear({b})" for b in blocks] + ["handempty"]
+    goal = [f"on({blocks[i]}, {blocks[i + 1]})" for i in range(n - 1)]
+    return f"""\
+domain: blocksworld
+types: [block]
+objects:
+  block: [{', '.join(blocks)}]
+predicates:
+  on: {{x: block, y: block}}
+  ontable: {{x: block}}
+  clear: {{x: block}}
+  handempty: {{}}
+  holding: {{x: block}}
+skills:
+  pick_up:
+    parameters: {{x: block}}
+    preconditions: [clear(x), ontable(x), handempty]
+    effects: [not ontable(x), not clear(x), not handempty, holding(x)]
+  put_down:
+    parameters: {{x: block}}
+    preconditions: [holding(x)]
+    effects: [not holding(x), clear(x), handempty, ontable(x)]
+  stack:
+    parameters: {{x: block, y: block}}
+    preconditions: [holding(x), clear(y), not =(x, y)]
+    effects: [not holding(x), not clear(y), clear(x), handempty, on(x, y)]
+  unstack:
+    parameters: {{x: block, y: block}}
+    preconditions: [on(x, y), clear(x), handempty, not =(x, y)]
+    effects: [holding(x), clear(y), not clear(x), not handempty, not on(x, y)]
+initial: [{', '.join(initial)}]
+goal: [{', '.join(goal)}]
+"""

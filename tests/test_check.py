@@ -1,0 +1,219 @@
+"""`btsynth check`: the manifest, regeneration and diff, verification, and `--update`."""
+
+from __future__ import annotations
+
+import shutil
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from btsynth import check as gate
+from btsynth.errors import InputError
+from btsynth_cli.main import main
+from catalogue import REPO, spec_path
+
+TWO_ROOMS_MANIFEST = """\
+domains: ../domains
+trees:
+  - tree: two_rooms.backchain.xml
+    domain: two_rooms.yaml
+    generate: {method: backchain}
+    picture: two_rooms.backchain.svg
+  - tree: two_rooms.planner.xml
+    domain: two_rooms.yaml
+    generate: {method: planner, shape: rldc}
+reports:
+  - report: two_rooms.compare.md
+    domain: two_rooms.yaml
+    runs: 5
+"""
+
+
+def _gate(tmp_path: Path, manifest: str = TWO_ROOMS_MANIFEST, update: bool = True) -> Path:
+    """tmp/domains/two_rooms.yaml and tmp/generated/manifest.yaml (updated once)."""
+    domains = tmp_path / "domains"
+    domains.mkdir()
+    shutil.copy(spec_path("two_rooms"), domains / "two_rooms.yaml")
+    generated = tmp_path / "generated"
+    generated.mkdir()
+    (generated / "manifest.yaml").write_text(manifest)
+    if update:
+        assert main(["check", str(generated), "--update"]) == 0
+    return generated
+
+
+def test_update_writes_every_generated_file_and_check_passes(tmp_path, capsys):
+    generated = _gate(tmp_path)
+    names = sorted(p.name for p in generated.iterdir())
+    assert names == ["manifest.yaml", "two_rooms.backchain.svg", "two_rooms.backchain.xml",
+                     "two_rooms.compare.md", "two_rooms.planner.xml"]
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("ok   two_rooms.backchain.xml (generated backchain; from init, "
+                             "failures declared, disturbances declared): region of attraction")
+    assert out[-1] == "2 tree(s) checked: all identical to their regeneration and converging"
+
+
+def test_update_is_deterministic(tmp_path):
+    generated = _gate(tmp_path)
+    first = {p.name: p.read_bytes() for p in generated.glob("*.xml")}
+    first.update({p.name: p.read_bytes() for p in generated.glob("*.svg")})
+    assert main(["check", str(generated), "--update"]) == 0
+    again = {p.name: p.read_bytes() for p in generated.glob("*.xml")}
+    again.update({p.name: p.read_bytes() for p in generated.glob("*.svg")})
+    assert again == first
+
+
+def test_hand_edited_tree_fails_with_a_unified_diff(tmp_path, capsys):
+    generated = _gate(tmp_path)
+    tree = generated / "two_rooms.backchain.xml"
+    text = tree.read_text()
+    edited = text.replace("<ReactiveFallback", "<Fallback", 1).replace(
+        "</ReactiveFallback>", "</Fallback>", 1)
+    assert edited != text
+    tree.write_text(edited)
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 1
+    out = capsys.readouterr().out
+    assert "FAIL two_rooms.backchain.xml" in out
+    assert "--- two_rooms.backchain.xml (checked in)" in out
+    assert "+++ two_rooms.backchain.xml (regenerated)" in out
+    assert "\n-" in out and "\n+" in out
+    assert "1 later tree(s) not checked" in out
+
+
+def test_repository_tree_edited_by_hand_fails(tmp_path, capsys):
+    copy = tmp_path / "generated"
+    shutil.copytree(REPO / "generated", copy)
+    first = gate.load_manifest(copy, REPO / "domains").trees[0]
+    path = copy / first.tree
+    path.write_text(path.read_text().replace('name="', 'name="edited ', 1))
+    capsys.readouterr()
+    assert main(["check", str(copy), "--domains", str(REPO / "domains")]) == 1
+    out = capsys.readouterr().out
+    assert f"--- {first.tree} (checked in)" in out and 'name="edited ' in out
+
+
+# Pick and place with a Place that also drains the battery (the arm's last move): the
+# checked-in trees never expected it. The goal stays reachable.
+PLACE_EFFECTS = "effects: [object_at(o, l), hand_empty, not holding(o)]"
+
+
+def test_changed_skill_effect_makes_checked_in_tree_fail(tmp_path, capsys):
+    domains = tmp_path / "domains"
+    shutil.copytree(REPO / "domains", domains)
+    spec = domains / "pick_place.yaml"
+    text = spec.read_text()
+    assert PLACE_EFFECTS in text
+    spec.write_text(text.replace(PLACE_EFFECTS, CHANGED_PLACE_EFFECTS))
+    copy = tmp_path / "generated"
+    shutil.copytree(REPO / "generated", copy)
+    manifest = copy / "manifest.yaml"
+    manifest.write_text(_only_domain(manifest.read_text(), "pick_place.yaml"))
+    capsys.readouterr()
+    assert main(["check", str(copy), "--domains", str(domains)]) == 1
+    out = capsys.readouterr().out
+    assert "does not converge" in out
+    assert "shortest counterexample run:" in out
+
+
+def test_hand_written_tree_is_verified_and_a_failure_stops_the_check(tmp_path, capsys):
+    generated = _gate(tmp_path, TWO_ROOMS_MANIFEST + "", update=False)
+    hand = generated / "hand"
+    hand.mkdir()
+    assert main(["generate", str(tmp_path / "domains" / "two_rooms.yaml"), "--method",
+                 "planner", "--shape", "sequence", "-o", str(hand / "plain.xml")]) == 0
+    (generated / "manifest.yaml").write_text(textwrap.dedent("""\
+        domains: ../domains
+        trees:
+          - tree: hand/plain.xml
+            domain: two_rooms.yaml
+          - tree: hand/never_checked.xml
+            domain: two_rooms.yaml
+        """))
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 1
+    out = capsys.readouterr().out
+    assert out.startswith("FAIL hand/plain.xml (hand-written; from init, failures declared, "
+                          "disturbances declared)")
+    assert "hand/plain.xml: does not converge" in out
+    assert "shortest counterexample run:" in out
+    assert "never_checked" not in out.split("check failed at")[0]
+
+
+def test_weaker_regime_needs_a_reason_and_is_printed(tmp_path, capsys):
+    manifest = textwrap.dedent("""\
+        domains: ../domains
+        trees:
+          - tree: plain.xml
+            domain: two_rooms.yaml
+            verify: {failures: none, disturbances: none}
+        """)
+    generated = _gate(tmp_path, manifest, update=False)
+    assert main(["generate", str(tmp_path / "domains" / "two_rooms.yaml"), "--method",
+                 "planner", "--shape", "sequence", "-o", str(generated / "plain.xml")]) == 0
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 2
+    err = capsys.readouterr().err
+    assert "manifest.yaml:3: tree plain.xml: verify regime is weaker than its domain asks for " \
+           "(failures none < declared; disturbances none < declared)" in err
+    (generated / "manifest.yaml").write_text(
+        manifest + '    weaker_because: "the good-weather baseline"\n')
+    assert main(["check", str(generated)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("ok   plain.xml (hand-written; from init, failures none, "
+                          "disturbances none)")
+    assert "[weaker than the domain asks: failures none < declared; disturbances none < " \
+           "declared - the good-weather baseline]" in out
+
+
+def test_missing_tree_file_fails(tmp_path, capsys):
+    generated = _gate(tmp_path)
+    (generated / "two_rooms.planner.xml").unlink()
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 1
+    assert "FAIL two_rooms.planner.xml" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("manifest, message", [
+    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    colour: red\n",
+     "manifest.yaml:4: trees entry: unknown key 'colour'"),
+    ("trees:\n  - tree: a.xml\n", "manifest.yaml:2: trees entry: missing key 'domain'"),
+    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    generate: {method: magic}\n",
+     "manifest.yaml:4: generate.method: expected one of backchain, planner, found 'magic'"),
+    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    verify: {failures: some}\n",
+     "manifest.yaml:4: verify.failures: expected one of none, declared, any, found 'some'"),
+    ("trees:\n  - {tree: a.xml, domain: x.yaml}\n  - {tree: a.xml, domain: x.yaml}\n",
+     "manifest.yaml:3: 'a.xml' is listed twice (first on line 2)"),
+    ("trees: [\n", "manifest.yaml:2: not valid YAML"),
+])
+def test_bad_manifest_is_input_error_at_its_line(tmp_path, manifest, message):
+    (tmp_path / "manifest.yaml").write_text(manifest)
+    with pytest.raises(InputError) as error:
+        gate.load_manifest(tmp_path)
+    assert str(error.value).startswith(str(tmp_path / message.split(":")[0]))
+    assert str(error.value).endswith(message.split(":", 1)[1]) or \
+        message.split(":", 1)[1] in str(error.value)
+
+
+def test_no_manifest_exits_2(tmp_path, capsys):
+    assert main(["check", str(tmp_path)]) == 2
+    assert "expected a manifest manifest.yaml" in capsys.readouterr().err
+
+
+def test_domain_paths_are_relative_to_the_domains_root(tmp_path):
+    generated = _gate(tmp_path, update=False)
+    manifest = gate.load_manifest(generated)
+    assert manifest.domain_paths(("two_rooms.yaml",)) == \
+        (str(generated / ".." / "domains" / "two_rooms.yaml"),)
+    other = gate.load_manifest(generated, tmp_path / "domains")
+    assert other.domains_root == tmp_path / "domains"
+
+
+def test_unified_diff():
+    assert gate.unified_diff("a\nb\n", "a\nb\n", "t.xml") == ""
+    diff = gate.unified_diff("a\nb\n", "a\nc\n", "t.xml")
+    assert diff.splitlines() == ["--- t.xml (checked in)", "+++ t.xml (regenerated)",
+                                 "@@ -1,2 +1,2 @@", " a", "-b", "+c"]

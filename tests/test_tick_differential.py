@@ -1,0 +1,110 @@
+"""Our tick engine against the real BehaviorTree.CPP v4 (behaviortreepy), tick by tick."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from btsynth.bt.nodes import Category, Status
+from btsynth.bt.randtree import random_tree
+from btsynth.bt.scripted import compile_scripted
+
+btcpp = pytest.importorskip("behaviortreepy")
+from btsynth.bt.reference import ReferenceTree  # noqa: E402
+
+TREES = 520
+TICKS = 8
+SCRIPT_LENGTH = 7
+
+
+class Scripts:
+    """Per-leaf cyclic status scripts; each engine consumes its own copy."""
+
+    def __init__(self, rng: random.Random, leaves):
+        self.table = []
+        for leaf in leaves:
+            choices = ((Status.SUCCESS, Status.FAILURE) if leaf.category is Category.CONDITION
+                       else (Status.RUNNING, Status.RUNNING, Status.SUCCESS, Status.FAILURE))
+            self.table.append([rng.choice(choices) for _ in range(SCRIPT_LENGTH)])
+        self.position = [0] * len(self.table)
+
+    def __call__(self, index: int) -> Status:
+        k = self.position[index]
+        self.position[index] = k + 1
+        return self.table[index][k % SCRIPT_LENGTH]
+
+
+def reference_run(tree, scripts: Scripts, ticks: int):
+    events: list = []
+
+    def condition(i):
+        events.append(("tick", i))
+        return scripts(i)
+
+    def start(i):
+        events.append(("start", i))
+        return scripts(i)
+
+    def running(i):
+        events.append(("running", i))
+        return scripts(i)
+
+    reference = ReferenceTree(tree, condition, start, running,
+                              lambda i: events.append(("halt", i)))
+    trace = []
+    for _ in range(ticks):
+        status = reference.tick()
+        trace.append((status, tuple(events)))
+        events.clear()
+    reference.halt()
+    trace.append(("halt", tuple(events)))
+    return trace
+
+
+def our_run(tree, scripts: Scripts, ticks: int):
+    exe = compile_scripted(tree)
+    memory = exe.initial_memory
+    trace = []
+    for _ in range(ticks):
+        log: list = []
+        status, memory = exe.tick(memory, scripts, log)
+        trace.append((status, tuple(log)))
+    log = []
+    memory = exe.halt(memory, log)
+    trace.append(("halt", tuple(log)))
+    return trace, memory == exe.initial_memory or _only_sequence_with_memory(tree)
+
+
+def _only_sequence_with_memory(tree) -> bool:
+    return any(n.kind == "SequenceWithMemory" for n in tree.walk())
+
+
+def _compare(seed: int, size: int) -> None:
+    rng = random.Random(seed)
+    tree = random_tree(rng, size)
+    leaves = compile_scripted(tree).leaves
+    assert [leaf.name for leaf in leaves] == [f"L{i}" for i in range(len(leaves))]
+    script_seed = rng.random()
+    ours, fresh_after_halt = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
+    theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
+    for k, (mine, ref) in enumerate(zip(ours, theirs)):
+        assert mine == ref, f"seed {seed}, tick {k}: ours {mine} vs BT.CPP {ref}"
+    assert fresh_after_halt, f"seed {seed}: halted memory differs from fresh memory"
+
+
+@pytest.mark.parametrize("block", range(4))
+def test_random_trees_match_behaviortree_cpp(block):
+    per_block = TREES // 4
+    for seed in range(block * per_block, (block + 1) * per_block):
+        _compare(seed, 3 + seed % 28)
+
+
+def test_every_supported_kind_is_exercised():
+    kinds = set()
+    for seed in range(TREES):
+        kinds |= {n.kind for n in random_tree(random.Random(seed), 3 + seed % 28).walk()}
+    assert {"Sequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "ReactiveFallback",
+            "Parallel", "Inverter", "ForceSuccess", "ForceFailure", "RetryUntilSuccessful",
+            "Repeat", "KeepRunningUntilFailure", "AlwaysSuccess", "AlwaysFailure", "SubTree",
+            "C", "A"} <= kinds
