@@ -43,6 +43,9 @@ def _print_problem(outcome: gate.TreeCheck) -> None:
               f"from any start state ({outcome.regime.describe()})")
     if outcome.unreadable:
         print(f"\n{outcome.unreadable}")
+    if outcome.stale_picture:
+        print(f"\n{outcome.entry.picture}: {outcome.stale_picture}; `btsynth check --update` "
+              f"renders it again")
     if outcome.counterexample:
         print(f"\n{outcome.entry.tree}: does not converge ({outcome.regime.describe()}):")
         sys.stdout.write(outcome.counterexample)

@@ -7,6 +7,7 @@ maps btsynth's one exception family to exit codes in one place.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from btsynth.errors import EXIT_BAD_INPUT, BtsynthError, InputError
@@ -44,6 +45,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `btsynth show tree.xml | head`: the reader left; not an error
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     return code or 0
 
 

@@ -28,7 +28,7 @@ def test_catalogue_lists_the_shipped_domains():
     assert len(SHIPPED_YAML) >= 6
     assert SHIPPED_YAML == sorted(SHIPPED_YAML)
     assert pddl_pair("blocksworld", "sussman") in PDDL_PAIRS
-    assert {d.parent.name for d, _ in PDDL_PAIRS} == {"blocksworld", "gripper", "logistics"}
+    assert {d.parent.name for d, _ in PDDL_PAIRS} >= {"blocksworld", "gripper", "logistics"}
     assert len(ALL_DOMAINS) == len(SHIPPED_YAML) + len(PDDL_PAIRS)
 
 
@@ -151,3 +151,26 @@ def _fast_downward_plan(domain: str, problem: str):
     with OneshotPlanner(name="fast-downward") as planner:
         planner_result = planner.solve(parsed)
     return planner_result.plan
+
+
+def test_yaml_over_pddl_keeps_the_pddl_skills_and_adds_bad_weather():
+    plain = load_task(pddl_pair("delivery", "two_packages"))
+    annotated = load_task((REPO / "domains" / "office_delivery.yaml",))
+    # without battery_drains `charged` is static in the plain pair, so recharge never applies
+    extra = {s.name for s in annotated.skills} - {s.name for s in plain.skills}
+    assert {s.name for s in plain.skills} <= {s.name for s in annotated.skills}
+    assert extra == {"recharge(charger)"}
+    assert annotated.spec.skill("drive").duration == 2
+    assert [f.name for f in annotated.spec.skill("pick-up").failures] == ["grasp_missed"]
+    assert not plain.disturbances and annotated.disturbances
+    # the disturbances only add states: everything the plain robot reaches stays reachable
+    plain_worlds = {plain.describe(s) for s in world_states(plain)}
+    annotated_worlds = {annotated.describe(s) for s in world_states(annotated)}
+    assert plain_worlds < annotated_worlds
+
+
+@pytest.mark.parametrize("family,size", [("blocksworld", 4), ("gripper", 3), ("logistics", 2)])
+def test_family_problems_load_and_ground(family, size, tmp_path):
+    domain, problem = families.write_pair(families.FAMILIES[family](size, 1), tmp_path)
+    task = load_task((domain, problem))
+    assert goal_reachable(task)

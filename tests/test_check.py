@@ -96,27 +96,27 @@ def test_repository_tree_edited_by_hand_fails(tmp_path, capsys):
     assert f"--- {first.tree} (checked in)" in out and 'name="edited ' in out
 
 
-# Pick and place with a Place that also drains the battery (the arm's last move): the
-# checked-in trees never expected it. The goal stays reachable.
-PLACE_EFFECTS = "effects: [object_at(o, l), hand_empty, not holding(o)]"
+# Two rooms where opening the door switches the light off (they share a circuit): the
+# checked-in tree opens the door last, right before GoThrough, which then fails at start.
+OPEN_DOOR_EFFECTS = "effects: [door_open]"
+CHANGED_OPEN_DOOR_EFFECTS = "effects: [door_open, not light_on]"
 
 
 def test_changed_skill_effect_makes_checked_in_tree_fail(tmp_path, capsys):
-    domains = tmp_path / "domains"
-    shutil.copytree(REPO / "domains", domains)
-    spec = domains / "pick_place.yaml"
+    generated = _gate(tmp_path)
+    spec = tmp_path / "domains" / "two_rooms.yaml"
     text = spec.read_text()
-    assert PLACE_EFFECTS in text
-    spec.write_text(text.replace(PLACE_EFFECTS, CHANGED_PLACE_EFFECTS))
-    copy = tmp_path / "generated"
-    shutil.copytree(REPO / "generated", copy)
-    manifest = copy / "manifest.yaml"
-    manifest.write_text(_only_domain(manifest.read_text(), "pick_place.yaml"))
+    assert text.count(OPEN_DOOR_EFFECTS) == 1
+    spec.write_text(text.replace(OPEN_DOOR_EFFECTS, CHANGED_OPEN_DOOR_EFFECTS))
     capsys.readouterr()
-    assert main(["check", str(copy), "--domains", str(domains)]) == 1
+    assert main(["check", str(generated)]) == 1
     out = capsys.readouterr().out
-    assert "does not converge" in out
+    assert out.startswith("FAIL two_rooms.backchain.xml")
+    assert "two_rooms.backchain.xml: does not converge (from init, failures declared, " \
+           "disturbances declared):" in out
+    assert "dead end" in out
     assert "shortest counterexample run:" in out
+    assert "OpenDoor" in out.split("shortest counterexample run:")[1]
 
 
 def test_hand_written_tree_is_verified_and_a_failure_stops_the_check(tmp_path, capsys):
@@ -177,25 +177,27 @@ def test_missing_tree_file_fails(tmp_path, capsys):
     assert "FAIL two_rooms.planner.xml" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("manifest, message", [
-    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    colour: red\n",
-     "manifest.yaml:4: trees entry: unknown key 'colour'"),
-    ("trees:\n  - tree: a.xml\n", "manifest.yaml:2: trees entry: missing key 'domain'"),
-    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    generate: {method: magic}\n",
-     "manifest.yaml:4: generate.method: expected one of backchain, planner, found 'magic'"),
-    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    verify: {failures: some}\n",
-     "manifest.yaml:4: verify.failures: expected one of none, declared, any, found 'some'"),
-    ("trees:\n  - {tree: a.xml, domain: x.yaml}\n  - {tree: a.xml, domain: x.yaml}\n",
-     "manifest.yaml:3: 'a.xml' is listed twice (first on line 2)"),
-    ("trees: [\n", "manifest.yaml:2: not valid YAML"),
+@pytest.mark.parametrize("manifest, line, message", [
+    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    colour: red\n", 4,
+     "trees entry: unknown key 'colour'"),
+    ("trees:\n  - tree: a.xml\n", 2, "trees entry: missing key 'domain'"),
+    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    generate: {method: magic}\n", 4,
+     "generate.method: expected one of backchain, planner, found 'magic'"),
+    ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    verify: {failures: some}\n", 4,
+     "verify.failures: expected one of none, declared, any, found 'some'"),
+    ("trees:\n  - tree: a.xml\n    domain: x.yaml\n    picture: a.png\n", 4,
+     "picture: expected an .svg file"),
+    ("trees:\n  - {tree: a.xml, domain: x.yaml}\n  - {tree: a.xml, domain: x.yaml}\n", 3,
+     "'a.xml' is listed twice (first on line 2)"),
+    ("trees: [\n", 2, "not valid YAML"),
+    ("trees: {a: 1}\n", 1, "trees: expected a list, found a mapping"),
 ])
-def test_bad_manifest_is_input_error_at_its_line(tmp_path, manifest, message):
+def test_bad_manifest_is_input_error_at_its_line(tmp_path, manifest, line, message):
     (tmp_path / "manifest.yaml").write_text(manifest)
     with pytest.raises(InputError) as error:
         gate.load_manifest(tmp_path)
-    assert str(error.value).startswith(str(tmp_path / message.split(":")[0]))
-    assert str(error.value).endswith(message.split(":", 1)[1]) or \
-        message.split(":", 1)[1] in str(error.value)
+    assert (error.value.file, error.value.line) == (str(tmp_path / "manifest.yaml"), line)
+    assert error.value.message.startswith(message)
 
 
 def test_no_manifest_exits_2(tmp_path, capsys):

@@ -110,13 +110,20 @@ def test_numeric_fluents_are_refused(tmp_path):
 
 def test_syntax_error_in_domain_has_file_and_line(tmp_path):
     error = error_of(tmp_path, DOMAIN.replace("(open ?r - room))", "(open ?r - room)"))
-    assert error.file.endswith("domain.pddl") and error.line == 6
+    assert error.file.endswith("domain.pddl") and error.line == 5
+    assert "PDDL syntax error: section ':predicates' is not closed" in error.message
+
+
+def test_syntax_error_inside_a_section_has_its_line(tmp_path):
+    error = error_of(tmp_path, DOMAIN.replace(":parameters (?r - room)", ":parameters (?r - )"))
+    assert error.file.endswith("domain.pddl") and error.line == 11
     assert "PDDL syntax error" in error.message
 
 
 def test_syntax_error_in_problem_has_file_and_line(tmp_path):
     error = error_of(tmp_path, problem=PROBLEM.replace("(:init (at dock)", "(:init (at dock"))
-    assert error.file.endswith("problem.pddl") and error.line == 4
+    assert error.file.endswith("problem.pddl") and error.line == 3
+    assert "':init' is not closed" in error.message
 
 
 def test_undefined_type_has_a_line(tmp_path):

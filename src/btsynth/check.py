@@ -11,7 +11,8 @@ trees:
     domain: pick_place.yaml               # or [pddl/x/domain.pddl, pddl/x/problem.pddl]
     generate: {method: backchain}         # or {method: planner, planner: NAME, shape: rldc};
                                           # `complete: true` as `generate --complete`
-    picture: pick_place.backchain.svg     # optional; rewritten by --update, never diffed
+    picture: pick_place.backchain.svg     # optional (.svg): `btsynth render` of the tree,
+                                          #   rewritten by --update, diffed by check
     verify: {from: init, failures: declared, disturbances: declared}   # optional
   - tree: hand/my_tree.xml                # no `generate:`: hand-written, verified only
     domain: pick_place.yaml
@@ -31,10 +32,12 @@ out of `verify:` take the domain's value. A regime weaker than the domain's in a
 why in `weaker_because:`, and `check` prints the weakening on the tree's line.
 
 `check` goes through the trees in manifest order: it regenerates each generated tree and
-diffs the XML byte for byte, reads the checked-in tree and verifies it under the entry's
-regime, prints one line per tree, and stops at the first tree with a problem (exit 1) with the
-unified diff and/or the counterexample. `check --update` first rewrites every generated file
-(trees, pictures, reports) from the domains, then checks.
+diffs the XML byte for byte, compares the picture with the one rendered from the checked-in
+tree, verifies the checked-in tree under the entry's regime, prints one line per tree, and
+stops at the first tree with a problem (exit 1) with the unified diff and/or the
+counterexample. `check --update` first rewrites every generated tree from its domain, every
+picture from its tree, and every report, then checks. Hand-written trees are never rewritten.
+Compare reports hold synthesis timings, so they are never diffed.
 """
 
 from __future__ import annotations
@@ -46,6 +49,7 @@ from typing import Callable
 
 import yaml
 
+from btsynth.bt.render import svg_text
 from btsynth.bt.xml import read_xml, write_xml
 from btsynth.compare import Recipe, as_markdown, compare, synthesize
 from btsynth.errors import InputError, LimitReached, NoTreeError
@@ -215,11 +219,19 @@ def _read_tree(reader: _Reader, node: yaml.Node) -> TreeEntry:
         tree=reader.scalar(items["tree"], "tree"),
         domain=reader.domain(items["domain"]),
         generate=_read_recipe(reader, items["generate"]) if "generate" in items else None,
-        picture=reader.scalar(items["picture"], "picture") if "picture" in items else None,
+        picture=_read_picture(reader, items["picture"]) if "picture" in items else None,
         verify=_read_verify(reader, items["verify"]) if "verify" in items else (),
         weaker_because=(reader.scalar(items["weaker_because"], "weaker_because")
                         if "weaker_because" in items else None),
         line=node.start_mark.line + 1)
+
+
+def _read_picture(reader: _Reader, node: yaml.Node) -> str:
+    name = reader.scalar(node, "picture")
+    if not name.lower().endswith(".svg"):
+        raise reader.fail(node, f"picture: expected an .svg file (SVG pictures are "
+                                f"deterministic, so check can diff them), found '{name}'")
+    return name
 
 
 def _read_report(reader: _Reader, node: yaml.Node) -> ReportEntry:
@@ -358,6 +370,7 @@ class TreeCheck:
     diff: str = ""  # checked-in vs regenerated XML; "" when identical, or hand-written
     no_tree: str = ""  # why the generated tree can no longer be regenerated (no tree, a limit)
     unreadable: str = ""  # the reader's file:line message when the checked-in XML is bad input
+    stale_picture: str = ""  # why the picture is not the checked-in tree's ("missing", "differs")
     verdict: str = ""  # the verifier's verdict on the checked-in tree
     figures: str = ""  # region of attraction, worst-case ticks
     counterexample: str = ""  # the shortest failing run, when it does not converge
@@ -366,7 +379,8 @@ class TreeCheck:
     @property
     def ok(self) -> bool:
         return (not self.missing and not self.diff and not self.no_tree and not self.unreadable
-                and self.verdict == CONVERGES and not self.empty_region)
+                and not self.stale_picture and self.verdict == CONVERGES
+                and not self.empty_region)
 
     def line(self) -> str:
         """The one line `check` prints for this tree."""
@@ -382,6 +396,8 @@ class TreeCheck:
             problems.append("cannot be regenerated")
         if self.unreadable:
             problems.append("unreadable")
+        if self.stale_picture:
+            problems.append(f"picture {self.entry.picture} {self.stale_picture}")
         if self.verdict and self.verdict != CONVERGES:
             problems.append("does not converge")
         if self.empty_region:
@@ -436,6 +452,17 @@ def _regenerate(task: GroundTask, entry: TreeEntry, checked_in: str) -> tuple[st
     return unified_diff(checked_in, regenerated, entry.tree), ""
 
 
+def _picture_problem(manifest: Manifest, entry: TreeEntry, tree) -> str:
+    """'' when the entry's picture is `btsynth render` of its checked-in tree."""
+    if entry.picture is None:
+        return ""
+    path = manifest.directory / entry.picture
+    if not path.is_file():
+        return "is missing"
+    return "" if path.read_text(encoding="utf-8") == svg_text(tree) else \
+        "differs from the checked-in tree's rendering"
+
+
 def check_tree(manifest: Manifest, entry: TreeEntry, task: GroundTask) -> TreeCheck:
     """Regenerate (if generated) and diff one tree, then verify the checked-in file."""
     regime, weakened = entry_regime(entry, task.spec, str(manifest.file))
@@ -449,13 +476,15 @@ def check_tree(manifest: Manifest, entry: TreeEntry, task: GroundTask) -> TreeCh
     except InputError as error:
         return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree,
                          unreadable=str(error))
+    stale = _picture_problem(manifest, entry, tree)
     try:
         result = verify(task, tree, regime)
     except LimitReached as error:
         return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree,
-                         verdict="limit_reached", figures=str(error),
+                         stale_picture=stale, verdict="limit_reached", figures=str(error),
                          counterexample=f"verification stopped at a limit: {error}\n")
-    return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree, verdict=result.verdict,
+    return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree, stale_picture=stale,
+                     verdict=result.verdict,
                      figures=verification_figures(result),
                      counterexample=("" if result.verdict == CONVERGES
                                      else counterexample_text(result)),
@@ -481,23 +510,25 @@ def run_check(manifest: Manifest, on_tree: Callable[[TreeCheck], None] = lambda 
 
 def update(manifest: Manifest, progress: Callable[[str], None] = lambda m: None
            ) -> tuple[str, ...]:
-    """Rewrite every generated file of the manifest (trees, pictures, reports) from its domain.
+    """Rewrite every generated file of the manifest from its source.
 
-    Returns the files written, relative to the manifest's directory. Hand-written trees are
-    never touched.
+    Generated trees from their domains (as `btsynth generate`), pictures from their trees (as
+    `btsynth render`, hand-written trees' pictures included), reports from their domains (as
+    `btsynth compare --markdown`). Returns the files written, relative to the manifest's
+    directory. Hand-written trees are never touched.
     """
     tasks = _load_tasks(manifest, [e.domain for e in manifest.trees]
                         + [r.domain for r in manifest.reports])
     written: list[str] = []
     for entry in manifest.trees:
-        if entry.generate is None:
-            continue
-        progress(f"generating {entry.tree} ({entry.generate.describe()})")
-        tree = synthesize(tasks[entry.domain], entry.generate).tree
-        _write(manifest, entry.tree, write_xml(tree), written)
-        if entry.picture:
+        if entry.generate is not None:
+            progress(f"generating {entry.tree} ({entry.generate.describe()})")
+            _write(manifest, entry.tree, regenerate_xml(tasks[entry.domain], entry.generate),
+                   written)
+        if entry.picture is not None and manifest.tree_path(entry).is_file():
             progress(f"rendering {entry.picture}")
-            _write(manifest, entry.picture, render_picture(tree, entry.picture), written)
+            _write(manifest, entry.picture, svg_text(read_xml(manifest.tree_path(entry))),
+                   written)
     for report in manifest.reports:
         progress(f"comparing for {report.report}")
         result = compare(tasks[report.domain], runs=report.runs, seed=report.seed)

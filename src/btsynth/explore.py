@@ -128,118 +128,152 @@ class ConfigGraph:
                    self.dist_label[first:first + self.dist_count[c]])
 
 
-def explore(exe, task, start_worlds: Iterable[int], with_disturbances: bool,
-            max_configurations: int) -> ConfigGraph:
-    """Breadth-first search of R from the start worlds (each with fresh memory)."""
-    shift = len(task.atoms)
-    tick = exe.tick
-    disturbances = tuple((d.pre_pos, d.pre_neg, d.add, d.delete)
-                         for d in task.disturbances) if with_disturbances else ()
+class _Explorer:
+    """The breadth-first search itself; `explore` is its one entry point."""
 
-    memory_ids: dict = {}
-    memories: list = []
-    key_to_config: dict[int, int] = {}
-    world: list[int] = []
-    memory_id = array("i")
-    tick_first, tick_count = array("i"), array("i")
-    dist_first, dist_count = array("i"), array("i")
-    tick_target, tick_label = array("i"), array("i")
-    dist_target, dist_label = array("i"), array("i")
-    label_ids: dict[tuple[int, ...], int] = {}
-    labels: list[tuple[int, ...]] = []
-    terminal_ids: dict[tuple[int, int], int] = {}
-    terminals: list[Terminal] = []
-    terminal_parent, terminal_label = array("i"), array("i")
-    node_parent, node_label, node_depth = array("i"), array("i"), array("i")
-    queue: deque[int] = deque()
+    def __init__(self, exe, task, with_disturbances: bool, max_configurations: int):
+        self.tick = exe.tick
+        self.fresh = exe.initial_memory
+        self.shift = len(task.atoms)
+        self.limit = max_configurations
+        self.disturbance_moves = tuple((d.pre_pos, d.pre_neg, d.add, d.delete)
+                                       for d in task.disturbances) if with_disturbances else ()
+        self.memory_ids: dict = {}
+        self.memories: list = []
+        self.key_to_config: dict[int, int] = {}
+        self.world: list[int] = []
+        self.memory_id = array("i")
+        self.tick_first, self.tick_count = array("i"), array("i")
+        self.dist_first, self.dist_count = array("i"), array("i")
+        self.tick_target, self.tick_label = array("i"), array("i")
+        self.dist_target, self.dist_label = array("i"), array("i")
+        self.label_ids: dict[tuple[int, ...], int] = {(): 0}
+        self.labels: list[tuple[int, ...]] = [()]
+        self.terminal_ids: dict[tuple[int, int], int] = {}
+        self.terminals: list[Terminal] = []
+        self.terminal_parent, self.terminal_label = array("i"), array("i")
+        self.node_parent, self.node_label = array("i"), array("i")
+        self.node_depth = array("i")
+        self.queue: deque[int] = deque()
+        self.starts: list[int] = []
 
-    def config(w: int, mem) -> int:
-        mid = memory_ids.get(mem)
+    def config(self, w: int, mem) -> int:
+        mid = self.memory_ids.get(mem)
         if mid is None:
-            mid = memory_ids[mem] = len(memories)
-            memories.append(mem)
-        key = mid << shift | w
-        c = key_to_config.get(key)
+            mid = self.memory_ids[mem] = len(self.memories)
+            self.memories.append(mem)
+        key = mid << self.shift | w
+        c = self.key_to_config.get(key)
         if c is None:
-            c = key_to_config[key] = len(world)
-            if c >= max_configurations:
-                raise LimitReached(
-                    f"search limit reached: {max_configurations} configurations explored "
-                    f"without a verdict (raise --max-configurations, or verify --from init)")
-            world.append(w)
-            memory_id.append(mid)
-            for column in (tick_first, tick_count, dist_first, dist_count):
-                column.append(-1)
-            node_parent.extend((UNSEEN, UNSEEN))
-            node_label.extend((-1, -1))
-            node_depth.extend((-1, -1))
+            c = self.new_config(key, w, mid)
         return c
 
-    def discover(node: int, parent: int, label: int, depth: int) -> None:
-        if node_parent[node] == UNSEEN:
-            node_parent[node] = parent
-            node_label[node] = label
-            node_depth[node] = depth
-            queue.append(node)
+    def new_config(self, key: int, w: int, mid: int) -> int:
+        c = self.key_to_config[key] = len(self.world)
+        if c >= self.limit:
+            raise LimitReached(
+                f"search limit reached: {self.limit} configurations explored without a "
+                f"verdict (raise --max-configurations, or verify from fewer start states)")
+        self.world.append(w)
+        self.memory_id.append(mid)
+        for column in (self.tick_first, self.tick_count, self.dist_first, self.dist_count):
+            column.append(-1)
+        self.node_parent.extend((UNSEEN, UNSEEN))
+        self.node_label.extend((-1, -1))
+        self.node_depth.extend((-1, -1))
+        return c
 
-    fresh = exe.initial_memory
-    starts = []
-    for w in start_worlds:
-        c = config(w, fresh)
-        starts.append(c)
-        discover(2 * c, NO_PARENT, -1, 0)
+    def discover(self, node: int, parent: int, label: int, depth: int) -> None:
+        if self.node_parent[node] == UNSEEN:
+            self.node_parent[node] = parent
+            self.node_label[node] = label
+            self.node_depth[node] = depth
+            self.queue.append(node)
 
-    running = Status.RUNNING
-    while queue:
-        node = queue.popleft()
-        c = node >> 1
-        depth = node_depth[node] + 1
-        w = world[c]
-        if tick_first[c] < 0:
-            mem = memories[memory_id[c]]
-            tick_first[c] = len(tick_target)
-            outcomes = tick_outcomes(tick, w, mem)
-            tick_count[c] = len(outcomes)
-            for choices, status, w2, m2 in outcomes:
-                label = label_ids.get(choices)
-                if label is None:
-                    label = label_ids[choices] = len(labels)
-                    labels.append(choices)
-                if status == running:
-                    c2 = config(w2, m2)
-                    tick_target.append(c2)
-                    discover(2 * c2 + 1, node, label, depth)
-                else:
-                    tkey = (int(status), w2)
-                    t = terminal_ids.get(tkey)
-                    if t is None:
-                        t = terminal_ids[tkey] = len(terminals)
-                        terminals.append(Terminal(Status(status), w2))
-                        terminal_parent.append(node)
-                        terminal_label.append(label)
-                    tick_target.append(-1 - t)
-                tick_label.append(label)
-        if node & 1 and disturbances and dist_first[c] < 0:
-            dist_first[c] = len(dist_target)
-            n = 0
-            mid = memory_id[c]
-            for index, (pre_pos, pre_neg, add, delete) in enumerate(disturbances):
-                if w & pre_pos == pre_pos and not w & pre_neg:
-                    w2 = (w & ~delete) | add
-                    key = mid << shift | w2
-                    c2 = key_to_config.get(key)
-                    if c2 is None:
-                        c2 = config(w2, memories[mid])
-                    dist_target.append(c2)
-                    dist_label.append(index)
-                    n += 1
-                    discover(2 * c2, node, index, depth)
-            dist_count[c] = n
-    for column in (dist_first, dist_count):
-        for c in range(len(world)):
-            if column[c] < 0:
-                column[c] = 0
-    return ConfigGraph(world, memory_id, tuple(memories), tuple(starts), tick_first, tick_count,
-                       tick_target, tick_label, dist_first, dist_count, dist_target, dist_label,
-                       tuple(labels), tuple(terminals), node_parent, node_label, node_depth,
-                       terminal_parent, terminal_label)
+    def label(self, choices: tuple[int, ...]) -> int:
+        label = self.label_ids.get(choices)
+        if label is None:
+            label = self.label_ids[choices] = len(self.labels)
+            self.labels.append(choices)
+        return label
+
+    def terminal(self, status: Status, w: int, node: int, label: int) -> int:
+        key = (int(status), w)
+        t = self.terminal_ids.get(key)
+        if t is None:
+            t = self.terminal_ids[key] = len(self.terminals)
+            self.terminals.append(Terminal(Status(status), w))
+            self.terminal_parent.append(node)
+            self.terminal_label.append(label)
+        return t
+
+    def expand_ticks(self, node: int, c: int, depth: int) -> None:
+        tick_target, tick_label = self.tick_target, self.tick_label
+        self.tick_first[c] = len(tick_target)
+        outcomes = tick_outcomes(self.tick, self.world[c], self.memories[self.memory_id[c]])
+        self.tick_count[c] = len(outcomes)
+        for choices, status, w2, m2 in outcomes:
+            label = self.label(choices) if choices else 0
+            if status == _RUNNING:
+                c2 = self.config(w2, m2)
+                tick_target.append(c2)
+                self.discover(2 * c2 + 1, node, label, depth)
+            else:
+                tick_target.append(-1 - self.terminal(status, w2, node, label))
+            tick_label.append(label)
+
+    def expand_disturbances(self, node: int, c: int, depth: int) -> None:
+        self.dist_first[c] = len(self.dist_target)
+        w, mid, n = self.world[c], self.memory_id[c], 0
+        for index, (pre_pos, pre_neg, add, delete) in enumerate(self.disturbance_moves):
+            if w & pre_pos == pre_pos and not w & pre_neg:
+                w2 = (w & ~delete) | add
+                c2 = self.key_to_config.get(mid << self.shift | w2)
+                if c2 is None:
+                    c2 = self.config(w2, self.memories[mid])
+                self.dist_target.append(c2)
+                self.dist_label.append(index)
+                n += 1
+                self.discover(2 * c2, node, index, depth)
+        self.dist_count[c] = n
+
+    def run(self, start_worlds: Iterable[int]) -> None:
+        for w in start_worlds:
+            c = self.config(w, self.fresh)
+            self.starts.append(c)
+            self.discover(2 * c, NO_PARENT, -1, 0)
+        queue, tick_first, dist_first = self.queue, self.tick_first, self.dist_first
+        node_depth, disturbing = self.node_depth, bool(self.disturbance_moves)
+        while queue:
+            node = queue.popleft()
+            c = node >> 1
+            depth = node_depth[node] + 1
+            if tick_first[c] < 0:
+                self.expand_ticks(node, c, depth)
+            if node & 1 and disturbing and dist_first[c] < 0:
+                self.expand_disturbances(node, c, depth)
+        for column in (self.dist_first, self.dist_count):
+            for c, value in enumerate(column):
+                if value < 0:
+                    column[c] = 0
+
+    def graph(self) -> ConfigGraph:
+        return ConfigGraph(self.world, self.memory_id, tuple(self.memories), tuple(self.starts),
+                           self.tick_first, self.tick_count, self.tick_target, self.tick_label,
+                           self.dist_first, self.dist_count, self.dist_target, self.dist_label,
+                           tuple(self.labels), tuple(self.terminals), self.node_parent,
+                           self.node_label, self.node_depth, self.terminal_parent,
+                           self.terminal_label)
+
+
+_RUNNING = Status.RUNNING
+
+
+def explore(exe, task, start_worlds: Iterable[int], with_disturbances: bool,
+            max_configurations: int) -> ConfigGraph:
+    """Breadth-first search of R from the start worlds (each with fresh memory).
+
+    LimitReached as soon as more than `max_configurations` configurations are found."""
+    explorer = _Explorer(exe, task, with_disturbances, max_configurations)
+    explorer.run(start_worlds)
+    return explorer.graph()

@@ -1,75 +1,99 @@
 """The ground state graph of a task: which world states exist and which are recoverable.
 
 The verifier needs two facts about world states that do not depend on any tree: the states
-the closed loop can ever see (`reachable_states`, the start set of `--from all`), and the
-states from which the goal can still be reached with the domain's skills (`recoverable`,
-DESIGN §6). Both are plain breadth-first searches over integer bitsets.
+the closed loop can ever see (the start set of `--from all`: reachable from the initial
+state by skill successes, declared failure outcomes and disturbances, as the regime allows),
+and the states from which the goal can still be reached with the domain's skills
+(recoverable, DESIGN §6). One breadth-first search over integer bitsets gives both.
 """
 
 from __future__ import annotations
 
 from collections import deque
+from dataclasses import dataclass
 from typing import Iterable
 
 from btsynth.ground import GroundTask
 
+Move = tuple[int, int, int, int]  # (pre_pos, pre_neg, add, delete)
 
-def _moves(task: GroundTask, failures: str, disturbances: bool) -> tuple[tuple[int, int, int, int], ...]:
-    """Every world change as (pre_pos, pre_neg, add, delete)."""
-    moves = [(s.pre_pos, s.pre_neg, s.add, s.delete) for s in task.skills]
+
+def skill_moves(task: GroundTask) -> tuple[Move, ...]:
+    return tuple(sorted({(s.pre_pos, s.pre_neg, s.add, s.delete) for s in task.skills}))
+
+
+def other_moves(task: GroundTask, failures: str, disturbances: bool) -> tuple[Move, ...]:
+    """World changes besides skill successes: failure outcomes, disturbances."""
+    moves = set()
     if failures != "none":
-        moves += [(s.pre_pos, s.pre_neg, f.add, f.delete)
-                  for s in task.skills for f in s.failures]
+        moves |= {(s.pre_pos, s.pre_neg, f.add, f.delete) for s in task.skills
+                  for f in s.failures}
     if disturbances:
-        moves += [(d.pre_pos, d.pre_neg, d.add, d.delete) for d in task.disturbances]
-    return tuple(sorted(set(moves)))
+        moves |= {(d.pre_pos, d.pre_neg, d.add, d.delete) for d in task.disturbances}
+    return tuple(sorted(moves))
 
 
-def _successors(moves, state: int) -> list[int]:
-    return [(state & ~delete) | add for pre_pos, pre_neg, add, delete in moves
-            if state & pre_pos == pre_pos and not state & pre_neg]
+class Successors:
+    """The states one move away from a state (plain scan: measured as fast as bucketing
+    moves by precondition atoms on blocksworld, and simpler)."""
+
+    def __init__(self, moves: Iterable[Move]) -> None:
+        self.moves = tuple(moves)
+
+    def __bool__(self) -> bool:
+        return bool(self.moves)
+
+    def __call__(self, state: int) -> list[int]:
+        return [(state & ~delete) | add for pre_pos, pre_neg, add, delete in self.moves
+                if state & pre_pos == pre_pos and not state & pre_neg]
 
 
-def closure(task: GroundTask, seeds: Iterable[int], failures: str = "none",
-            disturbances: bool = False) -> dict[int, list[int]]:
-    """All states reachable from `seeds`, each with its successor list (in discovery order)."""
-    moves = _moves(task, failures, disturbances)
-    graph: dict[int, list[int]] = {}
-    queue = deque()
-    for seed in seeds:
-        if seed not in graph:
-            graph[seed] = []
-            queue.append(seed)
+@dataclass(frozen=True)
+class StateSpace:
+    states: tuple[int, ...]  # sorted: every state reachable from the seeds
+    recoverable: frozenset[int]  # those from which skill successes can reach the goal
+
+    def is_recoverable(self, state: int) -> bool:
+        return state in self.recoverable
+
+
+def state_space(task: GroundTask, failures: str = "none", disturbances: bool = False,
+                seeds: Iterable[int] | None = None) -> StateSpace:
+    """States reachable from `seeds` (default: the initial state) and which are recoverable."""
+    by_skill = Successors(skill_moves(task))
+    by_other = Successors(other_moves(task, failures, disturbances))
+    start = (task.initial,) if seeds is None else tuple(seeds)
+    skill_preds: dict[int, list[int]] = {s: [] for s in start}
+    queue = deque(skill_preds)
+    has_other = bool(by_other)
     while queue:
         state = queue.popleft()
-        successors = _successors(moves, state)
-        graph[state] = successors
-        for nxt in successors:
-            if nxt not in graph:
-                graph[nxt] = []
+        for nxt in by_skill(state):
+            preds = skill_preds.get(nxt)
+            if preds is None:
+                skill_preds[nxt] = preds = []
                 queue.append(nxt)
-    return graph
+            preds.append(state)
+        for nxt in by_other(state) if has_other else ():
+            if nxt not in skill_preds:
+                skill_preds[nxt] = []
+                queue.append(nxt)
+    good = {s for s in skill_preds if task.goal_holds(s)}
+    queue = deque(good)
+    while queue:
+        for prev in skill_preds[queue.popleft()]:
+            if prev not in good:
+                good.add(prev)
+                queue.append(prev)
+    return StateSpace(tuple(sorted(skill_preds)), frozenset(good))
 
 
 def reachable_states(task: GroundTask, failures: str = "none",
                      disturbances: bool = False) -> tuple[int, ...]:
     """The world states reachable from the initial state, sorted (start set of `--from all`)."""
-    return tuple(sorted(closure(task, (task.initial,), failures, disturbances)))
+    return state_space(task, failures, disturbances).states
 
 
 def recoverable(task: GroundTask, states: Iterable[int]) -> frozenset[int]:
     """Those of `states` (and of their successors) from which the skills can reach the goal."""
-    graph = closure(task, states)
-    predecessors: dict[int, list[int]] = {s: [] for s in graph}
-    for state, successors in graph.items():
-        for nxt in successors:
-            predecessors[nxt].append(state)
-    good = {s for s in graph if task.goal_holds(s)}
-    queue = deque(good)
-    while queue:
-        state = queue.popleft()
-        for prev in predecessors[state]:
-            if prev not in good:
-                good.add(prev)
-                queue.append(prev)
-    return frozenset(good)
+    return state_space(task, "none", False, states).recoverable

@@ -26,7 +26,7 @@ from btsynth.bt.tick import compile_tree
 from btsynth.explore import ConfigGraph, NO_PARENT, explore, replay_choices
 from btsynth.ground import GroundTask
 from btsynth.regime import Regime
-from btsynth.statespace import reachable_states, recoverable
+from btsynth.statespace import StateSpace, reachable_states, recoverable, state_space
 
 CONVERGES = "converges"
 DOES_NOT_CONVERGE = "does_not_converge"
@@ -116,6 +116,11 @@ def start_worlds(task: GroundTask, regime: Regime) -> tuple[int, ...]:
     return reachable_states(task, regime.failures, regime.with_disturbances)
 
 
+def regime_space(task: GroundTask, regime: Regime) -> StateSpace:
+    """Every world state the closed loop can see under `regime`, and which are recoverable."""
+    return state_space(task, regime.failures, regime.with_disturbances)
+
+
 def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
            max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
            source: str | None = None) -> Verification:
@@ -134,9 +139,10 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
                       began: float | None = None) -> Verification:
     """`verify` for an already compiled tree (anything with the `compile_tree` interface)."""
     began = time.perf_counter() if began is None else began
-    starts = start_worlds(task, regime)
+    space = regime_space(task, regime)
+    starts = space.states if regime.start == "all" else (task.initial,)
     graph = explore(exe, task, starts, regime.with_disturbances, max_configurations)
-    result = _analyse(exe, task, regime, graph)
+    result = _analyse(exe, task, regime, graph, space)
     seconds = time.perf_counter() - began
     return Verification(seconds=seconds, **result)
 
@@ -189,11 +195,21 @@ def _classify_terminals(task: GroundTask, graph: ConfigGraph, rec: frozenset[int
     return kinds
 
 
-def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph) -> dict:
+def _recoverable_worlds(task: GroundTask, space: StateSpace, seen: set[int]) -> frozenset[int]:
+    """Recoverable states among `seen`; the space covers them all unless an executable
+    reaches states the domain cannot (then their recoverability is computed on top)."""
+    outside = seen.difference(space.states)
+    if not outside:
+        return space.recoverable
+    return space.recoverable | recoverable(task, outside)
+
+
+def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
+             space: StateSpace) -> dict:
     n = graph.size
     worlds = graph.world
     seen_worlds = set(worlds) | {t.world for t in graph.terminals}
-    rec = recoverable(task, seen_worlds)
+    rec = _recoverable_worlds(task, space, seen_worlds)
     kinds = _classify_terminals(task, graph, rec)
     goal_terminals = {t for t, term in enumerate(graph.terminals)
                       if term.status == Status.SUCCESS and kinds[t] is None}
@@ -222,7 +238,8 @@ def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph) -> dict:
     for kind in (DEAD_END, FALSE_SUCCESS):
         ts = [t for t, k in enumerate(kinds) if k == kind]
         if ts:
-            violations.append(_terminal_violation(exe, task, graph, kind, ts))
+            violations.append(_terminal_violation(exe, task, graph, kind, ts,
+                                                  len(bad_terminal_source[kind])))
     if livelocked:
         violations.append(_livelock_violation(exe, task, graph, livelocked, good))
     counterexample = min((v.counterexample for v in violations), key=len, default=())
@@ -378,7 +395,8 @@ def _goal_text(task: GroundTask) -> str:
 
 
 def _terminal_violation(exe, task: GroundTask, graph: ConfigGraph, kind: str,
-                        terminals: list[int]) -> Violation:
+                        terminals: list[int], count: int) -> Violation:
+    """The shortest run into one of `terminals`; `count` ticks in R end in one of them."""
     t = min(terminals, key=lambda t: graph.node_depth[graph.terminal_parent[t]])
     source = graph.terminal_parent[t]
     steps = _replay_path(exe, task, graph, _path_to(graph, source))
@@ -393,7 +411,6 @@ def _terminal_violation(exe, task: GroundTask, graph: ConfigGraph, kind: str,
     else:
         why = (f"false success: the root returned SUCCESS but the goal {_goal_text(task)} "
                f"does not hold in ({final})")
-    count = sum(1 for c in range(graph.size) for tt, _ in graph.ticks(c) if tt < 0 and -1 - tt in terminals)
     return Violation(kind, count, why, tuple(steps))
 
 

@@ -42,6 +42,12 @@ TickFn = Callable[[list, object], int]
 HaltFn = Callable[[list, object], None]
 
 
+# A pure test of the world state (context attribute `world`): SUCCESS iff
+# world & pos == pos and not world & neg. NEVER_TEST can never hold (world states are >= 0).
+Test = tuple[int, int]
+NEVER_TEST: Test = (-1, 0)
+
+
 @dataclass(frozen=True)
 class Compiled:
     """A compiled subtree: `tick(memory, context) -> status`; `halt` only if it can run."""
@@ -49,6 +55,58 @@ class Compiled:
     tick: TickFn
     halt: HaltFn | None = None
     slot: int | None = None  # bit 0 of memory[slot] says "RUNNING"; None: never RUNNING
+    test: Test | None = None  # set when the subtree is a side-effect-free world test
+
+
+def test_node(test: Test) -> Compiled:
+    """A compiled world test (used by bindings for condition leaves)."""
+    pos, neg = test
+
+    def tick(m: list, c) -> int:
+        w = c.world
+        return SUCCESS if w & pos == pos and not w & neg else FAILURE
+    return Compiled(tick, test=test)
+
+
+def _any_test(tests: tuple[Test, ...]) -> Compiled:
+    def tick(m: list, c) -> int:
+        w = c.world
+        for pos, neg in tests:
+            if w & pos == pos and not w & neg:
+                return SUCCESS
+        return FAILURE
+    return Compiled(tick)
+
+
+def _group_tests(kids: tuple[Compiled, ...], conjunctive: bool) -> tuple[Compiled, ...]:
+    """Merge runs of consecutive world tests into one child: a conjunction under a
+    (Reactive)Sequence, a disjunction under a (Reactive)Fallback. Tests have no side
+    effects and never run, so the merged child behaves exactly like the run it replaces."""
+    out: list[Compiled] = []
+    run: list[Test] = []
+
+    def flush() -> None:
+        if not run:
+            return
+        if len(run) == 1:
+            out.append(test_node(run[0]))
+        elif conjunctive:
+            pos = neg = 0
+            for p, n in run:
+                pos, neg = pos | p, neg | n
+            out.append(test_node(NEVER_TEST if pos == -1 or pos & neg else (pos, neg)))
+        else:
+            out.append(_any_test(tuple(run)))
+        run.clear()
+
+    for kid in kids:
+        if kid.test is not None:
+            run.append(kid.test)
+        else:
+            flush()
+            out.append(kid)
+    flush()
+    return tuple(out)
 
 
 class LeafBinding(Protocol):
@@ -84,6 +142,21 @@ def _halt_all(kids: tuple[Compiled, ...], slot: int, keep_mask: int = 0) -> Halt
     return halt
 
 
+def _halt_indexed(kids: tuple[Compiled, ...], slot: int, keep_mask: int = 0) -> HaltFn:
+    """Halt for nodes with at most one RUNNING child, whose index is memory[slot] >> 1."""
+    halts = tuple((k.slot, k.halt) if k.slot is not None and k.halt is not None else None
+                  for k in kids)
+    n = len(halts)
+
+    def halt(m: list, c) -> None:
+        i = m[slot] >> 1
+        m[slot] &= keep_mask
+        entry = halts[i] if i < n else None
+        if entry is not None and m[entry[0]] & 1:
+            entry[1](m, c)
+    return halt
+
+
 def _int_port(node: Node, key: str) -> int:
     default = dict(BUILTINS[node.kind][1])[key]
     raw = node.port(key, default)
@@ -95,6 +168,9 @@ def _int_port(node: Node, key: str) -> int:
 
 
 def _sequence(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    kids = _group_tests(kids, conjunctive=True)
+    if len(kids) == 1 and kids[0].test is not None:
+        return kids[0]  # only tests: the node is a test itself (its slot stays 0)
     ticks = tuple(k.tick for k in kids)
     n = len(ticks)
 
@@ -112,10 +188,13 @@ def _sequence(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
             return FAILURE
         m[slot] = 0
         return SUCCESS
-    return Compiled(tick, _halt_all(kids, slot), slot)
+    return Compiled(tick, _halt_indexed(kids, slot), slot)
 
 
 def _fallback(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
+    kids = _group_tests(kids, conjunctive=False)
+    if len(kids) == 1 and kids[0].test is not None:
+        return kids[0]  # only tests: the node is a test itself (its slot stays 0)
     ticks = tuple(k.tick for k in kids)
     n = len(ticks)
 
@@ -133,7 +212,7 @@ def _fallback(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
             return SUCCESS
         m[slot] = 0
         return FAILURE
-    return Compiled(tick, _halt_all(kids, slot), slot)
+    return Compiled(tick, _halt_indexed(kids, slot), slot)
 
 
 def _running_probe(kid: Compiled) -> Callable[[list], int]:
@@ -166,47 +245,60 @@ def _sequence_with_memory(node: Node, kids: tuple[Compiled, ...], slot: int) -> 
         m[slot] = 0
         return SUCCESS
     # halting keeps the current child (BT.CPP does not reset it)
-    return Compiled(tick, _halt_all(kids, slot, keep_mask=~1), slot)
+    return Compiled(tick, _halt_indexed(kids, slot, keep_mask=~1), slot)
+
+
+def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int) -> Compiled:
+    """ReactiveSequence (go_on = SUCCESS) and ReactiveFallback (go_on = FAILURE).
+
+    At most one child is RUNNING between ticks (the others were halted), so the slot keeps
+    its index r: (r << 1) | 1 while RUNNING, 0 otherwise. A leading world test (the PPA's
+    postcondition, a guard's preconditions) is evaluated inline.
+    """
+    kids = _group_tests(kids, conjunctive=go_on == SUCCESS)
+    if len(kids) == 1 and kids[0].test is not None:
+        return kids[0]  # only tests: the node is a test itself (its slot stays 0)
+    ticks = tuple(k.tick for k in kids)
+    halts = tuple(k.halt for k in kids)
+    n = len(ticks)
+    finished = SUCCESS if go_on == SUCCESS else FAILURE
+    lead = kids[0].test
+    if lead is None:
+        start, pos, neg, stop_if = 0, 0, 0, False
+    else:
+        start, (pos, neg) = 1, lead
+        stop_if = go_on == FAILURE  # a fallback stops when the test holds
+    leave = SUCCESS if stop_if else FAILURE  # status returned when the lead test stops us
+
+    def tick(m: list, c) -> int:
+        v = m[slot]
+        running = v >> 1 if v else -1
+        if start:
+            w = c.world
+            if (w & pos == pos and not w & neg) == stop_if:
+                if running > 0:
+                    halts[running](m, c)
+                m[slot] = 0
+                return leave
+        for i in range(start, n):
+            status = ticks[i](m, c)
+            if status == go_on:
+                continue
+            if running > i:  # halt the RUNNING child to the right (not ticked this time)
+                halts[running](m, c)
+            m[slot] = (i << 1) | 1 if status == RUNNING else 0
+            return status
+        m[slot] = 0  # every child was ticked and completed, the running one included
+        return finished
+    return Compiled(tick, _halt_indexed(kids, slot), slot)
 
 
 def _reactive_sequence(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
-    ticks = tuple(k.tick for k in kids)
-    halt_after = _halter(kids)
-
-    def tick(m: list, c) -> int:
-        for i, child in enumerate(ticks):
-            status = child(m, c)
-            if status == SUCCESS:
-                continue
-            halt_after(m, c, i)
-            if status == RUNNING:
-                m[slot] = 1
-                return RUNNING
-            m[slot] = 0
-            return FAILURE
-        m[slot] = 0
-        return SUCCESS
-    return Compiled(tick, _halt_all(kids, slot), slot)
+    return _reactive(kids, slot, SUCCESS)
 
 
 def _reactive_fallback(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
-    ticks = tuple(k.tick for k in kids)
-    halt_after = _halter(kids)
-
-    def tick(m: list, c) -> int:
-        for i, child in enumerate(ticks):
-            status = child(m, c)
-            if status == FAILURE:
-                continue
-            halt_after(m, c, i)
-            if status == RUNNING:
-                m[slot] = 1
-                return RUNNING
-            m[slot] = 0
-            return SUCCESS
-        m[slot] = 0
-        return FAILURE
-    return Compiled(tick, _halt_all(kids, slot), slot)
+    return _reactive(kids, slot, FAILURE)
 
 
 def _threshold(node: Node, key: str, n: int) -> int:
@@ -311,10 +403,34 @@ _FORCE_SUCCESS = (0, RUNNING, SUCCESS, SUCCESS)
 _FORCE_FAILURE = (0, RUNNING, FAILURE, FAILURE)
 
 
-def _mapping_decorator(table: tuple[int, ...]):
+def _invert_test(test: Test) -> Test | None:
+    pos, neg = test
+    if test == NEVER_TEST:
+        return (0, 0)
+    if test == (0, 0):
+        return NEVER_TEST
+    if neg == 0 and pos.bit_count() == 1:
+        return (0, pos)
+    if pos == 0 and neg.bit_count() == 1:
+        return (neg, 0)
+    return None  # the negation of a conjunction is not a conjunction
+
+
+_TEST_MAPS = {
+    "flip": _invert_test,
+    "success": lambda test: (0, 0),
+    "failure": lambda test: NEVER_TEST,
+}
+
+
+def _mapping_decorator(table: tuple[int, ...], test_map: str):
     """Decorators that only map the child's status share the child's slot and halt."""
     def build(node: Node, kids: tuple[Compiled, ...]) -> Compiled:
         kid = kids[0]
+        if kid.test is not None:
+            mapped = _TEST_MAPS[test_map](kid.test)
+            if mapped is not None:
+                return test_node(mapped)
         child = kid.tick
 
         def tick(m: list, c) -> int:
@@ -347,9 +463,9 @@ _STATEFUL = {
 }
 # kind -> builder without memory of its own
 _STATELESS = {
-    "Inverter": _mapping_decorator(_FLIP),
-    "ForceSuccess": _mapping_decorator(_FORCE_SUCCESS),
-    "ForceFailure": _mapping_decorator(_FORCE_FAILURE),
+    "Inverter": _mapping_decorator(_FLIP, "flip"),
+    "ForceSuccess": _mapping_decorator(_FORCE_SUCCESS, "success"),
+    "ForceFailure": _mapping_decorator(_FORCE_FAILURE, "failure"),
     "AlwaysSuccess": _constant(SUCCESS),
     "AlwaysFailure": _constant(FAILURE),
     "SubTree": _subtree,

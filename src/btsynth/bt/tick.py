@@ -13,7 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from btsynth.bt.control import FAILURE, RUNNING, SUCCESS, Compiled, compile_program
+from btsynth.bt.control import (FAILURE, NEVER_TEST, RUNNING, SUCCESS, Compiled,
+                                compile_program, test_node)
 from btsynth.bt.nodes import Category, Node, Status
 from btsynth.errors import InputError
 from btsynth.ground import GroundSkill, GroundTask
@@ -97,13 +98,8 @@ class _WorldBinding:
         self._check_objects(node, args)
         bit = self.task.bit(Atom(predicate.name, args))
         if bit is True or bit is False:
-            constant = SUCCESS if bit else FAILURE
-            return Compiled(lambda m, c: constant)
-        mask = bit
-
-        def tick(m: list, c: _Context) -> int:
-            return SUCCESS if c.world & mask else FAILURE
-        return Compiled(tick)
+            return test_node((0, 0) if bit else NEVER_TEST)
+        return test_node((bit, 0))
 
     def action(self, node: Node, slot: int) -> Compiled:
         skill = self.skills.get(node.kind)

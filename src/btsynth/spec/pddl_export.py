@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import warnings
 from pathlib import Path
 
@@ -16,11 +17,22 @@ from btsynth.spec.up_bridge import to_problem
 
 def pddl_texts(spec: Spec) -> tuple[str, str]:
     """(domain.pddl text, problem.pddl text). PDDL is case-insensitive and has reserved
-    words: the writer lower-cases names and renames clashing ones (`goal` -> `goal_`)."""
+    words: the writer lower-cases names and renames clashing ones (`goal` -> `goal_`).
+    The writer calls the domain `NAME-domain` and the problem `NAME-problem`; the spec's
+    own domain and problem names are put back."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
-        return writer.get_domain(), writer.get_problem()
+        domain_text, problem_text = writer.get_domain(), writer.get_problem()
+    written = re.search(r"\(domain (\S+)-domain\)", domain_text).group(1)
+    domain_name = spec.domain.lower()
+    problem_name = (spec.problem or spec.domain).lower()
+    domain_text = domain_text.replace(f"(domain {written}-domain)", f"(domain {domain_name})", 1)
+    problem_text = problem_text.replace(f"(problem {written}-problem)",
+                                        f"(problem {problem_name})", 1)
+    problem_text = problem_text.replace(f"(:domain {written}-domain)",
+                                        f"(:domain {domain_name})", 1)
+    return domain_text, problem_text
 
 
 def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tuple[str, str]:

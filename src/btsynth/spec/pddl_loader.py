@@ -124,6 +124,11 @@ def _parse(reader: PDDLReader, file: str, domain_text: str, problem_text: str | 
             warnings.simplefilter("ignore")
             return reader.parse_problem_string(domain_text, problem_text)
     except pyparsing.ParseBaseException as error:
+        text = problem_text if problem_text is not None else domain_text
+        unclosed = _unclosed_section(text)
+        if unclosed is not None:
+            raise InputError(f"PDDL syntax error: section '{unclosed[1]}' is not closed with"
+                             f" ')' before the next section starts", file, unclosed[0]) from None
         raise InputError(f"PDDL syntax error: {error.msg} (column {error.col})", file,
                          error.lineno) from None
     except (SyntaxError, UPException, KeyError, ValueError, TypeError, AssertionError,
@@ -133,6 +138,23 @@ def _parse(reader: PDDLReader, file: str, domain_text: str, problem_text: str | 
         first = message.split("\n")[0].strip()
         raise InputError(f"PDDL error: {first}", file,
                          int(match.group(1)) if match else None) from None
+
+
+def _unclosed_section(text: str) -> tuple[int, str] | None:
+    """(line, keyword) of a section like `(:init` that is still open when the next `(:...`
+    section starts: the usual cause of a parse error at the end of a PDDL file."""
+    depth, open_section = 0, None
+    for match in re.finditer(r"\(\s*(:[a-z-]+)?|\)", text):
+        if match.group(0) == ")":
+            depth -= 1
+            continue
+        depth += 1
+        if match.group(1) and match.group(1) not in (":requirements",):
+            if depth > 2 and open_section is not None:
+                return open_section
+            if depth == 2:
+                open_section = (line_of(text, match.start()), match.group(1))
+    return None
 
 
 def _locate(kind: str, name: str, domain_path: str, domain_text: str, problem_path: str,

@@ -37,6 +37,7 @@ FEATURE_NAMES = {
     "DISJUNCTIVE_CONDITIONS": "disjunctive preconditions (or, imply)",
     "INT_FLUENTS": "numeric fluents", "REAL_FLUENTS": "numeric fluents",
     "NUMERIC_FLUENTS": "numeric fluents", "OBJECT_FLUENTS": "object fluents",
+    "UNDEFINED_INITIAL_NUMERIC": "numeric fluents",
     "INCREASE_EFFECTS": "numeric effects (increase)",
     "DECREASE_EFFECTS": "numeric effects (decrease)",
     "CONTINUOUS_TIME": "durative actions", "DISCRETE_TIME": "durative actions",
@@ -146,7 +147,8 @@ def _expression(literal: Literal, params, objects, fluents, env) -> FNode:
 
 def check_kind(problem: Problem, file: str, locate_feature=None) -> None:
     """Refuse, by name, every problem feature outside STRIPS + typing + negation + equality."""
-    refused = sorted(set(problem.kind.features) - ALLOWED_FEATURES)
+    refused = sorted(set(problem.kind.features) - ALLOWED_FEATURES,
+                     key=lambda feature: (feature not in FEATURE_NAMES, feature))
     if refused:
         feature = refused[0]
         name = FEATURE_NAMES.get(feature, feature.lower().replace("_", " "))

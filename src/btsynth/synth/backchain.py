@@ -26,15 +26,14 @@ import time
 from collections import deque
 from dataclasses import dataclass
 
-from btsynth.bt.nodes import Node, depth, size
+from btsynth.bt.nodes import depth, size
 from btsynth.errors import InputError, NoTreeError
 from btsynth.ground import GroundTask
-from btsynth.spec.model import Literal
 from btsynth.synth import ppa_tree, regression
 from btsynth.synth.contingency import (Policy, Recovery, plan_recoveries, recovery_builder,
                                        with_contingencies, with_recoveries)
-from btsynth.synth.literals import (FAILURE_REGIMES, GLit, achievers, conjunction_text,
-                                    lit_holds, lit_text, skill_preconditions)
+from btsynth.synth.literals import (FAILURE_REGIMES, GLit, achievers, lit_holds,
+                                    skill_preconditions)
 from btsynth.synth.ppa_tree import ACT, FAILURE, SUCCESS, Alt, Cond, Failed, Guard, Mission, Ppa, Tick
 from btsynth.synth.reachability import (INF, Budget, Mutexes, conjunction_cost, goal_reachable,
                                         mutexes, relaxed_costs)
@@ -251,7 +250,8 @@ def _fix(task: GroundTask, mission: Mission, violation: Violation, mutex: Mutexe
         choice = _most_promising(task, mission, violation, mutex)
         if choice is not None:
             failed, alternatives = choice
-            return ppa_tree.replace(mission, failed.path, Ppa(failed.lit, alternatives))
+            expanded = ppa_tree.replace(mission, failed.path, Ppa(failed.lit, alternatives))
+            return ppa_tree.checks_first(expanded, failed.path[:-1])
         raise _Stuck(f"no condition to expand in {task.describe(violation.state)}")
     raise _Stuck(f"the tree loops without reaching the goal from {task.describe(violation.state)}")
 
@@ -316,8 +316,8 @@ def _check_regime(regime: Regime) -> None:
 
 
 def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEFAULT_MAX_NODES,
-               timeout: float | None = None, failures: str = "declared",
-               disturbances: str = "declared") -> Synthesis:
+               timeout: float | None = None, failures: str | None = None,
+               disturbances: str | None = None) -> Synthesis:
     """A backward-chained tree that reaches the goal from the initial state.
 
     The tree withstands the failure regime and the disturbances asked for whenever chaining
@@ -327,8 +327,12 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
 
     Raises NoTreeError when the goal is proven unreachable from the initial state, and
     LimitReached when `max_nodes` search nodes or `timeout` seconds run out first.
+    `failures` / `disturbances` default to the spec's `verify:` block, else "declared".
     """
     started = time.perf_counter()
+    asked = task.spec.verify
+    failures = failures or (asked.failures if asked else "declared")
+    disturbances = disturbances or (asked.disturbances if asked else "declared")
     regime = Regime(failures, disturbances)
     _check_regime(regime)
     budget = Budget(max_nodes, timeout)
@@ -353,6 +357,6 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
     tree = with_contingencies(task, task.spec, mission_node,
                               recovery_builder(task, recoveries, failures))
     details = (("tree", how), ("robust", "yes" if robust else "no"),
-               ("regime", f"failures={failures}, disturbances={disturbances}"),
+               ("failures", failures), ("disturbances", disturbances),
                ("nodes", str(size(tree))), ("depth", str(depth(tree)))) + tuple(notes)
     return Synthesis("backchain", tree, time.perf_counter() - started, details)

@@ -36,8 +36,7 @@ Policy = Callable[[int], Tick]
 
 def _trigger_node(spec: Spec, when: Sequence[Literal], name: str) -> Node:
     trigger = build.all_of([build.literal(spec, lit) for lit in when])
-    text = ", ".join(str(lit) for lit in when)
-    return control("Inverter", trigger, name=f"{name} not needed: not ({text})")
+    return control("Inverter", trigger, name=f"{name} not triggered")
 
 
 def with_contingencies(task: GroundTask, spec: Spec, mission: Node, recover: Recover) -> Node:

@@ -10,9 +10,10 @@ The planner method (DESIGN §0 step 3, planner variant, and step 4):
    goal unreachable are skipped and counted;
 4. contingencies (RLDC and parallel shapes) go to the left of the mission. The recovery of a
    contingency is itself a chained RLDC of planner plans to its `achieve` condition, one plan
-   for every reachable state where it triggers that no step covers yet. The mission is then
-   also planned from the state each recovery plan ends in, so the mission continues after a
-   recovery even without `complete`.
+   for every state where it triggers that no step covers yet: the states of the plan's run
+   and those one disturbance away from them (`neighbourhood`), or with `complete` every
+   reachable state. With the RLDC shape the mission is then also planned from the state each
+   recovery ends in, so the mission continues after a recovery.
 """
 
 from __future__ import annotations
@@ -79,6 +80,17 @@ def covered_states(task: GroundTask) -> tuple[int, ...]:
         raise LimitReached(f"{len(states)} reachable world states (more than {MAX_STATES}); "
                            "covering every one with a plan is not attempted")
     return states
+
+
+def neighbourhood(task: GroundTask, steps) -> tuple[int, ...]:
+    """The states of the plan's run, and those one disturbance away from them, sorted."""
+    run = [task.initial]
+    for skill in steps:
+        run.append(skill.apply(run[-1]))
+    near = set(run)
+    for state in run:
+        near.update(d.apply(state) for d in task.disturbances if d.applicable(state))
+    return tuple(sorted(near))
 
 
 # -- covering ------------------------------------------------------------------------------
@@ -161,7 +173,7 @@ def synthesize_planner(task: GroundTask, options: PlannerOptions = PlannerOption
     plans: tuple[tuple, ...] = (first.steps,)
     calls, unrecoverable = 1, 0
     uses_contingencies = bool(task.contingencies) and options.shape != "sequence"
-    states = covered_states(task) if (options.complete or uses_contingencies) else ()
+    states = covered_states(task) if options.complete else neighbourhood(task, first.steps)
     if options.complete:
         mission = cover(task, task.spec.goal, states, plans, options, deadline)
         plans, calls, unrecoverable = mission.plans, calls + mission.planner_calls, \

@@ -288,12 +288,11 @@ def plan(task: GroundTask, *, engine: str = DEFAULT_ENGINE, timeout: float | Non
 
     start = task.initial if start is None else start
     goal = task.spec.goal if goal is None else tuple(goal)
-    masks = goal_masks(task, goal)
     if start == task.initial and goal == task.spec.goal:
         problem = to_problem(task.spec)
     else:
         problem = to_problem(spec_from(task, start, goal))
     raw = run_engine(problem, engine, timeout)
-    check_result(raw, timeout)
-    steps = ground_steps(task, raw, start, masks)
+    check_result(raw, timeout)  # the planner, not our grounding, decides unsolvability
+    steps = ground_steps(task, raw, start, goal_masks(task, goal))
     return Plan(engine, start, steps, raw.status == "SOLVED_OPTIMALLY", raw.seconds)

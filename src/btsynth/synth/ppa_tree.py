@@ -161,6 +161,19 @@ def raise_priority(mission: Mission, guard: Guard) -> Mission:
     return _update_seq(mission, guard.seq, move)
 
 
+def checks_first(mission: Mission, seq: Path) -> Mission:
+    """Put the plain conditions of an alternative before its expanded sub-goals.
+
+    A plain condition is a guard: while it fails the alternative is not pursued, so an
+    earlier sub-goal's actions do not run for an alternative that cannot run anyway. The
+    sub-goals keep their relative order (conflict resolution may have chosen it).
+    """
+    def partition(children: tuple[Sub, ...]) -> tuple[Sub, ...]:
+        return tuple(c for c in children if isinstance(c, Cond)) + \
+            tuple(c for c in children if isinstance(c, Ppa))
+    return _update_seq(mission, seq, partition) if seq else mission
+
+
 def size(mission: Mission) -> int:
     def sub_size(sub: Sub) -> int:
         if isinstance(sub, Cond):

@@ -5,10 +5,14 @@ regression is c_{n+1} = G and c_i = pre(a_i) ∪ (c_{i+1} minus what a_i adds); 
 regress the same way through what a_i deletes.
 
 The RLDC tree is `ReactiveFallback(G, KeepRunningUntilFailure(ReactiveFallback(step_n, ...,
-step_1)))` with step_i = `ReactiveSequence(c_i..., a_i)`. The inner ReactiveFallback alone would
-return SUCCESS as soon as an intermediate action succeeds; KeepRunningUntilFailure turns that
-SUCCESS into RUNNING, so the next tick re-checks from the goal and the root returns SUCCESS
-only when the goal holds. When no step's condition holds the root fails (a dead end).
+step_1)))` with step_i = `ReactiveSequence(c_i..., ForceSuccess(a_i))`. The inner
+ReactiveFallback alone would return SUCCESS as soon as an intermediate action succeeds;
+KeepRunningUntilFailure turns that SUCCESS into RUNNING, so the next tick re-checks from the
+goal and the root returns SUCCESS only when the goal holds. ForceSuccess does the same for an
+action that fails (a declared failure, say a missed grasp): instead of falling through to the
+steps to its right, whose conditions do not hold, and failing the whole tree, the step ends
+and the next tick starts again from the goal, in whatever state the failure left. The root
+fails only when no step's condition holds (a dead end).
 
 Several plans (from different start states) chain into one tree: each step is ranked by how
 many actions remain after it in its plan, and steps are tried closest-to-goal first. The
@@ -75,6 +79,11 @@ def action_node(task: GroundTask, skill: GroundSkill, number: int) -> Node:
     return build.action(task.spec, skill.skill, skill.args, (("_step", str(number)),))
 
 
+def retried(act: Node) -> Node:
+    """`ForceSuccess(a)`: a failed action ends the step, and the next tick re-checks from the goal."""
+    return control("ForceSuccess", act)
+
+
 def chain_steps(steps: Sequence[GroundSkill], goal: Mask) -> tuple[ChainStep, ...]:
     """The RLDC steps of one plan, closest to the goal first."""
     conditions = regressed_conditions(steps, goal)
@@ -128,7 +137,7 @@ def _parallel_step_node(task: GroundTask, step: ChainStep) -> Node:
     for skill, number in zip(step.skills, step.numbers):
         done = condition_nodes(task, _effects(skill))
         ready = condition_nodes(task, (skill.pre_pos, skill.pre_neg))
-        act = action_node(task, skill, number)
+        act = retried(action_node(task, skill, number))
         if not done:  # no effect to check: the skill always runs when its step is chosen
             guards.extend(ready)
             branches.append(act)
@@ -143,7 +152,7 @@ def _parallel_step_node(task: GroundTask, step: ChainStep) -> Node:
 def step_node(task: GroundTask, step: ChainStep) -> Node:
     if len(step.skills) == 1:
         return build.guarded((condition_nodes(task, step.condition),
-                              action_node(task, step.skills[0], step.numbers[0])))
+                              retried(action_node(task, step.skills[0], step.numbers[0]))))
     return _parallel_step_node(task, step)
 
 
