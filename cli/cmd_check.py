@@ -2,10 +2,30 @@
 
 from __future__ import annotations
 
+import argparse
 import sys
 
 from btsynth import check as gate
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
+
+MANIFEST_HELP = """\
+DIR/manifest.yaml:
+  domains: ../domains                   # root of the domain paths below
+  trees:
+    - tree: pick_place.backchain.xml    # generated: regenerated and diffed, then verified
+      domain: pick_place.yaml           # or [pddl/x/domain.pddl, pddl/x/problem.pddl]
+      generate: {method: backchain}     # or {method: planner, planner: NAME, shape: rldc}
+      picture: pick_place.backchain.svg # optional: diffed against `btsynth render`
+    - tree: hand/mine.xml               # no generate: hand-written, verified only
+      domain: pick_place.yaml
+      verify: {disturbances: none}      # default: the domain's verify: block
+      weaker_because: "why"             # required when weaker than the domain's regime
+  reports:                              # `compare --markdown`, rewritten by --update only
+    - {report: pick_place.compare.md, domain: pick_place.yaml, runs: 200, seed: 1}
+
+exit codes: 0 all identical and converging; 1 a diff, a stale picture, a tree that no longer
+converges or can no longer be generated; 2 bad manifest, spec or XML; 3 a planner failed.
+"""
 
 
 def register(sub) -> None:
@@ -16,7 +36,8 @@ def register(sub) -> None:
                     "and diff the XML byte for byte, then verify every tree listed (generated "
                     "or hand-written) under the regime its entry states (default: the "
                     "domain's verify: block). One line per tree; stops at the first problem "
-                    "with the unified diff or the counterexample, exit 1.")
+                    "with the unified diff or the counterexample, exit 1.",
+        epilog=MANIFEST_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("directory", nargs="?", default="generated", metavar="DIR",
                    help="directory holding manifest.yaml and the trees (default generated/)")
     p.add_argument("--domains", metavar="DIR", default=None,

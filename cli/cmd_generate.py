@@ -28,10 +28,11 @@ def register(sub) -> None:
 def run(args) -> int:
     from btsynth.bt.xml import write_xml
     from btsynth.ground import ground
-    from btsynth.io import write_atomic
+    from btsynth.io import refuse_input_as_output, write_atomic
     from btsynth.spec.load import load_domain
     from btsynth.synth.generate import Request, generate, summary
 
+    refuse_input_as_output(args.output, tuple(args.domain))
     spec = load_domain(args.domain)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,

@@ -1,9 +1,10 @@
 # btsynth check manifest: every file in this directory, where it comes from, and the
-# regime each tree is verified under. `btsynth check generated/` regenerates every generated
-# tree from its domain, diffs the XML byte for byte and verifies every tree;
-# `btsynth check generated/ --update` rewrites the generated trees, pictures and compare
-# reports. Entries without `verify:` are verified under the regime their domain asks for
-# (its `verify:` block); a weaker regime is stated here with the reason.
+# regime each tree is verified under (see the manifest format in the README).
+#   btsynth check generated/            regenerate every generated tree from its domain, diff
+#                                       the XML and the SVG byte for byte, verify every tree
+#   btsynth check generated/ --update   rewrite the generated trees, pictures and reports
+# An entry without `verify:` is verified under the regime its domain asks for (its `verify:`
+# block). A weaker regime is allowed only with `weaker_because:`, printed by every check.
 domains: ../domains
 trees:
   - tree: assembly_cell.backchain.xml
@@ -14,8 +15,8 @@ trees:
     domain: assembly_cell.yaml
     generate: {method: planner, shape: rldc}
     picture: assembly_cell.planner.svg
-    verify: {failures: none}
-    weaker_because: "an RLDC does not retry: when a skill fails as declared, its step fails and no lower step's condition holds, so the root fails (a dead end); verified with skills that always succeed"
+    verify: {failures: none, disturbances: none}
+    weaker_because: "a declared skill failure leads to a state that no step of the one plan covers, and the RLDC fails there (a dead end); and a disturbance leads to a state that no step of the one plan covers, and the RLDC fails there (a dead end); generate --complete plans from such states too"
   - tree: doors.backchain.xml
     domain: doors.yaml
     generate: {method: backchain}
@@ -25,7 +26,7 @@ trees:
     generate: {method: planner, shape: rldc}
     picture: doors.planner.svg
     verify: {failures: none}
-    weaker_because: "an RLDC does not retry: when a skill fails as declared, its step fails and no lower step's condition holds, so the root fails (a dead end); verified with skills that always succeed"
+    weaker_because: "a declared skill failure leads to a state that no step of the one plan covers, and the RLDC fails there (a dead end)"
   - tree: drone_inspection.backchain.xml
     domain: drone_inspection.yaml
     generate: {method: backchain}
@@ -34,8 +35,6 @@ trees:
     domain: drone_inspection.yaml
     generate: {method: planner, shape: rldc}
     picture: drone_inspection.planner.svg
-    verify: {failures: none}
-    weaker_because: "an RLDC does not retry: when a skill fails as declared, its step fails and no lower step's condition holds, so the root fails (a dead end); verified with skills that always succeed"
   - tree: hospital.backchain.xml
     domain: hospital.yaml
     generate: {method: backchain}
@@ -44,8 +43,8 @@ trees:
     domain: hospital.yaml
     generate: {method: planner, shape: rldc}
     picture: hospital.planner.svg
-    verify: {failures: none}
-    weaker_because: "an RLDC does not retry: when a skill fails as declared, its step fails and no lower step's condition holds, so the root fails (a dead end); verified with skills that always succeed"
+    verify: {disturbances: none}
+    weaker_because: "a disturbance leads to a state that no step of the one plan covers, and the RLDC fails there (a dead end); generate --complete plans from such states too"
   - tree: pick_place.backchain.xml
     domain: pick_place.yaml
     generate: {method: backchain}
@@ -54,8 +53,8 @@ trees:
     domain: pick_place.yaml
     generate: {method: planner, shape: rldc}
     picture: pick_place.planner.svg
-    verify: {failures: none, disturbances: none}
-    weaker_because: "an RLDC does not retry, so a declared skill failure ends in a dead end; and a disturbance can lead to a state that no step of the one plan covers (generate --complete covers them); verified in good weather: skills always succeed, no disturbances"
+    verify: {disturbances: none}
+    weaker_because: "a disturbance leads to a state that no step of the one plan covers, and the RLDC fails there (a dead end); generate --complete plans from such states too"
   - tree: warehouse.backchain.xml
     domain: warehouse.yaml
     generate: {method: backchain}
@@ -64,8 +63,8 @@ trees:
     domain: warehouse.yaml
     generate: {method: planner, shape: rldc}
     picture: warehouse.planner.svg
-    verify: {failures: none, disturbances: none}
-    weaker_because: "an RLDC does not retry, so a declared skill failure ends in a dead end; and a disturbance can lead to a state that no step of the one plan covers (generate --complete covers them); verified in good weather: skills always succeed, no disturbances"
+    verify: {disturbances: none}
+    weaker_because: "a disturbance leads to a state that no step of the one plan covers, and the RLDC fails there (a dead end); generate --complete plans from such states too"
   - tree: blocksworld-sussman.backchain.xml
     domain: [pddl/blocksworld/domain.pddl, pddl/blocksworld/sussman.pddl]
     generate: {method: backchain}
@@ -74,7 +73,8 @@ trees:
     domain: [pddl/blocksworld/domain.pddl, pddl/blocksworld/sussman.pddl]
     generate: {method: planner, shape: rldc}
     picture: blocksworld-sussman.planner.svg
-reports:   # `btsynth compare` Markdown (runs 200, seed 1): holds timings, so check never diffs it
+# `btsynth compare --markdown` (200 runs, seed 1): holds timings, so check never diffs it
+reports:
   - report: assembly_cell.compare.md
     domain: assembly_cell.yaml
   - report: doors.compare.md

@@ -7,6 +7,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
+import yaml
 
 from btsynth import check as gate
 from btsynth.errors import InputError
@@ -30,21 +31,36 @@ reports:
 """
 
 
-def _gate(tmp_path: Path, manifest: str = TWO_ROOMS_MANIFEST, update: bool = True) -> Path:
-    """tmp/domains/two_rooms.yaml and tmp/generated/manifest.yaml (updated once)."""
-    domains = tmp_path / "domains"
-    domains.mkdir()
+def _layout(root: Path, manifest: str) -> Path:
+    """root/domains/two_rooms.yaml and root/generated/manifest.yaml."""
+    domains = root / "domains"
+    domains.mkdir(parents=True)
     shutil.copy(spec_path("two_rooms"), domains / "two_rooms.yaml")
-    generated = tmp_path / "generated"
+    generated = root / "generated"
     generated.mkdir()
     (generated / "manifest.yaml").write_text(manifest)
-    if update:
-        assert main(["check", str(generated), "--update"]) == 0
     return generated
 
 
-def test_update_writes_every_generated_file_and_check_passes(tmp_path, capsys):
-    generated = _gate(tmp_path)
+@pytest.fixture(scope="module")
+def updated_gate(tmp_path_factory) -> Path:
+    """A two-rooms gate after one `check --update` (copied by each test that changes it)."""
+    root = tmp_path_factory.mktemp("gate")
+    assert main(["check", str(_layout(root, TWO_ROOMS_MANIFEST)), "--update"]) == 0
+    return root
+
+
+def _gate(tmp_path: Path, template: Path | None = None, manifest: str = TWO_ROOMS_MANIFEST
+          ) -> Path:
+    """A fresh copy of the updated gate, or (no template) a gate with nothing generated yet."""
+    if template is None:
+        return _layout(tmp_path, manifest)
+    shutil.copytree(template, tmp_path, dirs_exist_ok=True)
+    return tmp_path / "generated"
+
+
+def test_update_writes_every_generated_file_and_check_passes(tmp_path, updated_gate, capsys):
+    generated = _gate(tmp_path, updated_gate)
     names = sorted(p.name for p in generated.iterdir())
     assert names == ["manifest.yaml", "two_rooms.backchain.svg", "two_rooms.backchain.xml",
                      "two_rooms.compare.md", "two_rooms.planner.xml"]
@@ -56,8 +72,8 @@ def test_update_writes_every_generated_file_and_check_passes(tmp_path, capsys):
     assert out[-1] == "2 tree(s) checked: all identical to their regeneration and converging"
 
 
-def test_update_is_deterministic(tmp_path):
-    generated = _gate(tmp_path)
+def test_update_is_deterministic(tmp_path, updated_gate):
+    generated = _gate(tmp_path, updated_gate)
     first = {p.name: p.read_bytes() for p in generated.glob("*.xml")}
     first.update({p.name: p.read_bytes() for p in generated.glob("*.svg")})
     assert main(["check", str(generated), "--update"]) == 0
@@ -66,8 +82,8 @@ def test_update_is_deterministic(tmp_path):
     assert again == first
 
 
-def test_hand_edited_tree_fails_with_a_unified_diff(tmp_path, capsys):
-    generated = _gate(tmp_path)
+def test_hand_edited_tree_fails_with_a_unified_diff(tmp_path, updated_gate, capsys):
+    generated = _gate(tmp_path, updated_gate)
     tree = generated / "two_rooms.backchain.xml"
     text = tree.read_text()
     edited = text.replace("<ReactiveFallback", "<Fallback", 1).replace(
@@ -102,8 +118,8 @@ OPEN_DOOR_EFFECTS = "effects: [door_open]"
 CHANGED_OPEN_DOOR_EFFECTS = "effects: [door_open, not light_on]"
 
 
-def test_changed_skill_effect_makes_checked_in_tree_fail(tmp_path, capsys):
-    generated = _gate(tmp_path)
+def test_changed_skill_effect_makes_checked_in_tree_fail(tmp_path, updated_gate, capsys):
+    generated = _gate(tmp_path, updated_gate)
     spec = tmp_path / "domains" / "two_rooms.yaml"
     text = spec.read_text()
     assert text.count(OPEN_DOOR_EFFECTS) == 1
@@ -119,8 +135,40 @@ def test_changed_skill_effect_makes_checked_in_tree_fail(tmp_path, capsys):
     assert "OpenDoor" in out.split("shortest counterexample run:")[1]
 
 
+# Pick and place with one-way paths: driving from A to B closes the way back from B to A.
+MOVE_TO_EFFECTS = "effects: [robot_at(to), not robot_at(from)]"
+ONE_WAY_MOVE_TO_EFFECTS = "effects: [robot_at(to), not robot_at(from), not path(to, from)]"
+
+
+def test_repository_tree_fails_when_its_domain_changes(tmp_path, capsys):
+    domains = tmp_path / "domains"
+    shutil.copytree(REPO / "domains", domains)
+    spec = domains / "pick_place.yaml"
+    text = spec.read_text()
+    assert text.count(MOVE_TO_EFFECTS) == 1
+    spec.write_text(text.replace(MOVE_TO_EFFECTS, ONE_WAY_MOVE_TO_EFFECTS))
+    copy = tmp_path / "generated"
+    shutil.copytree(REPO / "generated", copy)
+    manifest = yaml.safe_load((copy / "manifest.yaml").read_text())
+    manifest["trees"] = [t for t in manifest["trees"] if t["domain"] == "pick_place.yaml"]
+    del manifest["reports"]
+    (copy / "manifest.yaml").write_text(yaml.safe_dump(manifest))
+    capsys.readouterr()
+    assert main(["check", str(copy), "--domains", str(domains)]) == 1
+    out = capsys.readouterr().out
+    assert out.startswith("FAIL pick_place.backchain.xml")
+    assert "pick_place.backchain.xml: does not converge" in out
+    assert "shortest counterexample run:" in out
+
+
+@pytest.mark.slow
+def test_repository_passes(capsys):
+    assert main(["check", str(REPO / "generated")]) == 0
+    assert "all identical to their regeneration and converging" in capsys.readouterr().out
+
+
 def test_hand_written_tree_is_verified_and_a_failure_stops_the_check(tmp_path, capsys):
-    generated = _gate(tmp_path, TWO_ROOMS_MANIFEST + "", update=False)
+    generated = _gate(tmp_path)
     hand = generated / "hand"
     hand.mkdir()
     assert main(["generate", str(tmp_path / "domains" / "two_rooms.yaml"), "--method",
@@ -151,7 +199,7 @@ def test_weaker_regime_needs_a_reason_and_is_printed(tmp_path, capsys):
             domain: two_rooms.yaml
             verify: {failures: none, disturbances: none}
         """)
-    generated = _gate(tmp_path, manifest, update=False)
+    generated = _gate(tmp_path, manifest=manifest)
     assert main(["generate", str(tmp_path / "domains" / "two_rooms.yaml"), "--method",
                  "planner", "--shape", "sequence", "-o", str(generated / "plain.xml")]) == 0
     capsys.readouterr()
@@ -169,8 +217,59 @@ def test_weaker_regime_needs_a_reason_and_is_printed(tmp_path, capsys):
            "declared - the good-weather baseline]" in out
 
 
-def test_missing_tree_file_fails(tmp_path, capsys):
-    generated = _gate(tmp_path)
+def test_unneeded_weakening_is_pointed_out(tmp_path, capsys):
+    manifest = textwrap.dedent("""\
+        domains: ../domains
+        trees:
+          - tree: robust.xml
+            domain: two_rooms.yaml
+            verify: {disturbances: none}
+            weaker_because: "written before the tree was robust"
+        """)
+    generated = _gate(tmp_path, manifest=manifest)
+    assert main(["generate", str(tmp_path / "domains" / "two_rooms.yaml"), "--method",
+                 "backchain", "-o", str(generated / "robust.xml")]) == 0
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 0
+    assert "(note: it converges under the domain's regime too; drop the weakening)" in \
+        capsys.readouterr().out
+
+
+def test_unreadable_hand_written_tree_is_bad_input(tmp_path, capsys):
+    manifest = "domains: ../domains\ntrees:\n  - {tree: broken.xml, domain: two_rooms.yaml}\n"
+    generated = _gate(tmp_path, manifest=manifest)
+    (generated / "broken.xml").write_text('<root BTCPP_format="4">\n  <BehaviorTree ID="M">\n'
+                                          '    <NoSuchNode/>\n  </BehaviorTree>\n</root>\n')
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 2
+    out = capsys.readouterr().out
+    assert "FAIL broken.xml (hand-written;" in out
+    assert f"{generated / 'broken.xml'}:3:" in out
+
+
+def test_stale_picture_fails(tmp_path, updated_gate, capsys):
+    generated = _gate(tmp_path, updated_gate)
+    picture = generated / "two_rooms.backchain.svg"
+    picture.write_text(picture.read_text().replace("white", "pink", 1))
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 1
+    assert "two_rooms.backchain.svg: differs from the checked-in tree's rendering" in \
+        capsys.readouterr().out
+
+
+def test_domain_without_a_tree_any_more_fails(tmp_path, updated_gate, capsys):
+    generated = _gate(tmp_path, updated_gate)
+    spec = tmp_path / "domains" / "two_rooms.yaml"
+    spec.write_text(spec.read_text().replace("effects: [robot_at(to), not robot_at(from)]",
+                                             "effects: [not robot_at(from)]"))
+    capsys.readouterr()
+    assert main(["check", str(generated)]) == 1
+    out = capsys.readouterr().out
+    assert "two_rooms.backchain.xml: no tree can be generated from its domain any more" in out
+
+
+def test_missing_tree_file_fails(tmp_path, updated_gate, capsys):
+    generated = _gate(tmp_path, updated_gate)
     (generated / "two_rooms.planner.xml").unlink()
     capsys.readouterr()
     assert main(["check", str(generated)]) == 1
@@ -206,7 +305,7 @@ def test_no_manifest_exits_2(tmp_path, capsys):
 
 
 def test_domain_paths_are_relative_to_the_domains_root(tmp_path):
-    generated = _gate(tmp_path, update=False)
+    generated = _gate(tmp_path)
     manifest = gate.load_manifest(generated)
     assert manifest.domain_paths(("two_rooms.yaml",)) == \
         (str(generated / ".." / "domains" / "two_rooms.yaml"),)

@@ -191,3 +191,19 @@ def test_cli_subprocess_has_no_traceback(tmp_path):
     assert done.returncode == 2
     assert done.stderr.startswith(f"{path}:16: duplicate key 'goal'")
     assert "Traceback" not in done.stderr and done.stdout == ""
+
+
+def test_contradictory_goal(tmp_path):
+    assert_error(tmp_path, SMALL.replace("goal: [at(b)]", "goal: [at(b), not at(b)]"), 15,
+                 "both 'at(b)' and 'not at(b)'")
+
+
+def test_equality_outside_preconditions(tmp_path):
+    assert_error(tmp_path, SMALL.replace("effects: [at(y), not at(x)]",
+                                         "effects: [at(y), =(x, y)]"), 13,
+                 "equality '=(x, y)' is only allowed in preconditions")
+
+
+def test_bad_verify_value(tmp_path):
+    assert_error(tmp_path, SMALL + "verify:\n  from: everywhere\n", 17,
+                 "expected one of init, all for verify: from, found 'everywhere'")

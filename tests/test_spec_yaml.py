@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from btsynth.errors import InputError
 from btsynth.spec.load import load_domain
 from btsynth.spec.model import EQUALITY, Atom, Literal, TypeDecl, VerifyRegime
 from btsynth.spec.names import node_id_of
-from spec_examples import DESIGN_EXAMPLE, PICK_AND_PLACE, SMALL
+from spec_examples import DESIGN_EXAMPLE, SMALL
 
 
 def write(tmp_path, text, name="spec.yaml"):
@@ -187,3 +189,33 @@ def test_pddl_overlay_refuses_unknown_action(tmp_path):
     with pytest.raises(InputError) as caught:
         load_domain([path])
     assert str(caught.value).startswith(f"{path}:3: unknown skill 'b'")
+
+
+_ATOMS = st.one_of(
+    st.builds(lambda r: ("at", (r,)), st.sampled_from(["a", "b"])),
+    st.builds(lambda r: ("has", ("cup", r)), st.sampled_from(["a", "b"])))
+
+
+@settings(max_examples=30, deadline=None)
+@given(atoms=st.lists(st.tuples(_ATOMS, st.booleans()), min_size=1, max_size=5),
+       form=st.sampled_from(["flow", "block", "string"]), spaces=st.sampled_from(["", " ", "  "]))
+def test_every_list_form_reads_the_same_literals(tmp_path_factory, atoms, form, spaces):
+    texts = [("" if positive else "not ") + f"{p}({f',{spaces}'.join(args)})"
+             for (p, args), positive in atoms]
+    if form == "flow":
+        goal = "goal: [" + f",{spaces}".join(texts) + "]"
+    elif form == "block":
+        goal = "goal:\n" + "\n".join(f"  - {t}" for t in texts)
+    else:
+        goal = "goal: '" + f",{spaces}".join(texts) + "'"
+    positives = {(p, args) for (p, args), positive in atoms if positive}
+    # contradictory goals are an error of their own (tested elsewhere)
+    assume(not any((p, args) in positives for (p, args), positive in atoms if not positive))
+    spec = load(tmp_path_factory.mktemp("forms"), SMALL.replace("goal: [at(b)]", goal))
+    expected = []
+    for (p, args), positive in atoms:
+        literal = Literal(Atom(p, args), positive)
+        if literal not in expected:
+            expected.append(literal)
+    assert list(spec.goal) == expected
+    assert all(l.where.line >= 15 for l in spec.goal)

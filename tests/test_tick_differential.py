@@ -6,8 +6,8 @@ import random
 
 import pytest
 
-from btsynth.bt.nodes import Category, Status
-from btsynth.bt.randtree import random_tree
+from btsynth.bt.nodes import Category, Node, Status, control
+from btsynth.bt.randtree import name_leaves, random_tree
 from btsynth.bt.scripted import compile_scripted
 
 btcpp = pytest.importorskip("behaviortreepy")
@@ -108,3 +108,38 @@ def test_every_supported_kind_is_exercised():
             "Parallel", "Inverter", "ForceSuccess", "ForceFailure", "RetryUntilSuccessful",
             "Repeat", "KeepRunningUntilFailure", "AlwaysSuccess", "AlwaysFailure", "SubTree",
             "C", "A"} <= kinds
+
+
+def _edge_trees():
+    k = control
+
+    def A():  # noqa: N802
+        return Node("A", Category.ACTION)
+
+    def C():  # noqa: N802
+        return Node("C", Category.CONDITION)
+    trees = [
+        k("Parallel", A(), A(), A(), success_count="0", failure_count="2"),
+        k("Parallel", A(), C(), A(), success_count="2", failure_count="0"),
+        k("Parallel", A(), A(), success_count="-1", failure_count="-1"),
+        k("RetryUntilSuccessful", A(), num_attempts="0"),
+        k("Repeat", C(), num_cycles="0"),
+        k("Repeat", A(), num_cycles="-1"),
+        k("RetryUntilSuccessful", k("Sequence", C(), A()), num_attempts="-1"),
+        k("ReactiveFallback", C(), k("SequenceWithMemory", A(), C(), A())),
+        k("ReactiveSequence", A(), A(), A()),
+        k("ReactiveFallback", A(), A(), C()),
+        k("Sequence", k("SequenceWithMemory", C(), C(), A()), k("KeepRunningUntilFailure", A())),
+        k("Fallback", k("ForceFailure", A()), k("ForceSuccess", C()), A()),
+    ]
+    return [name_leaves(t) for t in trees]
+
+
+@pytest.mark.parametrize("index", range(12))
+def test_edge_cases_match_behaviortree_cpp(index):
+    tree = _edge_trees()[index]
+    leaves = compile_scripted(tree).leaves
+    for seed in range(40):
+        ours, _ = our_run(tree, Scripts(random.Random(seed), leaves), 10)
+        theirs = reference_run(tree, Scripts(random.Random(seed), leaves), 10)
+        assert ours == theirs, f"script seed {seed}"

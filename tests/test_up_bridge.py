@@ -27,6 +27,7 @@ def written(spec, directory):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
+        writer.get_domain(), writer.get_problem()  # the writer names items as it writes
     return writer, export_pddl(spec, str(directory))
 
 

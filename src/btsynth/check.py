@@ -83,7 +83,7 @@ class TreeEntry:
     domain: tuple[str, ...]  # paths relative to the domains root (YAML, or PDDL domain+problem)
     generate: Recipe | None  # None: a hand-written tree
     picture: str | None
-    verify: tuple[tuple[str, str], ...]  # the entry's own `verify:` keys, as written
+    verify: tuple[tuple[str, str], ...]  # the entry's own `verify:` keys, as Regime fields
     weaker_because: str | None
     line: int
 
@@ -375,6 +375,7 @@ class TreeCheck:
     figures: str = ""  # region of attraction, worst-case ticks
     counterexample: str = ""  # the shortest failing run, when it does not converge
     empty_region: bool = False  # converges only vacuously: the goal is unreachable from every start
+    weakening_unneeded: bool = False  # weakened, yet it converges under the domain's regime too
 
     @property
     def ok(self) -> bool:
@@ -410,6 +411,8 @@ class TreeCheck:
         if self.weakened:
             text += (f" [weaker than the domain asks: {'; '.join(self.weakened)} - "
                      f"{self.entry.weaker_because}]")
+        if self.weakening_unneeded:
+            text += " (note: it converges under the domain's regime too; drop the weakening)"
         return text
 
 
@@ -483,13 +486,20 @@ def check_tree(manifest: Manifest, entry: TreeEntry, task: GroundTask) -> TreeCh
         return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree,
                          stale_picture=stale, verdict="limit_reached", figures=str(error),
                          counterexample=f"verification stopped at a limit: {error}\n")
+    converges = result.verdict == CONVERGES
     return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree, stale_picture=stale,
-                     verdict=result.verdict,
-                     figures=verification_figures(result),
-                     counterexample=("" if result.verdict == CONVERGES
-                                     else counterexample_text(result)),
-                     empty_region=result.verdict == CONVERGES
-                     and result.region_of_attraction == 0)
+                     verdict=result.verdict, figures=verification_figures(result),
+                     counterexample="" if converges else counterexample_text(result),
+                     empty_region=converges and result.region_of_attraction == 0,
+                     weakening_unneeded=bool(weakened) and converges
+                     and _converges_under_domain_regime(task, tree))
+
+
+def _converges_under_domain_regime(task: GroundTask, tree) -> bool:
+    try:
+        return verify(task, tree, regime_for(task.spec)).verdict == CONVERGES
+    except LimitReached:
+        return False
 
 
 def run_check(manifest: Manifest, on_tree: Callable[[TreeCheck], None] = lambda c: None

@@ -49,15 +49,22 @@ class _Replay:
         return choice
 
 
-def tick_outcomes(tick: Callable, world: int, memory) -> list[tuple[tuple[int, ...], Status, int, object]]:
-    """Every (choices, status, world', memory') one tick from (world, memory) can produce."""
-    replay = _Replay()
+def tick_outcomes(tick: Callable, world: int, memory, replay: _Replay | None = None
+                  ) -> list[tuple[tuple[int, ...], Status, int, object]]:
+    """Every (choices, status, world', memory') one tick from (world, memory) can produce.
+
+    `replay` may be passed in to be reused across calls (it is reset here)."""
+    replay = _Replay() if replay is None else replay
+    replay.prefix = []
     choose = replay.choose
     results = []
     while True:
         replay.made = made = []
         replay.sizes = sizes = []
         status, new_world, new_memory = tick(world, memory, choose)
+        if not made:
+            results.append(((), status, new_world, new_memory))
+            return results
         results.append((tuple(made), status, new_world, new_memory))
         j = len(made) - 1
         while j >= 0 and made[j] + 1 >= sizes[j]:
@@ -133,6 +140,7 @@ class _Explorer:
 
     def __init__(self, exe, task, with_disturbances: bool, max_configurations: int):
         self.tick = exe.tick
+        self.replay = _Replay()
         self.fresh = exe.initial_memory
         self.shift = len(task.atoms)
         self.limit = max_configurations
@@ -210,14 +218,21 @@ class _Explorer:
     def expand_ticks(self, node: int, c: int, depth: int) -> None:
         tick_target, tick_label = self.tick_target, self.tick_label
         self.tick_first[c] = len(tick_target)
-        outcomes = tick_outcomes(self.tick, self.world[c], self.memories[self.memory_id[c]])
+        outcomes = tick_outcomes(self.tick, self.world[c], self.memories[self.memory_id[c]],
+                                 self.replay)
         self.tick_count[c] = len(outcomes)
+        memory_ids, key_to_config, shift = self.memory_ids, self.key_to_config, self.shift
+        node_parent = self.node_parent
         for choices, status, w2, m2 in outcomes:
             label = self.label(choices) if choices else 0
             if status == _RUNNING:
-                c2 = self.config(w2, m2)
+                mid = memory_ids.get(m2)
+                c2 = None if mid is None else key_to_config.get(mid << shift | w2)
+                if c2 is None:
+                    c2 = self.config(w2, m2)
                 tick_target.append(c2)
-                self.discover(2 * c2 + 1, node, label, depth)
+                if node_parent[2 * c2 + 1] == UNSEEN:
+                    self.discover(2 * c2 + 1, node, label, depth)
             else:
                 tick_target.append(-1 - self.terminal(status, w2, node, label))
             tick_label.append(label)

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from btsynth.errors import InputError
 from btsynth.spec.instantiate import (GroundEffects, Instance, instantiate_disturbances,
                                       instantiate_skills)
-from btsynth.spec.model import EQUALITY, Atom, Literal, Spec
+from btsynth.spec.model import EQUALITY, Atom, Spec
 
 
 def _applicable(pre_pos: int, pre_neg: int, state: int) -> bool:

@@ -36,3 +36,12 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, inputs: tuple[str, 
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def refuse_input_as_output(path: str | os.PathLike, inputs: tuple[str, ...]) -> None:
+    """Raise the InputError `write_atomic` would, before any work is spent on the output."""
+    target = Path(path)
+    for source in inputs:
+        if Path(source).exists() and target.exists() and os.path.samefile(source, target):
+            raise InputError(f"output {target} is also an input; refusing to overwrite it",
+                             str(target))

@@ -82,6 +82,8 @@ class RunResult:
     start: str  # the start state, described
     final: str
     trace: tuple[TickRecord, ...] = ()
+    start_world: int = 0  # the same states as bitsets
+    final_world: int = 0
 
 
 @dataclass(frozen=True)
@@ -203,10 +205,10 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
             else:
                 outcome = SUCCESS if task.goal_holds(world) else FALSE_SUCCESS
             return RunResult(index, outcome, tick, task.describe(start), task.describe(world),
-                             tuple(records))
+                             tuple(records), start, world)
     session.halt()
     return RunResult(index, TIMEOUT, max_ticks, task.describe(start), task.describe(world),
-                     tuple(records))
+                     tuple(records), start, world)
 
 
 class ProgressBar:

@@ -84,7 +84,7 @@ class Verification:
     unrecoverable_states: int  # world states met in R from which the goal is unreachable
     unrecoverable_examples: tuple[str, ...] = ()
     tick_edges: int = 0
-    acyclic: bool = False
+    acyclic: bool | None = None  # tick graph on R acyclic; None: not computed (no convergence)
     details: tuple[tuple[str, str], ...] = field(default=())
 
     @property
@@ -204,17 +204,28 @@ def _recoverable_worlds(task: GroundTask, space: StateSpace, seen: set[int]) -> 
     return space.recoverable | recoverable(task, outside)
 
 
-def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
-             space: StateSpace) -> dict:
-    n = graph.size
-    worlds = graph.world
-    seen_worlds = set(worlds) | {t.world for t in graph.terminals}
-    rec = _recoverable_worlds(task, space, seen_worlds)
-    kinds = _classify_terminals(task, graph, rec)
-    goal_terminals = {t for t, term in enumerate(graph.terminals)
-                      if term.status == Status.SUCCESS and kinds[t] is None}
+@dataclass(frozen=True)
+class _TickFacts:
+    """What the tick edges of R say, before any counterexample is built."""
 
-    reaches_goal_seed, bad_terminal_source = [], {DEAD_END: [], FALSE_SUCCESS: []}
+    recoverable: frozenset[int]
+    terminal_kinds: tuple[str | None, ...]  # per terminal: DEAD_END, FALSE_SUCCESS or None
+    goal_terminals: frozenset[int]
+    sources: dict  # DEAD_END / FALSE_SUCCESS -> configurations with a tick into such a terminal
+    offsets: array  # reverse tick edges (CSR)
+    preds: array
+    good: bytearray  # c -> goal-SUCCESS reachable by ticks
+    doomed: bytearray  # c -> a dead end or false success reachable by ticks
+
+
+def _tick_facts(task: GroundTask, graph: ConfigGraph, space: StateSpace) -> _TickFacts:
+    n = graph.size
+    seen = set(graph.world) | {t.world for t in graph.terminals}
+    rec = _recoverable_worlds(task, space, seen)
+    kinds = _classify_terminals(task, graph, rec)
+    goal_terminals = frozenset(t for t, term in enumerate(graph.terminals)
+                               if term.status == Status.SUCCESS and kinds[t] is None)
+    goal_sources, sources = [], {DEAD_END: [], FALSE_SUCCESS: []}
     tick_target, tick_first, tick_count = graph.tick_target, graph.tick_first, graph.tick_count
     for c in range(n):
         f = tick_first[c]
@@ -222,39 +233,52 @@ def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
             if t < 0:
                 t = -1 - t
                 if t in goal_terminals:
-                    reaches_goal_seed.append(c)
+                    goal_sources.append(c)
                 elif kinds[t] is not None:
-                    bad_terminal_source[kinds[t]].append(c)
+                    sources[kinds[t]].append(c)
     offsets, preds = _reverse(n, tick_first, tick_count, tick_target)
-    good = _backward(reaches_goal_seed, offsets, preds, n)
-    terminal_sources = bad_terminal_source[DEAD_END] + bad_terminal_source[FALSE_SUCCESS]
-    doomed = _backward(terminal_sources, offsets, preds, n)
-    livelocked = [c for c in range(n) if worlds[c] in rec and not good[c] and not doomed[c]]
+    good = _backward(goal_sources, offsets, preds, n)
+    doomed = _backward(sources[DEAD_END] + sources[FALSE_SUCCESS], offsets, preds, n)
+    return _TickFacts(rec, tuple(kinds), goal_terminals, sources, offsets, preds, good, doomed)
 
-    bad = set(terminal_sources) | {c for c in range(n) if worlds[c] in rec and not good[c]}
-    region_worlds = _region(graph, bad, rec, offsets, preds)
 
+def _violations(exe, task: GroundTask, graph: ConfigGraph, facts: _TickFacts,
+                livelocked: list[int]) -> tuple[Violation, ...]:
     violations = []
     for kind in (DEAD_END, FALSE_SUCCESS):
-        ts = [t for t, k in enumerate(kinds) if k == kind]
-        if ts:
-            violations.append(_terminal_violation(exe, task, graph, kind, ts,
-                                                  len(bad_terminal_source[kind])))
+        terminals = [t for t, k in enumerate(facts.terminal_kinds) if k == kind]
+        if terminals:
+            violations.append(_terminal_violation(exe, task, graph, kind, terminals,
+                                                  len(facts.sources[kind])))
     if livelocked:
-        violations.append(_livelock_violation(exe, task, graph, livelocked, good))
-    counterexample = min((v.counterexample for v in violations), key=len, default=())
+        violations.append(_livelock_violation(exe, task, graph, livelocked))
+    return tuple(violations)
 
-    acyclic, longest = _longest_ticks(graph, goal_terminals, offsets, preds)
-    unrecoverable = sorted(w for w in seen_worlds if w not in rec)
+
+def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
+             space: StateSpace) -> dict:
+    facts = _tick_facts(task, graph, space)
+    rec, worlds, good = facts.recoverable, graph.world, facts.good
+    stuck = [c for c in range(graph.size) if not good[c] and worlds[c] in rec]
+    livelocked = [c for c in stuck if not facts.doomed[c]]
+    violations = _violations(exe, task, graph, facts, livelocked)
+    bad = set(facts.sources[DEAD_END]) | set(facts.sources[FALSE_SUCCESS]) | set(stuck)
+    region_worlds = _region(graph, bad, rec, facts.offsets, facts.preds)
+    acyclic, longest = (None, None) if violations else \
+        _longest_ticks(graph, facts.goal_terminals, facts.offsets, facts.preds)
+    seen = set(worlds) | {t.world for t in graph.terminals}
+    unrecoverable = sorted(w for w in seen if w not in rec)
     return dict(
         verdict=DOES_NOT_CONVERGE if violations else CONVERGES, regime=regime,
-        configurations=n, world_states=len(set(worlds)),
-        region_of_attraction=len(region_worlds), states_considered=len(set(worlds[c] for c in graph.starts)),
-        worst_case_ticks=longest if (acyclic and not violations) else None,
-        violations=tuple(violations), counterexample=counterexample,
+        configurations=graph.size, world_states=len(set(worlds)),
+        region_of_attraction=len(region_worlds),
+        states_considered=len({worlds[c] for c in graph.starts}),
+        worst_case_ticks=longest if acyclic else None,
+        violations=violations,
+        counterexample=min((v.counterexample for v in violations), key=len, default=()),
         unrecoverable_states=len(unrecoverable),
         unrecoverable_examples=tuple(task.describe(w) for w in unrecoverable[:5]),
-        tick_edges=len(tick_target), acyclic=acyclic)
+        tick_edges=len(graph.tick_target), acyclic=acyclic)
 
 
 def _region(graph: ConfigGraph, bad: set[int], rec: frozenset[int], offsets: array,
@@ -414,8 +438,8 @@ def _terminal_violation(exe, task: GroundTask, graph: ConfigGraph, kind: str,
     return Violation(kind, count, why, tuple(steps))
 
 
-def _livelock_violation(exe, task: GroundTask, graph: ConfigGraph, livelocked: list[int],
-                        good: bytearray) -> Violation:
+def _livelock_violation(exe, task: GroundTask, graph: ConfigGraph,
+                        livelocked: list[int]) -> Violation:
     def depth(c: int) -> int:
         ds = [graph.node_depth[node] for node in (2 * c, 2 * c + 1) if graph.node_depth[node] >= 0]
         return min(ds)

@@ -120,17 +120,6 @@ def _running_kids(kids: tuple[Compiled, ...], start: int = 0) -> tuple[tuple[int
                  if i >= start and k.slot is not None and k.halt is not None)
 
 
-def _halter(kids: tuple[Compiled, ...]) -> Callable[[list, object, int], None]:
-    """halt_after(m, c, i): halt every RUNNING child with index > i, in order."""
-    runnable = _running_kids(kids)
-
-    def halt_after(m: list, c, i: int) -> None:
-        for j, slot, halt in runnable:
-            if j > i and m[slot] & 1:
-                halt(m, c)
-    return halt_after
-
-
 def _halt_all(kids: tuple[Compiled, ...], slot: int, keep_mask: int = 0) -> HaltFn:
     runnable = tuple((k.slot, k.halt) for k in kids if k.slot is not None and k.halt is not None)
 
@@ -312,11 +301,22 @@ def _threshold(node: Node, key: str, n: int) -> int:
 
 def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
     ticks = tuple(k.tick for k in kids)
+    halts = tuple((k.slot, k.halt) if k.slot is not None and k.halt is not None else None
+                  for k in kids)
     n = len(ticks)
     need_success = _threshold(node, "success_count", n)
     need_failure = _threshold(node, "failure_count", n)
     full = (1 << n) - 1
-    halt_after = _halter(kids)
+    degenerate = need_success == 0 or need_failure == 0  # completes after the first child
+
+    def halt_unfinished(m: list, c, unfinished: int) -> None:
+        """Halt, in child order, the RUNNING children among the `unfinished` bit set."""
+        while unfinished:
+            low = unfinished & -unfinished
+            unfinished ^= low
+            entry = halts[low.bit_length() - 1]
+            if entry is not None and m[entry[0]] & 1:
+                entry[1](m, c)
 
     def tick(m: list, c) -> int:
         v = m[slot]
@@ -324,27 +324,35 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int) -> Compiled:
         failed = v >> (n + 1)
         n_success = succeeded.bit_count()
         n_failure = failed.bit_count()
-        for i in range(n):
-            bit = 1 << i
-            if not (succeeded | failed) & bit:
-                status = ticks[i](m, c)
-                if status == SUCCESS:
-                    succeeded |= bit
-                    n_success += 1
-                elif status == FAILURE:
-                    failed |= bit
-                    n_failure += 1
+        pending = full & ~(succeeded | failed)  # finished children are not ticked again
+        while pending:
+            bit = pending & -pending
+            pending ^= bit
+            status = ticks[bit.bit_length() - 1](m, c)
+            if status == SUCCESS:
+                succeeded |= bit
+                n_success += 1
+            elif status == FAILURE:
+                failed |= bit
+                n_failure += 1
+            elif not degenerate:
+                continue  # RUNNING changes no count: the thresholds cannot be met now
             if n_success >= need_success:
                 m[slot] = 0
-                halt_after(m, c, -1)
+                halt_unfinished(m, c, full & ~(succeeded | failed))
                 return SUCCESS
             if n - n_failure < need_success or n_failure == need_failure:
                 m[slot] = 0
-                halt_after(m, c, -1)
+                halt_unfinished(m, c, full & ~(succeeded | failed))
                 return FAILURE
         m[slot] = 1 | (succeeded << 1) | (failed << (n + 1))
         return RUNNING
-    return Compiled(tick, _halt_all(kids, slot), slot)
+
+    def halt(m: list, c) -> None:
+        v = m[slot]
+        m[slot] = 0
+        halt_unfinished(m, c, full & ~(((v >> 1) & full) | (v >> (n + 1))))
+    return Compiled(tick, halt, slot)
 
 
 def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: str) -> Compiled:

@@ -80,7 +80,12 @@ def _name_leaves(node: Node, counter: list[int]) -> Node:
     return replace(node, children=tuple(_name_leaves(c, counter) for c in node.children))
 
 
+def name_leaves(tree: Node) -> Node:
+    """The tree with its `C`/`A` leaves named L0, L1, ... in pre-order."""
+    return _name_leaves(tree, [0])
+
+
 def random_tree(rng: random.Random, size: int, builtin_leaves: bool = True,
                 actions: bool = True) -> Node:
     """A random tree of about `size` nodes (exactly `size`, counting SubTree nodes)."""
-    return _name_leaves(_Generator(rng, builtin_leaves, actions).tree(max(1, size)), [0])
+    return name_leaves(_Generator(rng, builtin_leaves, actions).tree(max(1, size)))

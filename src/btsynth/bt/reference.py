@@ -1,9 +1,9 @@
 """The real BehaviorTree.CPP v4 engine (through `behaviortreepy`) running our trees.
 
 Used by the differential test and the tick benchmark to check and measure our engine
-against the reference; needs the `test` extra (behaviortreepy). Leaves are Python callbacks
-registered per node kind; they receive the leaf's index (its pre-order number among the
-domain leaves, carried in the node's `name` as given by `leaf_labels`).
+against the reference; needs the `test` extra (behaviortreepy). Every domain leaf becomes
+its own registered node kind `L<i>` (i = its pre-order number among the domain leaves), whose
+Python callbacks receive i.
 """
 
 from __future__ import annotations
@@ -21,13 +21,15 @@ HaltedFn = Callable[[int], None]
 
 
 def leaf_labels(tree: Node) -> Node:
-    """The tree with every domain leaf stripped of ports and named `L<i>` (pre-order)."""
+    """The tree with every domain leaf i (pre-order) turned into a port-less node of kind
+    and name `L<i>`, so that each leaf gets its own registered callback."""
     counter = [0]
 
     def relabel(node: Node) -> Node:
         if node.kind not in BUILTINS and node.category in (Category.CONDITION, Category.ACTION):
             counter[0] += 1
-            return Node(node.kind, node.category, (), (), f"L{counter[0] - 1}")
+            label = f"L{counter[0] - 1}"
+            return Node(label, node.category, (), (), label)
         if not node.children:
             return node
         return replace(node, children=tuple(relabel(c) for c in node.children), meta=())
@@ -45,26 +47,21 @@ class ReferenceTree:
                         btcpp.NodeStatus.SUCCESS: Status.SUCCESS,
                         btcpp.NodeStatus.FAILURE: Status.FAILURE,
                         btcpp.NodeStatus.IDLE: Status.IDLE}
-        to_cpp = {int(Status.RUNNING): btcpp.NodeStatus.RUNNING,
-                  int(Status.SUCCESS): btcpp.NodeStatus.SUCCESS,
-                  int(Status.FAILURE): btcpp.NodeStatus.FAILURE}
+        to_cpp = (None, btcpp.NodeStatus.RUNNING, btcpp.NodeStatus.SUCCESS,
+                  btcpp.NodeStatus.FAILURE)  # indexed by our status value
         labelled = leaf_labels(tree)
-        kinds = {(n.kind, n.category) for n in labelled.walk()
-                 if n.kind not in BUILTINS and n.category in (Category.CONDITION, Category.ACTION)}
+        leaves = [n for n in labelled.walk()
+                  if n.kind not in BUILTINS and n.category in (Category.CONDITION, Category.ACTION)]
         factory = btcpp.BehaviorTreeFactory()
-
-        def index(node) -> int:
-            return int(node.name()[1:])
-
-        for kind, category in sorted(kinds, key=lambda kc: kc[0]):
-            if category is Category.CONDITION:
+        for index, leaf in enumerate(leaves):
+            if leaf.category is Category.CONDITION:
                 factory.register_simple_condition(
-                    kind, lambda node: to_cpp[int(condition(index(node)))])
+                    leaf.kind, lambda node, i=index: to_cpp[condition(i)])
             else:
                 factory.register_simple_stateful_action(
-                    kind, lambda node: to_cpp[int(start(index(node)))],
-                    lambda node: to_cpp[int(running(index(node)))],
-                    lambda node: halted(index(node)))
+                    leaf.kind, lambda node, i=index: to_cpp[start(i)],
+                    lambda node, i=index: to_cpp[running(i)],
+                    lambda node, i=index: halted(i))
         self._factory = factory  # keeps the callbacks alive with the tree
         self._tree = factory.create_tree_from_text(write_xml(labelled))
 

@@ -15,7 +15,7 @@ from btsynth.bt.control import RUNNING, Compiled, compile_program
 from btsynth.bt.nodes import Category, Node, Status
 from btsynth.bt.tick import STATUS
 
-Script = Callable[[int], int]  # leaf index -> status (Status or its int value)
+Script = Callable[[int], int]  # leaf index -> RUNNING / SUCCESS / FAILURE (Status or int)
 
 
 class _Context:
@@ -42,7 +42,7 @@ def _condition(index: int) -> Compiled:
     def tick(m: list, c: _Context) -> int:
         if c.log is not None:
             c.log.append(("tick", index))
-        return int(c.script(index))
+        return c.script(index)
     return Compiled(tick)
 
 
@@ -50,7 +50,7 @@ def _action(index: int, slot: int) -> Compiled:
     def tick(m: list, c: _Context) -> int:
         if c.log is not None:
             c.log.append(("running" if m[slot] else "start", index))
-        status = int(c.script(index))
+        status = c.script(index)
         m[slot] = 1 if status == RUNNING else 0
         return status
 

@@ -17,7 +17,7 @@ from unified_planning.io import PDDLReader
 from btsynth.errors import InputError
 from btsynth.spec.model import Spec, Where
 from btsynth.spec.source import line_of, read_text
-from btsynth.spec.up_bridge import planning_environment, from_problem
+from btsynth.spec.up_bridge import from_problem, not_supported, planning_environment
 
 SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")
 REFUSED_REQUIREMENTS = {
@@ -88,10 +88,9 @@ def _check_requirements(text: str, file: str) -> None:
             line = line_of(text, block.start(1) + token.start())
             if requirement in REFUSED_REQUIREMENTS:
                 name = REFUSED_REQUIREMENTS[requirement]
-                raise InputError(f"{name} ({requirement}) {'is' if name.endswith('ing') or name.startswith('ADL') else 'are'}"
-                                 f" not supported; btsynth reads STRIPS with"
-                                 f" {', '.join(SUPPORTED_REQUIREMENTS[1:])} and constants",
-                                 file, line)
+                raise InputError(f"{not_supported(f'{name} ({requirement})')}; btsynth reads"
+                                 f" STRIPS with {', '.join(SUPPORTED_REQUIREMENTS[1:])} and"
+                                 f" constants", file, line)
             if requirement not in SUPPORTED_REQUIREMENTS:
                 raise InputError(f"unknown PDDL requirement '{requirement}'; expected some of"
                                  f" {', '.join(SUPPORTED_REQUIREMENTS)}", file, line)

@@ -145,6 +145,12 @@ def _expression(literal: Literal, params, objects, fluents, env) -> FNode:
 # ---------------------------------------------------------------- UP Problem -> Spec
 
 
+def not_supported(feature: str) -> str:
+    """`numeric fluents are not supported`, `contingent planning is not supported`."""
+    singular = feature.split(" (")[0].endswith(("ing", "ADL"))
+    return f"{feature} {'is' if singular else 'are'} not supported"
+
+
 def check_kind(problem: Problem, file: str, locate_feature=None) -> None:
     """Refuse, by name, every problem feature outside STRIPS + typing + negation + equality."""
     refused = sorted(set(problem.kind.features) - ALLOWED_FEATURES,
@@ -153,9 +159,8 @@ def check_kind(problem: Problem, file: str, locate_feature=None) -> None:
         feature = refused[0]
         name = FEATURE_NAMES.get(feature, feature.lower().replace("_", " "))
         where = locate_feature(feature) if locate_feature else None
-        raise InputError(f"{name} {'is' if name.endswith('ing') else 'are'} not supported"
-                         f" (btsynth reads STRIPS with :typing, :negative-preconditions,"
-                         f" :equality and constants)", file, where)
+        raise InputError(f"{not_supported(name)} (btsynth reads STRIPS with :typing,"
+                         f" :negative-preconditions, :equality and constants)", file, where)
 
 
 def from_problem(problem: Problem, source: str, domain: str | None = None, locate=None,
@@ -175,9 +180,9 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     initial = tuple(sorted(_atom(k, source, None) for k, v in
                            problem.explicit_initial_values.items() if v.is_true()))
     goal = tuple(_literals(g, source, where("goal", "")) for g in problem.goals)
-    return Spec(domain=domain or problem.name, source=source, types=types, objects=objects, predicates=predicates,
-                skills=skills, initial=initial, goal=tuple(l for part in goal for l in part),
-                problem=problem.name)
+    return Spec(domain=domain or problem.name, source=source, types=types, objects=objects,
+                predicates=predicates, skills=skills, initial=initial,
+                goal=tuple(l for part in goal for l in part), problem=problem.name)
 
 
 def _predicate(fluent: Fluent, where: Where | None, source: str) -> Predicate:

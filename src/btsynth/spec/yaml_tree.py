@@ -73,6 +73,10 @@ def parse_yaml(text: str, file: str) -> YNode | None:
         context = f" ({error.context})" if error.context else ""
         raise InputError(f"YAML syntax error: {problem}{context}", file,
                          mark.line + 1 if mark else None) from None
+    except yaml.reader.ReaderError as error:  # a control character YAML does not allow
+        raise InputError(f"expected printable text, found the control character"
+                         f" #x{error.character:04x}", file,
+                         text.count("\n", 0, error.position) + 1) from None
     except yaml.YAMLError as error:
         raise InputError(f"YAML error: {error}", file) from None
     if root is None:

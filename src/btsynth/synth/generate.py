@@ -147,7 +147,7 @@ def _recovery_ends(task: GroundTask, achieve: tuple[Literal, ...], recovery: Cov
 
 # -- the planner method --------------------------------------------------------------------
 
-def _check_options(task: GroundTask, options: PlannerOptions) -> None:
+def _check_options(options: PlannerOptions) -> None:
     if options.shape not in SHAPES:
         raise InputError(f"--shape must be one of {', '.join(SHAPES)}, found '{options.shape}'")
     if options.complete and options.shape != "rldc":
@@ -166,7 +166,7 @@ def _mission_tree(task: GroundTask, options: PlannerOptions, plans) -> Node:
 
 def synthesize_planner(task: GroundTask, options: PlannerOptions = PlannerOptions()) -> Synthesis:
     """The planner method: plan, shape, cover (optionally), add contingencies."""
-    _check_options(task, options)
+    _check_options(options)
     began = time.monotonic()
     deadline = Deadline.after(options.timeout)
     first = planners.plan(task, engine=options.engine, timeout=deadline.left(options.engine))
@@ -190,12 +190,17 @@ def synthesize_planner(task: GroundTask, options: PlannerOptions = PlannerOption
     if recoveries:
         tree = _with_contingencies(task, tree, recoveries)
         calls += sum(c.planner_calls for c, _ in recoveries.values())
-    details = (("planner", options.engine), ("shape", options.shape),
-               ("plan", "; ".join(s.name for s in first.steps)),
-               ("plan_length", str(len(first.steps))), ("plans", str(len(plans))),
-               ("planner_calls", str(calls)), ("unrecoverable_states", str(unrecoverable)),
-               ("optimal", "yes" if first.optimal else "no"))
+    details = _details(options, first, len(plans), calls, unrecoverable)
     return Synthesis("planner", tree, time.monotonic() - began, details)
+
+
+def _details(options: PlannerOptions, first: planners.Plan, plans: int, calls: int,
+             unrecoverable: int) -> tuple[tuple[str, str], ...]:
+    return (("planner", options.engine), ("shape", options.shape),
+            ("plan", "; ".join(s.name for s in first.steps)),
+            ("plan_length", str(len(first.steps))), ("plans", str(plans)),
+            ("planner_calls", str(calls)), ("unrecoverable_states", str(unrecoverable)),
+            ("optimal", "yes" if first.optimal else "no"))
 
 
 def _recovery_tree(task: GroundTask, achieve: tuple[Literal, ...], covering: Covering) -> Node:

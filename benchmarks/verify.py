@@ -1,0 +1,97 @@
+"""Verifier speed: configurations per second and seconds, per domain and per size.
+
+    python benchmarks/verify.py                 # shipped domains, blocksworld 4-7 --from all
+    python benchmarks/verify.py --blocks 4 5 6  # choose the blocksworld sizes
+    python benchmarks/verify.py --repeat 3      # best of 3 runs per row
+
+Trees come from backward chaining (`btsynth generate --method backchain`), the fastest
+generator, so that the table measures the verifier. Times are wall-clock on this machine; the
+verifier is single-threaded. Targets: >= 100,000 configurations/s, and blocksworld with
+6 blocks from all states in under 10 s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from catalogue import ALL_DOMAINS, domain_id  # noqa: E402
+from families import blocksworld, write_pair  # noqa: E402
+
+from btsynth.ground import ground  # noqa: E402
+from btsynth.regime import regime_for  # noqa: E402
+from btsynth.spec.load import load_domain  # noqa: E402
+from btsynth.synth.generate import Request, generate  # noqa: E402
+from btsynth.verify import verify  # noqa: E402
+
+
+@dataclass(frozen=True)
+class Row:
+    name: str
+    start: str
+    verdict: str
+    configurations: int
+    world_states: int
+    seconds: float
+
+    @property
+    def rate(self) -> float:
+        return self.configurations / self.seconds if self.seconds > 0 else float("inf")
+
+
+def measure(name: str, paths: list[str], start: str, repeat: int) -> Row:
+    task = ground(load_domain(paths))
+    tree = generate(task, Request(method="backchain")).tree
+    regime = regime_for(task.spec, start)
+    best = None
+    for _ in range(repeat):
+        began = time.perf_counter()
+        result = verify(task, tree, regime)
+        seconds = time.perf_counter() - began
+        if best is None or seconds < best[1]:
+            best = (result, seconds)
+    result, seconds = best
+    return Row(name, start, result.verdict, result.configurations, result.world_states, seconds)
+
+
+def rows(blocks: list[int], repeat: int, directory: Path):
+    for paths in ALL_DOMAINS:
+        for start in ("init", "all"):
+            yield measure(domain_id(paths), [str(p) for p in paths], start, repeat)
+    for n in blocks:
+        domain, problem = write_pair(blocksworld(n), directory / f"blocks{n}")
+        yield measure(f"blocksworld {n} blocks", [str(domain), str(problem)], "all", repeat)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--blocks", type=int, nargs="*", default=[4, 5, 6, 7])
+    parser.add_argument("--repeat", type=int, default=1)
+    args = parser.parse_args(argv)
+    header = f"{'domain':<28} {'from':<5} {'verdict':<18} {'configs':>9} {'states':>8} " \
+             f"{'seconds':>8} {'configs/s':>10}"
+    print(header)
+    print("-" * len(header))
+    total_configs, total_seconds = 0, 0.0
+    with tempfile.TemporaryDirectory() as tmp:
+        for row in rows(args.blocks, args.repeat, Path(tmp)):
+            total_configs += row.configurations
+            total_seconds += row.seconds
+            print(f"{row.name:<28} {row.start:<5} {row.verdict:<18} {row.configurations:>9} "
+                  f"{row.world_states:>8} {row.seconds:>8.3f} {row.rate:>10,.0f}", flush=True)
+    print("-" * len(header))
+    print(f"{'all rows':<53} {total_configs:>9} {'':>8} {total_seconds:>8.3f} "
+          f"{total_configs / total_seconds:>10,.0f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
