@@ -28,9 +28,9 @@ def register(sub) -> None:
     p.add_argument("--runs", type=int, default=200, help="Monte-Carlo runs (default 200)")
     p.add_argument("--seed", type=int, default=1, help="Monte-Carlo seed (default 1)")
     p.add_argument("--from", dest="start", choices=("init", "all"), default="all",
-                   help="where verification starts (default all: every reachable world "
-                        "state, so that the region of attraction says something); the "
-                        "Monte-Carlo runs start where the domain's verify: block says")
+                   help="start states of the region of attraction (default all: every "
+                        "reachable world state); verdicts, worst-case ticks and Monte-Carlo "
+                        "runs start where the domain's verify: block says (default init)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(run=run)
 

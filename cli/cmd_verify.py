@@ -52,10 +52,10 @@ def format_verification(result) -> str:
              f"region of attraction: {result.region_of_attraction} of "
              f"{result.states_considered} start state(s)",
              f"unrecoverable states met: {result.unrecoverable_states}"]
-    if result.converges:
-        ticks = result.worst_case_ticks
-        lines.append("worst-case ticks to goal: "
-                     + (str(ticks) if ticks is not None else "unbounded, fair"))
+    ticks = result.worst_case_ticks
+    lines.append("worst-case ticks to goal: " + (
+        str(ticks) if ticks is not None else "unbounded, fair" if result.converges
+        else "n/a (the tree does not converge)"))
     lines.append(f"time: {result.seconds:.3f} s")
     for violation in result.violations:
         lines.append(f"violation: {violation.kind} ({violation.count} found)")

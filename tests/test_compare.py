@@ -45,7 +45,7 @@ def two_rooms_task():
 def test_json_has_every_method_and_key(two_rooms_json):
     report, _ = two_rooms_json
     assert report["domain"] == "two_rooms"
-    assert (report["start"], report["simulation_start"]) == ("all", "init")
+    assert (report["mission_start"], report["region_start"]) == ("init", "all")
     assert (report["runs"], report["seed"]) == (RUNS, SEED)
     assert list(report["methods"]) == ["backchain", "planner", "sequence"]
     keys = {"synthesis_seconds", "nodes", "depth", "conditions", "actions", "verdicts",
@@ -70,11 +70,13 @@ def test_json_figures_match_separately_computed_ones(two_rooms_json, two_rooms_t
                                  and n.kind not in BUILTINS)
     assert got["synthesis_seconds"] > 0
     for name, (failures, disturbances) in REGIMES.items():
-        result = verify(two_rooms_task, tree, Regime("all", failures, disturbances))
-        assert got["verdicts"][name] == result.verdict
-        assert got["region_of_attraction"][name] == result.region_of_attraction
-        assert got["states_considered"][name] == result.states_considered
-        assert got["worst_case_ticks"][name] == result.worst_case_ticks
+        mission = verify(two_rooms_task, tree, Regime("init", failures, disturbances))
+        region = verify(two_rooms_task, tree, Regime("all", failures, disturbances))
+        assert got["verdicts"][name] == mission.verdict
+        assert got["worst_case_ticks"][name] == mission.worst_case_ticks
+        assert got["region_of_attraction"][name] == region.region_of_attraction
+        assert got["states_considered"][name] == region.states_considered
+        assert got["region_verdicts"][name] == region.verdict
     both = Regime("init", "declared", "declared")  # two_rooms' verify: block starts at init
     runs = simulate(OurEngine(tree, two_rooms_task, both), two_rooms_task, both, runs=RUNS,
                     seed=SEED)
@@ -99,7 +101,7 @@ def test_markdown_and_plot_are_written(two_rooms_json):
     assert markdown.startswith("# Comparison: two_rooms")
     for title in ("backward chaining", "planner RLDC", "good-weather sequence"):
         assert title in markdown
-    assert "| region of attraction (both) |" in markdown
+    assert "| region of attraction (both, from all) |" in markdown
     assert paths["plot"].read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
 
 
@@ -109,7 +111,7 @@ def test_text_table_is_aligned(two_rooms_task):
     table = lines[2:]
     assert "backward chaining" in table[0] and set(table[1]) <= {"-", " "}
     assert all(len(line) <= len(table[1]) for line in table)
-    assert any(line.startswith("verdict (both)") for line in table)
+    assert any(line.startswith("verdict (both, from init)") for line in table)
 
 
 def test_compare_is_deterministic_apart_from_timings(two_rooms_task):

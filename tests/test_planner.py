@@ -23,12 +23,12 @@ def _replays(task, steps) -> bool:
     return task.goal_holds(state)
 
 
-@pytest.mark.parametrize("engine", ["fast-downward", "pyperplan"])
 @pytest.mark.parametrize("paths", ALL_DOMAINS, ids=domain_id)
-def test_engine_plans_reach_the_goal_in_the_ground_task(paths, engine):
+def test_pyperplan_plans_reach_the_goal_in_the_ground_task(paths):
+    """(fast-downward's plans for every domain are replayed in test_rldc_replay.py.)"""
     task = load_task(paths)
-    found = planners.plan(task, engine=engine, timeout=60)
-    assert found.engine == engine and found.start == task.initial
+    found = planners.plan(task, engine="pyperplan", timeout=60)
+    assert found.engine == "pyperplan" and found.start == task.initial
     assert _replays(task, found.steps)
 
 

@@ -172,3 +172,11 @@ def test_pick_and_place_rldc_tree_reaches_the_goal():
     # each completed step returns SUCCESS from its fallback branch; ticking goes on
     assert statuses == [R, S, R, R, S, S]  # Pick 1+1, MoveTo 2+1, Place 0
     assert TASK.goal_holds(world) and memory == exe.initial_memory
+
+
+def test_absurdly_deep_tree_is_an_input_error():
+    node = cond("hand_empty")
+    for _ in range(450):
+        node = control("ForceSuccess", node)
+    with pytest.raises(InputError, match="nested deeper"):
+        compile_tree(node, TASK)

@@ -222,3 +222,21 @@ def test_json_has_the_contract_keys(conflict):
         assert key in data
     assert data["verdict"] == DOES_NOT_CONVERGE
     assert data["counterexample"][0]["event"] == "tick"
+
+
+def test_regime_defaults_spec_block_and_flags(conflict, two_rooms):
+    from btsynth.errors import InputError
+
+    assert regime_for(conflict.spec) == Regime("init", "none", "none")  # its verify: block
+    assert regime_for(conflict.spec, failures="any") == Regime("init", "any", "none")
+    assert regime_for(two_rooms.spec, start="all").start == "all"
+    with pytest.raises(InputError, match="failures regime must be one of"):
+        Regime("init", "sometimes", "none")
+
+
+def test_plain_pddl_pair_declares_nothing():
+    from catalogue import pddl_pair
+
+    task = ground(load_domain([str(p) for p in pddl_pair("blocksworld", "sussman")]))
+    assert regime_for(task.spec) == Regime()
+    assert not task.disturbances and not any(s.failures for s in task.skills)

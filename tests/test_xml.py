@@ -163,3 +163,10 @@ def test_writer_refuses_one_kind_with_two_signatures():
     b = Node("RobotAt", Category.CONDITION, ports=(("x", "goal"),))
     with pytest.raises(ValueError, match="two different signatures"):
         write_xml(control("Sequence", a, b))
+
+
+def test_absurdly_deep_nesting_is_an_input_error():
+    body = "<Inverter>" * 450 + "<HandEmpty/>" + "</Inverter>" * 450
+    with pytest.raises(InputError, match="depth|deeper") as caught:
+        read_xml_text(_doc(body), "deep.xml")
+    assert caught.value.line == 3

@@ -77,12 +77,14 @@ COMPARED: tuple[CompareMethod, ...] = (
 
 @dataclass(frozen=True)
 class RegimeResult:
+    """One tree under one regime: the mission's verdict and the region of attraction."""
+
     regime: str
-    verdict: str  # converges | does_not_converge | limit_reached
-    region_of_attraction: int | None
-    states_considered: int | None
-    worst_case_ticks: int | None  # None: unbounded (fair), or unknown when verdict is a limit
-    configurations: int | None
+    verdict: str  # from the mission start: converges | does_not_converge | limit_reached
+    worst_case_ticks: int | None  # from the mission start; None: unbounded (fair), or no figure
+    region_of_attraction: int | None  # start states of the region start that converge
+    states_considered: int | None  # start states of the region start
+    region_verdict: str  # from the region start
 
 
 @dataclass(frozen=True)
@@ -118,11 +120,15 @@ class MethodReport:
 
 @dataclass(frozen=True)
 class Settings:
-    """Where verification starts (`all` by default, so that regions of attraction say
-    something), and the seeded Monte-Carlo runs (from the domain's own start, default init)."""
+    """Where runs start, and the seeded Monte-Carlo runs.
 
-    start: str = "all"
-    simulation_start: str = "init"
+    The mission start (the domain's `verify:` block, default init) gives the verdicts, the
+    worst-case ticks and the Monte-Carlo runs; the region start (default all: every reachable
+    world state) gives the region of attraction, so that it says more than 0/1 or 1/1.
+    """
+
+    mission_start: str = "init"
+    region_start: str = "all"
     runs: int = 200
     seed: int = 1
 
@@ -151,20 +157,27 @@ def tree_figures(tree: Node) -> TreeFigures:
     return TreeFigures(size(tree), depth(tree), conditions, actions)
 
 
-def verify_under(task: GroundTask, tree: Node, start: str, failures: str,
-                 disturbances: str):
-    """The verifier's `Verification` of `tree` under one regime."""
-    return verify(task, tree, Regime(start=start, failures=failures, disturbances=disturbances))
-
-
-def regime_result(task: GroundTask, tree: Node, start: str, regime: RegimeSpec) -> RegimeResult:
+def verify_under(task: GroundTask, tree: Node, start: str, regime: RegimeSpec):
+    """The verifier's `Verification` of `tree` under one regime, or None at a search limit."""
     try:
-        result = verify_under(task, tree, start, regime.failures, regime.disturbances)
+        return verify(task, tree, Regime(start=start, failures=regime.failures,
+                                         disturbances=regime.disturbances))
     except LimitReached:
-        return RegimeResult(regime.name, LIMIT, None, None, None, None)
-    worst = result.worst_case_ticks if isinstance(result.worst_case_ticks, int) else None
-    return RegimeResult(regime.name, result.verdict, result.region_of_attraction,
-                        result.states_considered, worst, result.configurations)
+        return None
+
+
+def regime_result(task: GroundTask, tree: Node, settings: Settings,
+                  regime: RegimeSpec) -> RegimeResult:
+    mission = verify_under(task, tree, settings.mission_start, regime)
+    region = mission if settings.region_start == settings.mission_start \
+        else verify_under(task, tree, settings.region_start, regime)
+    return RegimeResult(
+        regime.name,
+        verdict=mission.verdict if mission else LIMIT,
+        worst_case_ticks=mission.worst_case_ticks if mission else None,
+        region_of_attraction=region.region_of_attraction if region else None,
+        states_considered=region.states_considered if region else None,
+        region_verdict=region.verdict if region else LIMIT)
 
 
 def monte_carlo(task: GroundTask, tree: Node, start: str, runs: int, seed: int,
@@ -188,9 +201,9 @@ def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
     results = []
     for regime in REGIMES:
         progress(f"{method.key}: verifying ({regime.name})")
-        results.append(regime_result(task, synthesis.tree, settings.start, regime))
+        results.append(regime_result(task, synthesis.tree, settings, regime))
     progress(f"{method.key}: simulating {settings.runs} runs (seed {settings.seed})")
-    rate, mean = monte_carlo(task, synthesis.tree, settings.simulation_start, settings.runs,
+    rate, mean = monte_carlo(task, synthesis.tree, settings.mission_start, settings.runs,
                              settings.seed, SIMULATION_REGIME)
     return MethodReport(method.key, method.title, "", seconds, tree_figures(synthesis.tree),
                         tuple(results), rate, mean, tuple(synthesis.details))
@@ -205,12 +218,13 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
             progress: Progress = lambda message: None) -> CompareReport:
     """Every method of `COMPARED` on one ground task.
 
-    Verification starts from `start` (default every reachable world state); the Monte-Carlo
-    runs start where the domain's `verify:` block says (default the initial state).
+    Verdicts, worst-case ticks and the Monte-Carlo runs start where the domain's `verify:`
+    block says (default the initial state); the region of attraction is measured from
+    `start` (default every reachable world state).
     """
     if runs < 1:
         raise InputError(f"--runs: expected at least 1 run, found {runs}")
-    settings = Settings(Regime(start=start).start, regime_for(task.spec).start, runs, seed)
+    settings = Settings(regime_for(task.spec).start, Regime(start=start).start, runs, seed)
     methods = tuple(method_report(task, m, settings, progress) for m in COMPARED)
     return CompareReport(task.spec.domain, task.spec.source, settings, methods)
 
@@ -222,8 +236,8 @@ def as_json(report: CompareReport) -> dict:
     return {
         "domain": report.domain,
         "source": report.source,
-        "start": report.settings.start,
-        "simulation_start": report.settings.simulation_start,
+        "mission_start": report.settings.mission_start,
+        "region_start": report.settings.region_start,
         "runs": report.settings.runs,
         "seed": report.settings.seed,
         "regimes": {r.name: {"failures": r.failures, "disturbances": r.disturbances}
@@ -254,6 +268,7 @@ def _method_json(method: MethodReport) -> dict:
         "region_of_attraction": _per_regime(method, "region_of_attraction"),
         "states_considered": _per_regime(method, "states_considered"),
         "worst_case_ticks": _per_regime(method, "worst_case_ticks"),
+        "region_verdicts": _per_regime(method, "region_verdict"),
         "mean_ticks": method.mean_ticks,
         "success_rate": method.success_rate,
         "details": dict(method.details),
@@ -300,28 +315,31 @@ def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
     row("depth", lambda m: str(m.figures.depth))
     row("conditions", lambda m: str(m.figures.conditions))
     row("actions", lambda m: str(m.figures.actions))
+    mission, region = report.settings.mission_start, report.settings.region_start
     for regime in REGIMES:
-        row(f"verdict ({regime.name})", lambda m, r=regime.name: _verdict_cell(m.regime(r)))
+        row(f"verdict ({regime.name}, from {mission})",
+            lambda m, r=regime.name: _verdict_cell(m.regime(r)))
     for regime in REGIMES:
-        row(f"region of attraction ({regime.name})",
+        row(f"region of attraction ({regime.name}, from {region})",
             lambda m, r=regime.name: _roa_cell(m.regime(r)))
     for regime in REGIMES:
-        row(f"worst-case ticks ({regime.name})",
+        row(f"worst-case ticks ({regime.name}, from {mission})",
             lambda m, r=regime.name: _ticks_cell(m.regime(r)))
     sim = SIMULATION_REGIME.name
-    row(f"mean ticks to goal ({sim}, Monte-Carlo)",
+    row(f"mean ticks to goal ({sim}, Monte-Carlo from {mission})",
         lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success")
-    row(f"success rate ({sim}, Monte-Carlo)", lambda m: f"{100 * m.success_rate:.1f}%")
+    row(f"success rate ({sim}, Monte-Carlo from {mission})",
+        lambda m: f"{100 * m.success_rate:.1f}%")
     return rows
 
 
 def _heading(report: CompareReport) -> str:
     settings = report.settings
     starts = {"all": "every reachable world state", "init": "the initial state"}
-    return (f"{report.domain}: verified from {starts[settings.start]}; Monte-Carlo "
-            f"{settings.runs} runs from {starts[settings.simulation_start]}, seed "
-            f"{settings.seed}, under {SIMULATION_REGIME.name} (declared failures and "
-            f"disturbances)")
+    return (f"{report.domain}: verdicts, worst-case ticks and {settings.runs} Monte-Carlo runs "
+            f"(seed {settings.seed}; under {SIMULATION_REGIME.name}) from "
+            f"{starts[settings.mission_start]}; region of attraction out of "
+            f"{starts[settings.region_start]}")
 
 
 def as_text(report: CompareReport) -> str:
@@ -383,7 +401,7 @@ def plot_png(report: CompareReport) -> bytes:
         roa_axes.set_xticks(range(len(groups)), groups)
         roa_axes.set_ylim(0, 110)
         roa_axes.set_ylabel("% of world states considered / of runs")
-        roa_axes.set_title(f"Region of attraction per regime (from {report.settings.start}), "
+        roa_axes.set_title(f"Region of attraction per regime (from {report.settings.region_start}), "
                            "and Monte-Carlo success")
 
         measures = ("nodes", "conditions", "actions", "depth")

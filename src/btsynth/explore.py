@@ -13,8 +13,9 @@ configurations; the flag only keeps impossible runs (two disturbances in a row) 
 Storage is compact: memories are interned (one id per distinct memory), a configuration is an
 int key `memory_id << n_atoms | world` mapped to a dense id, and everything per
 configuration or per edge lives in `array('i')` columns. Measured with tracemalloc on
-blocksworld (6 blocks, `--from all`, about 80 k configurations), the graph costs roughly
-200-250 bytes per configuration, most of it the key dictionary.
+blocksworld from all states (6 blocks: 8,565 configurations; 7 blocks: 90,278), the graph
+keeps 140-190 bytes per configuration, with a peak of about 350 bytes per configuration
+during the search (dictionary growth); the key dictionary and the world ints dominate.
 """
 
 from __future__ import annotations
@@ -227,9 +228,13 @@ class _Explorer:
             label = self.label(choices) if choices else 0
             if status == _RUNNING:
                 mid = memory_ids.get(m2)
-                c2 = None if mid is None else key_to_config.get(mid << shift | w2)
+                if mid is None:
+                    mid = memory_ids[m2] = len(self.memories)
+                    self.memories.append(m2)
+                key = mid << shift | w2
+                c2 = key_to_config.get(key)
                 if c2 is None:
-                    c2 = self.config(w2, m2)
+                    c2 = self.new_config(key, w2, mid)
                 tick_target.append(c2)
                 if node_parent[2 * c2 + 1] == UNSEEN:
                     self.discover(2 * c2 + 1, node, label, depth)

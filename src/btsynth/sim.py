@@ -70,7 +70,8 @@ class TickRecord:
         if self.disturbance is not None:
             dchanges = [f"+{a}" for a in self.disturbance_added] + \
                        [f"-{a}" for a in self.disturbance_removed]
-            line += f"\n           disturbance {self.disturbance}: {' '.join(dchanges) or 'no change'}"
+            shown = " ".join(dchanges) or "no change"
+            line += f"\n           disturbance {self.disturbance}: {shown}"
         return line
 
 

@@ -9,6 +9,7 @@ and the states from which the goal can still be reached with the domain's skills
 
 from __future__ import annotations
 
+import heapq
 from collections import deque
 from dataclasses import dataclass
 from typing import Iterable
@@ -97,3 +98,64 @@ def reachable_states(task: GroundTask, failures: str = "none",
 def recoverable(task: GroundTask, states: Iterable[int]) -> frozenset[int]:
     """Those of `states` (and of their successors) from which the skills can reach the goal."""
     return state_space(task, "none", False, states).recoverable
+
+
+class Recoverability:
+    """Is the goal reachable from a state with the domain's skills? Memoised per state.
+
+    With a `space` (the whole reachable state space, as `--from all` computes anyway) a state
+    of that space is looked up; any other state is decided by a best-first search towards
+    the goal (fewest unsatisfied goal literals first). A search that finds the goal, or a
+    state already known to be recoverable, marks its path recoverable; a search that runs out
+    of states has explored a set closed under the skills without a goal state, so every state
+    it saw is unrecoverable. Exact either way, and cheap from `--from init` on large domains,
+    where enumerating the whole state space would not be.
+    """
+
+    def __init__(self, task: GroundTask, space: StateSpace | None = None):
+        self.task = task
+        self.space = space
+        self.space_states = frozenset(space.states) if space is not None else frozenset()
+        self.successors = Successors(skill_moves(task))
+        self.good: set[int] = set()
+        self.bad: set[int] = set()
+
+    def __contains__(self, state: int) -> bool:
+        return self.recoverable(state)
+
+    def recoverable(self, state: int) -> bool:
+        if self.space is not None and state in self.space.recoverable:
+            return True
+        if state in self.good:
+            return True
+        if state in self.bad or self.task.goal_impossible:
+            return False
+        if state in self.space_states:
+            return False
+        return self._search(state)
+
+    def _distance(self, state: int) -> int:
+        task = self.task
+        return bin((task.goal_pos & ~state) | (task.goal_neg & state)).count("1")
+
+    def _search(self, state: int) -> bool:
+        task, good, bad = self.task, self.good, self.bad
+        parent: dict[int, int | None] = {state: None}
+        heap = [(self._distance(state), 0, state)]
+        pushed = 1
+        while heap:
+            _, _, current = heapq.heappop(heap)
+            if current in good or task.goal_holds(current) or (
+                    self.space is not None and current in self.space.recoverable):
+                node: int | None = current
+                while node is not None:
+                    good.add(node)
+                    node = parent[node]
+                return True
+            for nxt in self.successors(current):
+                if nxt not in parent and nxt not in bad:
+                    parent[nxt] = current
+                    heapq.heappush(heap, (self._distance(nxt), pushed, nxt))
+                    pushed += 1
+        bad.update(parent)
+        return False

@@ -11,7 +11,8 @@ configurations (`explore.py`), and decides:
 The tree converges when there is none of them. Each violation comes with the shortest run
 from a start configuration that shows it (re-enacted tick by tick with the recorded choices,
 so every step says which action was ticked and with which outcome). Speed and memory: see
-`explore.py` (about 200-250 bytes per configuration; the tick engine dominates the time).
+`explore.py` (140-190 bytes per configuration kept, about 350 at the peak; the tick engine
+takes about half of the time).
 """
 
 from __future__ import annotations
@@ -19,14 +20,14 @@ from __future__ import annotations
 import time
 from array import array
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.bt.tick import compile_tree
 from btsynth.explore import ConfigGraph, NO_PARENT, explore, replay_choices
 from btsynth.ground import GroundTask
 from btsynth.regime import Regime
-from btsynth.statespace import StateSpace, reachable_states, recoverable, state_space
+from btsynth.statespace import Recoverability, StateSpace, reachable_states, state_space
 
 CONVERGES = "converges"
 DOES_NOT_CONVERGE = "does_not_converge"
@@ -85,7 +86,6 @@ class Verification:
     unrecoverable_examples: tuple[str, ...] = ()
     tick_edges: int = 0
     acyclic: bool | None = None  # tick graph on R acyclic; None: not computed (no convergence)
-    details: tuple[tuple[str, str], ...] = field(default=())
 
     @property
     def converges(self) -> bool:
@@ -139,10 +139,13 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
                       began: float | None = None) -> Verification:
     """`verify` for an already compiled tree (anything with the `compile_tree` interface)."""
     began = time.perf_counter() if began is None else began
-    space = regime_space(task, regime)
-    starts = space.states if regime.start == "all" else (task.initial,)
+    if regime.start == "all":
+        space = regime_space(task, regime)
+        starts, recoverability = space.states, Recoverability(task, space)
+    else:
+        starts, recoverability = (task.initial,), Recoverability(task)
     graph = explore(exe, task, starts, regime.with_disturbances, max_configurations)
-    result = _analyse(exe, task, regime, graph, space)
+    result = _analyse(exe, task, regime, graph, recoverability)
     seconds = time.perf_counter() - began
     return Verification(seconds=seconds, **result)
 
@@ -185,7 +188,8 @@ def _backward(seeds, offsets: array, preds: array, n: int) -> bytearray:
     return marked
 
 
-def _classify_terminals(task: GroundTask, graph: ConfigGraph, rec: frozenset[int]) -> list[str | None]:
+def _classify_terminals(task: GroundTask, graph: ConfigGraph,
+                        rec: Recoverability) -> list[str | None]:
     kinds: list[str | None] = []
     for term in graph.terminals:
         if term.status == Status.SUCCESS:
@@ -195,20 +199,11 @@ def _classify_terminals(task: GroundTask, graph: ConfigGraph, rec: frozenset[int
     return kinds
 
 
-def _recoverable_worlds(task: GroundTask, space: StateSpace, seen: set[int]) -> frozenset[int]:
-    """Recoverable states among `seen`; the space covers them all unless an executable
-    reaches states the domain cannot (then their recoverability is computed on top)."""
-    outside = seen.difference(space.states)
-    if not outside:
-        return space.recoverable
-    return space.recoverable | recoverable(task, outside)
-
-
 @dataclass(frozen=True)
 class _TickFacts:
     """What the tick edges of R say, before any counterexample is built."""
 
-    recoverable: frozenset[int]
+    recoverable: Recoverability
     terminal_kinds: tuple[str | None, ...]  # per terminal: DEAD_END, FALSE_SUCCESS or None
     goal_terminals: frozenset[int]
     sources: dict  # DEAD_END / FALSE_SUCCESS -> configurations with a tick into such a terminal
@@ -218,10 +213,8 @@ class _TickFacts:
     doomed: bytearray  # c -> a dead end or false success reachable by ticks
 
 
-def _tick_facts(task: GroundTask, graph: ConfigGraph, space: StateSpace) -> _TickFacts:
+def _tick_facts(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> _TickFacts:
     n = graph.size
-    seen = set(graph.world) | {t.world for t in graph.terminals}
-    rec = _recoverable_worlds(task, space, seen)
     kinds = _classify_terminals(task, graph, rec)
     goal_terminals = frozenset(t for t, term in enumerate(graph.terminals)
                                if term.status == Status.SUCCESS and kinds[t] is None)
@@ -256,18 +249,23 @@ def _violations(exe, task: GroundTask, graph: ConfigGraph, facts: _TickFacts,
 
 
 def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
-             space: StateSpace) -> dict:
-    facts = _tick_facts(task, graph, space)
-    rec, worlds, good = facts.recoverable, graph.world, facts.good
-    stuck = [c for c in range(graph.size) if not good[c] and worlds[c] in rec]
+             rec: Recoverability) -> dict:
+    """Verdict and figures. Recoverability is only asked of the world states where it
+    matters: where the root fails, and where goal-SUCCESS is out of reach by ticks (a
+    configuration that reaches goal-SUCCESS is in a state the goal is reachable from)."""
+    facts = _tick_facts(task, graph, rec)
+    worlds, good = graph.world, facts.good
+    blocked = [c for c in range(graph.size) if not good[c]]
+    stuck = [c for c in blocked if worlds[c] in rec]
     livelocked = [c for c in stuck if not facts.doomed[c]]
     violations = _violations(exe, task, graph, facts, livelocked)
     bad = set(facts.sources[DEAD_END]) | set(facts.sources[FALSE_SUCCESS]) | set(stuck)
-    region_worlds = _region(graph, bad, rec, facts.offsets, facts.preds)
+    region_worlds = _region(graph, bad, good, facts.offsets, facts.preds)
     acyclic, longest = (None, None) if violations else \
         _longest_ticks(graph, facts.goal_terminals, facts.offsets, facts.preds)
-    seen = set(worlds) | {t.world for t in graph.terminals}
-    unrecoverable = sorted(w for w in seen if w not in rec)
+    asked = {worlds[c] for c in blocked} | {t.world for t in graph.terminals
+                                             if t.status == Status.FAILURE}
+    unrecoverable = sorted(w for w in asked if w not in rec)
     return dict(
         verdict=DOES_NOT_CONVERGE if violations else CONVERGES, regime=regime,
         configurations=graph.size, world_states=len(set(worlds)),
@@ -281,9 +279,10 @@ def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
         tick_edges=len(graph.tick_target), acyclic=acyclic)
 
 
-def _region(graph: ConfigGraph, bad: set[int], rec: frozenset[int], offsets: array,
+def _region(graph: ConfigGraph, bad: set[int], good: bytearray, offsets: array,
             preds: array) -> set[int]:
-    """Start worlds, recoverable, whose start node cannot reach a bad configuration."""
+    """Start worlds whose start configuration reaches goal-SUCCESS by ticks and cannot
+    reach a bad configuration by any run."""
     n = graph.size
     dist_offsets, dist_preds = _reverse(n, graph.dist_first, graph.dist_count, graph.dist_target)
     seen = graph.node_parent
@@ -311,7 +310,7 @@ def _region(graph: ConfigGraph, bad: set[int], rec: frozenset[int], offsets: arr
                     queue.append(q)
     bad_start_worlds = {graph.world[c] for c in graph.starts if marked[2 * c]}
     return {graph.world[c] for c in graph.starts
-            if graph.world[c] in rec and graph.world[c] not in bad_start_worlds}
+            if good[c] and graph.world[c] not in bad_start_worlds}
 
 
 def _longest_ticks(graph: ConfigGraph, goal_terminals: set[int], offsets: array,

@@ -114,12 +114,6 @@ class LeafBinding(Protocol):
         """Compile a domain Condition or Action leaf."""
 
 
-def _running_kids(kids: tuple[Compiled, ...], start: int = 0) -> tuple[tuple[int, int, HaltFn], ...]:
-    """(index, slot, halt) of the children from `start` on that can be RUNNING."""
-    return tuple((i, k.slot, k.halt) for i, k in enumerate(kids)
-                 if i >= start and k.slot is not None and k.halt is not None)
-
-
 def _halt_all(kids: tuple[Compiled, ...], slot: int, keep_mask: int = 0) -> HaltFn:
     runnable = tuple((k.slot, k.halt) for k in kids if k.slot is not None and k.halt is not None)
 
@@ -361,8 +355,7 @@ def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: st
     forever = limit == -1
     child = kid.tick
     probe = _running_probe(kid)
-    again = FAILURE if stop_on == SUCCESS else SUCCESS  # the status that loops
-    exhausted = again  # both return the looping status once the count is used up
+    exhausted = FAILURE if stop_on == SUCCESS else SUCCESS  # the looping status, when used up
 
     def tick(m: list, c) -> int:
         count = m[slot] >> 1
@@ -508,8 +501,24 @@ def _check_shape(node: Node) -> None:
         raise InputError(f"{node.kind} is a leaf, found {n} children")
 
 
+MAX_DEPTH = 400  # ticking recurses once per level; Python's default limit is 1000 frames
+
+
+def _deeper_than(tree: Node, limit: int) -> bool:
+    """Iterative (a recursive depth would itself overflow on the trees it must refuse)."""
+    stack = [(tree, 1)]
+    while stack:
+        node, level = stack.pop()
+        if level > limit:
+            return True
+        stack.extend((c, level + 1) for c in node.children)
+    return False
+
+
 def compile_program(tree: Node, binding: LeafBinding) -> Program:
     """Compile `tree`'s control structure, with leaves from `binding`."""
+    if _deeper_than(tree, MAX_DEPTH):
+        raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
     allocate = _SlotCounter()
 
     def build(node: Node) -> Compiled:

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from lxml import etree
 
+from btsynth.bt.control import MAX_DEPTH
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.errors import InputError
 
@@ -97,7 +98,7 @@ class _Reader:
     def error(self, element, message: str) -> InputError:
         return _error(self.doc.filename, element, message)
 
-    def tree(self, tree_id: str, element, active: tuple[str, ...]) -> Node:
+    def tree(self, tree_id: str, element, active: tuple[str, ...], level: int = 0) -> Node:
         if tree_id in active:
             raise self.error(element, f"SubTree {tree_id} includes itself "
                                       f"({' -> '.join(active + (tree_id,))})")
@@ -109,9 +110,11 @@ class _Reader:
         if len(children) != 1:
             raise self.error(body, f"BehaviorTree {tree_id} must have exactly one root node, "
                                    f"found {len(children)}")
-        return self.node(children[0], active + (tree_id,))
+        return self.node(children[0], active + (tree_id,), level)
 
-    def node(self, element, active: tuple[str, ...]) -> Node:
+    def node(self, element, active: tuple[str, ...], level: int = 0) -> Node:
+        if level > MAX_DEPTH:
+            raise self.error(element, f"the tree is nested deeper than {MAX_DEPTH} levels")
         tag = element.tag
         skip: tuple[str, ...] = ()
         kind = tag
@@ -121,16 +124,16 @@ class _Reader:
                 raise self.error(element, f"<{tag}> needs an ID attribute")
             skip = ("ID",)
         if kind == "SubTree":
-            return self.subtree(element, active)
+            return self.subtree(element, active, level)
         if kind in BUILTINS:
-            return self.builtin(element, kind, skip, active)
+            return self.builtin(element, kind, skip, active, level)
         declared = self.doc.models.get(kind)
         if declared is None:
             raise self.error(element, f"unknown node {kind}: not a built-in btsynth supports "
                                       f"and not declared in TreeNodesModel")
         return self.domain(element, kind, declared, skip)
 
-    def builtin(self, element, kind: str, skip, active) -> Node:
+    def builtin(self, element, kind: str, skip, active, level: int) -> Node:
         category, allowed = BUILTINS[kind]
         ports, meta, name = _split_attributes(element, skip)
         order = {k: i for i, (k, _) in enumerate(allowed)}
@@ -145,7 +148,7 @@ class _Reader:
                     raise self.error(element, f"{kind}: port {key} must be an integer, "
                                               f"found {value!r}") from None
         ports.sort(key=lambda kv: order[kv[0]])
-        children = tuple(self.node(c, active) for c in _elements(element))
+        children = tuple(self.node(c, active, level + 1) for c in _elements(element))
         if category is Category.DECORATOR and len(children) != 1:
             raise self.error(element, f"decorator {kind} must have exactly one child, "
                                       f"found {len(children)}")
@@ -176,7 +179,7 @@ class _Reader:
         ordered = tuple((k, given[k]) for k in declared.ports)
         return Node(kind, declared.category, (), ordered, name, meta)
 
-    def subtree(self, element, active) -> Node:
+    def subtree(self, element, active, level: int) -> Node:
         if _elements(element):
             raise self.error(element, "SubTree cannot have children; it refers to a "
                                       "BehaviorTree by ID")
@@ -184,7 +187,7 @@ class _Reader:
         if not tree_id:
             raise self.error(element, "SubTree needs an ID attribute")
         _, meta, name = _split_attributes(element, ("ID",))
-        body = self.tree(tree_id, element, active)
+        body = self.tree(tree_id, element, active, level + 1)
         return Node("SubTree", Category.SUBTREE, (body,), (("ID", tree_id),), name, meta)
 
 

@@ -27,7 +27,7 @@ from collections import deque
 from dataclasses import dataclass
 
 from btsynth.bt.nodes import depth, size
-from btsynth.errors import InputError, NoTreeError
+from btsynth.errors import InputError, LimitReached, NoTreeError
 from btsynth.ground import GroundTask
 from btsynth.synth import ppa_tree, regression
 from btsynth.synth.contingency import (Policy, Recovery, plan_recoveries, recovery_builder,
@@ -40,6 +40,7 @@ from btsynth.synth.reachability import (INF, Budget, Mutexes, conjunction_cost, 
 from btsynth.synth.result import Synthesis
 
 DEFAULT_MAX_NODES = 500_000
+RECOVERABILITY_STATES = 20_000  # exact search size for deciding that a state is unrecoverable
 DISTURBANCE_REGIMES = ("none", "declared")
 UNREACHABLE = "goal unreachable from the initial state (proven)"
 
@@ -65,7 +66,10 @@ class _Stuck(Exception):
 
 
 class _Recoverability:
-    """Exact recoverability of world states, computed on demand and remembered."""
+    """Whether the tree is to blame for a world state: False only when the goal is proven
+    unreachable from it (relaxed reachability, or an exact search of at most
+    RECOVERABILITY_STATES states). A state it cannot decide counts as recoverable, so the
+    tree is never excused without proof. Answers are remembered."""
 
     def __init__(self, task: GroundTask, budget: Budget):
         self.task = task
@@ -74,8 +78,20 @@ class _Recoverability:
 
     def __call__(self, state: int) -> bool:
         if state not in self.known:
-            self.known[state] = goal_reachable(self.task, state, self.budget)
+            self.known[state] = self._decide(state)
         return self.known[state]
+
+    def _decide(self, state: int) -> bool:
+        costs = relaxed_costs(self.task, state)
+        if any(costs[i] == INF for i in range(len(self.task.atoms)) if self.task.goal_pos >> i & 1):
+            return False
+        search = Budget(RECOVERABILITY_STATES, self.budget.timeout)
+        try:
+            return goal_reachable(self.task, state, search)
+        except LimitReached:
+            return True
+        finally:
+            self.budget.spend(search.spent)
 
 
 # ---------------------------------------------------------------- closed-loop exploration

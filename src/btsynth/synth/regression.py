@@ -90,25 +90,36 @@ def _relevant_index(task: GroundTask) -> tuple[tuple[tuple[int, ...], ...], tupl
     return tuple(map(tuple, adders)), tuple(map(tuple, deleters))
 
 
+def _literal_codes(c: Condition) -> list[int]:
+    """The condition's literals as sorted integer codes (2i: atom i true, 2i+1: false)."""
+    return sorted([2 * i for i in bits(c.pos)] + [2 * i + 1 for i in bits(c.neg)])
+
+
 class _Closed:
-    """Expanded conditions, indexed by their lowest literal for fast subsumption tests."""
+    """Expanded conditions, indexed by their two lowest literals for fast subsumption tests:
+    a condition d is within c only if d's two lowest literals are a pair of c's literals."""
 
     def __init__(self) -> None:
-        self.by_anchor: dict[tuple[bool, int], list[Condition]] = {}
+        self.by_key: dict[tuple[int, int], list[Condition]] = {}
 
     def add(self, c: Condition) -> None:
-        key = (True, (c.pos & -c.pos).bit_length() - 1) if c.pos else \
-            (False, (c.neg & -c.neg).bit_length() - 1)
-        self.by_anchor.setdefault(key, []).append(c)
+        codes = _literal_codes(c) + [-1, -1]
+        key = (codes[0], codes[1]) if codes[0] != -1 else (-1, -1)
+        self.by_key.setdefault(key, []).append(c)
 
     def subsumes(self, c: Condition) -> bool:
-        anchors = [(True, i) for i in bits(c.pos)] + [(False, i) for i in bits(c.neg)]
-        for key in anchors:
-            for d in self.by_anchor.get(key, ()):
+        if (-1, -1) in self.by_key:
+            return True
+        codes = _literal_codes(c)
+        for i, first in enumerate(codes):
+            for d in self.by_key.get((first, -1), ()):
                 if d.within(c):
                     return True
-        empty = self.by_anchor.get((False, -1), ())
-        return bool(empty)
+            for second in codes[i + 1:]:
+                for d in self.by_key.get((first, second), ()):
+                    if d.within(c):
+                        return True
+        return False
 
 
 def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
