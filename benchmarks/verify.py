@@ -40,7 +40,8 @@ class Row:
     verdict: str
     configurations: int
     world_states: int
-    seconds: float
+    seconds: float  # wall clock
+    cpu_seconds: float  # this process only (the machine may be shared)
 
     @property
     def rate(self) -> float:
@@ -53,13 +54,14 @@ def measure(name: str, paths: list[str], start: str, repeat: int) -> Row:
     regime = regime_for(task.spec, start)
     best = None
     for _ in range(repeat):
-        began = time.perf_counter()
+        began, cpu = time.perf_counter(), time.process_time()
         result = verify(task, tree, regime)
-        seconds = time.perf_counter() - began
+        seconds, cpu = time.perf_counter() - began, time.process_time() - cpu
         if best is None or seconds < best[1]:
-            best = (result, seconds)
-    result, seconds = best
-    return Row(name, start, result.verdict, result.configurations, result.world_states, seconds)
+            best = (result, seconds, cpu)
+    result, seconds, cpu = best
+    return Row(name, start, result.verdict, result.configurations, result.world_states, seconds,
+               cpu)
 
 
 def rows(blocks: list[int], repeat: int, directory: Path):
@@ -77,19 +79,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeat", type=int, default=1)
     args = parser.parse_args(argv)
     header = f"{'domain':<28} {'from':<5} {'verdict':<18} {'configs':>9} {'states':>8} " \
-             f"{'seconds':>8} {'configs/s':>10}"
+             f"{'seconds':>8} {'cpu s':>7} {'configs/s':>10}"
     print(header)
     print("-" * len(header))
-    total_configs, total_seconds = 0, 0.0
+    total_configs, total_seconds, total_cpu = 0, 0.0, 0.0
     with tempfile.TemporaryDirectory() as tmp:
         for row in rows(args.blocks, args.repeat, Path(tmp)):
             total_configs += row.configurations
             total_seconds += row.seconds
+            total_cpu += row.cpu_seconds
             print(f"{row.name:<28} {row.start:<5} {row.verdict:<18} {row.configurations:>9} "
-                  f"{row.world_states:>8} {row.seconds:>8.3f} {row.rate:>10,.0f}", flush=True)
+                  f"{row.world_states:>8} {row.seconds:>8.3f} {row.cpu_seconds:>7.3f} "
+                  f"{row.rate:>10,.0f}", flush=True)
     print("-" * len(header))
     print(f"{'all rows':<53} {total_configs:>9} {'':>8} {total_seconds:>8.3f} "
-          f"{total_configs / total_seconds:>10,.0f}")
+          f"{total_cpu:>7.3f} {total_configs / total_seconds:>10,.0f}")
     return 0
 
 

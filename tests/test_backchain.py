@@ -265,3 +265,12 @@ def test_every_composite_node_is_named():
         for node in tree.walk():
             if node.category in (Category.CONTROL, Category.DECORATOR):
                 assert node.name, f"{domain_id(domain)}: unnamed {node.kind}"
+
+
+def test_failures_any_retries_every_action_and_still_converges():
+    task = task_of(PICK_PLACE)
+    result = synthesize(task, failures="any")
+    actions = [n for n in result.tree.walk() if n.category is Category.ACTION]
+    retried = {n.meta_value("_retry") for n in result.tree.walk() if n.meta_value("_retry")}
+    assert {a.name for a in actions} == retried
+    assert verify(task, result.tree, Regime("init", "any", "declared")).converges

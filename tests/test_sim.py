@@ -39,7 +39,9 @@ TRACE_CASES = [("two_rooms", "two_rooms_rldc", None),
                ("two_rooms", "two_rooms_rldc", Regime("all", "any", "declared")),
                ("conflict", "conflict_rldc", Regime("init", "any", "none")),
                ("conflict", "conflict_ppa", None),
-               ("conflict", "conflict_false_success", None)]
+               ("conflict", "conflict_false_success", None),
+               ("two_rooms", "two_rooms_parallel", Regime("init", "any", "declared")),
+               ("two_rooms", "two_rooms_parallel", Regime("all", "declared", "declared"))]
 
 
 @pytest.mark.parametrize("spec, tree, regime", TRACE_CASES)

@@ -240,3 +240,22 @@ def test_plain_pddl_pair_declares_nothing():
     task = ground(load_domain([str(p) for p in pddl_pair("blocksworld", "sussman")]))
     assert regime_for(task.spec) == Regime()
     assert not task.disturbances and not any(s.failures for s in task.skills)
+
+
+@pytest.mark.parametrize("failures", ["none", "declared", "any"])
+def test_parallel_tree_converges_with_several_completions_per_tick(two_rooms, failures):
+    from btsynth.bt.tick import compile_tree
+    from btsynth.explore import explore
+
+    tree = tree_of("two_rooms_parallel")
+    regime = Regime("all", failures, "declared")
+    result = verify(two_rooms, tree, regime)
+    assert result.verdict == CONVERGES
+    assert result.region_of_attraction == result.states_considered == 8
+    graph = explore(compile_tree(tree, two_rooms, failures), two_rooms,
+                    start_worlds(two_rooms, regime), True, 10_000)
+    most_choices = max(len(label) for label in graph.labels)
+    # both arms' OpenDoor complete in one tick; the second draws an outcome when the first
+    # failed (when it succeeded, the door is open and the second fails on completion); under
+    # "any", SwitchOnLight (duration 0, the light went off meanwhile) may draw a third
+    assert most_choices == {"none": 0, "declared": 2, "any": 3}[failures]

@@ -58,3 +58,15 @@ def test_some_shipped_tree_is_proved_to_converge(verdicts):
     if not verdicts:
         pytest.skip("run together with test_verdict_agrees_with_btcpp_runs")
     assert "converges" in verdicts.values()
+
+
+@pytest.mark.parametrize("paths", ALL_DOMAINS, ids=domain_id)
+def test_engines_trace_identically_on_generated_trees(paths):
+    task = load_task(paths)
+    tree = backchained(task)
+    regime = regime_for(task.spec)
+    probabilities = Probabilities(0.3, 0.2)
+    reports = [simulate(make_engine(name, tree, task, regime, probabilities), task, regime,
+                        runs=5, seed=4, probabilities=probabilities, max_ticks=300, trace=True)
+               for name in ("ours", "btcpp")]
+    assert reports[0].runs == reports[1].runs

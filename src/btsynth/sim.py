@@ -19,7 +19,7 @@ from typing import Callable, Protocol, Sequence
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.errors import InputError
-from btsynth.ground import GroundSkill, GroundTask
+from btsynth.ground import GroundDisturbance, GroundSkill, GroundTask
 from btsynth.regime import Regime
 from btsynth.statespace import reachable_states
 
@@ -173,6 +173,18 @@ def _disturbance_weights(task: GroundTask, probabilities: Probabilities) -> tupl
                  for d in task.disturbances)
 
 
+def _draw_disturbance(task: GroundTask, rng: random.Random, weights: Sequence[float],
+                      world: int) -> GroundDisturbance | None:
+    """At most one applicable disturbance; one random number when any is applicable."""
+    applicable = [i for i, d in enumerate(task.disturbances) if d.applicable(world)]
+    if not applicable:
+        return None
+    options = [weights[i] for i in applicable]
+    options.append(max(0.0, 1.0 - sum(options)))  # the last option: no disturbance
+    pick = draw_index(rng, options)
+    return task.disturbances[applicable[pick]] if pick < len(applicable) else None
+
+
 def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Random,
              probabilities: Probabilities, max_ticks: int, index: int, start: int,
              trace: bool) -> RunResult:
@@ -182,17 +194,9 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
     world, records = start, []
     for tick in range(1, max_ticks + 1):
         status, after, events, running = session.tick(world, draw)
-        fired, disturbed = None, after
-        if status == Status.RUNNING and regime.with_disturbances:
-            applicable = [i for i, d in enumerate(task.disturbances) if d.applicable(after)]
-            if applicable:
-                # the last option is "no disturbance"
-                weights = [d_weights[i] for i in applicable]
-                weights.append(max(0.0, 1.0 - sum(weights)))
-                pick = draw_index(rng, weights)
-                if pick < len(applicable):
-                    fired = task.disturbances[applicable[pick]]
-                    disturbed = fired.apply(after)
+        fired = _draw_disturbance(task, rng, d_weights, after) \
+            if status == Status.RUNNING and regime.with_disturbances else None
+        disturbed = fired.apply(after) if fired is not None else after
         if trace:
             added, removed = _diff(task, world, after)
             dadded, dremoved = _diff(task, after, disturbed)

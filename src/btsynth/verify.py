@@ -78,7 +78,10 @@ class Verification:
     world_states: int  # distinct world states in R
     region_of_attraction: int  # start world states from which the tree converges
     states_considered: int  # start world states
-    worst_case_ticks: int | None  # None: the tick graph on R has a cycle (unbounded, fair)
+    # the most ticks any configuration of R needs to reach goal-SUCCESS (so: after the last
+    # disturbance); None when the tick graph on R has a cycle (unbounded, fair) or the tree
+    # does not converge
+    worst_case_ticks: int | None
     seconds: float
     violations: tuple[Violation, ...]
     counterexample: tuple[Step, ...]  # the shortest of the violations' counterexamples

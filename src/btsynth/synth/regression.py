@@ -5,8 +5,9 @@ c through skill a gives c' = pre(a) ∪ (c minus eff(a)); it is valid only when 
 in c, contributes something to c, and c' is consistent (no literal both ways, no h2 mutex
 pair). Every state satisfying c' reaches a state satisfying c by running a.
 
-The search is best-first on cost to the goal (plus, when a start state is given, the h_add
-estimate of the cost from the start). A condition that contains an already expanded
+The search is best-first on cost to the goal (plus, when a start state is given, twice the
+h_add estimate of the cost from the start: weighted A*, a working chain rather than the
+cheapest one). A condition that contains an already expanded
 condition is skipped (subsumption: the smaller one covers every state the larger one does).
 
 The tree (DESIGN §4): `ReactiveFallback(goal, KeepRunningUntilFailure(ReactiveFallback(
@@ -26,6 +27,11 @@ from btsynth.ground import GroundTask
 from btsynth.synth.literals import (GLit, action_node, bits, conjunction_node, conjunction_text,
                                     lits_of)
 from btsynth.synth.reachability import INF, Budget, Mutexes, conjunction_cost, relaxed_costs
+
+
+# Weight of the h_add estimate when searching for a chain from a start state: weighted A*
+# finds a working (not necessarily cheapest) chain with far fewer expansions.
+HEURISTIC_WEIGHT = 2.0
 
 
 @dataclass(frozen=True, order=True)
@@ -162,7 +168,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
             best_g[c2] = g2
             parent[c2] = (c, k)
             counter += 1
-            heapq.heappush(queue, (g2 + h, counter, c2, g2))
+            heapq.heappush(queue, (g2 + HEURISTIC_WEIGHT * h, counter, c2, g2))
     if start is not None:
         return Regression(goal, (), goal.holds(start), len(order), True)
     steps = tuple(Step(c, parent[c][1], parent[c][0], best_g[c]) for c in order if c != goal)
