@@ -102,6 +102,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timeout", type=float, default=30.0)
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--json", type=Path, default=None, metavar="FILE")
+    parser.add_argument("--robust", action="store_true",
+                        help="also robust synthesis (generate --robust) on the shipped domains: "
+                             "rounds, seconds, tree growth (benchmarks/robust_table.py)")
+    parser.add_argument("--robust-from", default="init", metavar="init,all")
     args = parser.parse_args(argv)
     families = [f for f in args.families.split(",") if f]
     unknown = [f for f in families if f not in SIZES]
@@ -116,6 +120,13 @@ def main(argv: list[str] | None = None) -> int:
         rows.append(row)
         print(_line(row), flush=True)
     rows += family_rows(families, args.max_size, args.timeout, args.repeat)
+    if args.robust:
+        from robust_table import robust_rows
+
+        print()
+        robust = robust_rows(shipped(), tuple(args.robust_from.split(",")),
+                             timeout=args.timeout, echo=lambda text: print(text, flush=True))
+        rows += robust  # type: ignore[arg-type]
     if args.json is not None:
         args.json.write_text(json.dumps([asdict(r) for r in rows], indent=2) + "\n",
                              encoding="utf-8")

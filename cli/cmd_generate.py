@@ -21,8 +21,52 @@ def register(sub) -> None:
     p.add_argument("--complete", action="store_true",
                    help="backchain: complete search; planner: also plan from every reachable "
                         "state the plan does not cover")
+    robust = p.add_argument_group(
+        "robust synthesis", "verify the tree, cover every recoverable state it does not "
+        "converge from, and repeat until the verifier proves it convergent")
+    robust.add_argument("--robust", action="store_true",
+                        help="counterexample-guided: verify, extend, verify again")
+    robust.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+                        help="robust: start from the initial state, or from every reachable "
+                             "state (default: the domain's verify: block, else init)")
+    robust.add_argument("--failures", choices=("none", "declared", "any"), default=None,
+                        help="robust: skill outcomes to withstand (default: the domain's "
+                             "verify: block, else declared)")
+    robust.add_argument("--disturbances", choices=("none", "declared"), default=None,
+                        help="robust: disturbances to withstand (default: the domain's "
+                             "verify: block, else declared)")
+    robust.add_argument("--max-rounds", type=int, metavar="N", default=None,
+                        help="robust: extension rounds allowed (default 20)")
     p.add_argument("-o", "--output", required=True, metavar="TREE.xml")
     p.set_defaults(run=run)
+
+
+ROBUST_ONLY = (("--from", "start"), ("--failures", "failures"),
+               ("--disturbances", "disturbances"), ("--max-rounds", "max_rounds"))
+
+
+def _check_robust_flags(args) -> None:
+    from btsynth.errors import InputError
+
+    if args.robust:
+        return
+    for flag, dest in ROBUST_ONLY:
+        if getattr(args, dest, None) is not None:
+            raise InputError(f"{flag} applies to generate --robust (found {flag} without "
+                             "--robust)")
+
+
+def _run_robust(task, request) -> object:
+    import sys
+
+    from btsynth.synth.robust import describe_result, describe_round, synthesize_robust
+
+    def report(r) -> None:
+        print(describe_round(task, r), file=sys.stderr, flush=True)
+
+    result = synthesize_robust(task, request, on_round=report)
+    print(describe_result(task, result), file=sys.stderr)
+    return result.synthesis
 
 
 def run(args) -> int:
@@ -32,12 +76,15 @@ def run(args) -> int:
     from btsynth.spec.load import load_domain
     from btsynth.synth.generate import Request, generate, summary
 
+    _check_robust_flags(args)
     refuse_input_as_output(args.output, tuple(args.domain))
     spec = load_domain(args.domain)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
-                      timeout=args.timeout, complete=args.complete)
-    result = generate(task, request)
+                      timeout=args.timeout, complete=args.complete, robust=args.robust,
+                      start=args.start, failures=args.failures,
+                      disturbances=args.disturbances, max_rounds=args.max_rounds)
+    result = _run_robust(task, request) if args.robust else generate(task, request)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
     print(summary(result))
     return EXIT_OK

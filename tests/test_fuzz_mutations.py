@@ -43,7 +43,8 @@ XML_TOKENS = ("<", ">", "</", "/>", "<Sequence>", "</Sequence>", "<Inverter>", "
               "<![CDATA[x]]>", 'num_attempts="x"', 'success_count="-3"', "<SubTree ID=\"M\"/>",
               "<BehaviorTree ID=\"M\">", "<Action ID=\"Nope\"/>", "<Condition/>",
               "<TreeNodesModel>", "<input_port/>", 'name="', "\"", "'", "=", "<!--",
-              "-->", "<?xml version='1.0'?>", "\u00e9", "\t", "_meta=\"1\"", "<include path=\"a\"/>")
+              "-->", "<?xml version='1.0'?>", "\u00e9", "\t", "_meta=\"1\"",
+              "<include path=\"a\"/>")
 
 SAFE_CHARS = st.characters(blacklist_categories=("Cs",))
 

@@ -65,6 +65,13 @@ def test_random_bytes_as_pddl_are_refused_with_a_line(fuzz_dir, data):
         load_or_refuse(fuzz_dir, domain, garbage)
 
 
+DUPLICATES = ("(define (domain d)\n (:requirements :strips :typing)\n (:types t)\n"
+              " (:predicates (p ?x - t)\n  (p ?x - t))\n (:action a :parameters (?x - t)\n"
+              "  :precondition (p ?x) :effect (not (p ?x))))\n")
+PROBLEM = ("(define (problem q) (:domain d)\n (:objects o - t)\n (:init (p o)\n  (p o))\n"
+           " (:goal (not (p o))))\n")
+
+
 @pytest.mark.parametrize("domain, problem, bad_file, line", [
     ("(define (domain d)\n (:predicates (p))\n (:action a :parameters ()\n"
      "  :precondition (p) :effect (not (p))))\n", "(define (problem q) (:domain e)\n"
@@ -72,6 +79,11 @@ def test_random_bytes_as_pddl_are_refused_with_a_line(fuzz_dir, data):
     ("(define (domain d)\n (:requirements :strips :fluents)\n)\n",
      "(define (problem q) (:domain d) (:init) (:goal (and)))\n", "domain.pddl", 2),
     ("(define (domain d)\n\x00)\n", "(define (problem q) (:domain d))\n", "domain.pddl", 2),
+    (DUPLICATES, PROBLEM, "domain.pddl", 5),
+    (DUPLICATES.replace("(p ?x - t))", "(q ?x - t))").replace("(:types t)", "(:types t\n  t)"),
+     PROBLEM, "domain.pddl", 4),
+    (DUPLICATES.replace("(p ?x - t))", "(q ?x - t))"), PROBLEM.replace("(p o))", "(p zz))"),
+     "problem.pddl", 4),
 ])
 def test_hostile_pddl_corner_cases_name_the_file_and_line(fuzz_dir, domain, problem, bad_file,
                                                           line):

@@ -55,3 +55,11 @@ class ToolError(BtsynthError):
     """A planner or another external tool failed, crashed or timed out."""
 
     exit_code = EXIT_TOOL_FAILED
+
+
+class NotCovered(NoTreeError):
+    """Robust synthesis stopped with recoverable situations its tree does not converge from
+    and that another round cannot cover (no progress); the message names them and says why.
+    A NoTreeError: no robust tree was found (whoever handles NoTreeError handles this)."""
+
+    exit_code = EXIT_NEGATIVE

@@ -10,6 +10,16 @@ To be exact about "at most one disturbance between two ticks", the search runs o
 "reached by a disturbance or a start, the next event is a tick". Verdicts only ever look at
 configurations; the flag only keeps impossible runs (two disturbances in a row) out of R.
 
+Tick memo. A tick depends on the memory and only on the world bits it reads (its tests, its
+actions' preconditions) and writes (its effects): from any world that agrees on those bits,
+the same choices take the same path to the same status and memory, and flip the same bits
+(see `Executable.tick_reads`). So the outcomes of a tick are stored per memory under
+(read bits, world & read bits), as (label, status, flipped bits, new memory id), and a
+configuration whose memory and world match a stored entry does not tick at all. Per memory
+the distinct read masks are tried most recently used first. On blocksworld with 7 blocks
+from all states, 90,278 configurations need 1,796 ticks and about 4 probes each.
+Executables without `tick_reads` (test doubles) are ticked for every configuration.
+
 Storage is compact: memories are interned (one id per distinct memory), a configuration is an
 int key `memory_id << n_atoms | world` mapped to a dense id, and everything per
 configuration or per edge lives in `array('i')` columns. Measured with tracemalloc on
@@ -23,7 +33,7 @@ from __future__ import annotations
 from array import array
 from collections import deque
 from dataclasses import dataclass
-from typing import Callable, Iterable
+from typing import Callable, Iterable, NamedTuple
 
 from btsynth.bt.nodes import Status
 from btsynth.errors import LimitReached
@@ -50,29 +60,33 @@ class _Replay:
         return choice
 
 
-def tick_outcomes(tick: Callable, world: int, memory, replay: _Replay | None = None
-                  ) -> list[tuple[tuple[int, ...], Status, int, object]]:
-    """Every (choices, status, world', memory') one tick from (world, memory) can produce.
-
-    `replay` may be passed in to be reused across calls (it is reset here)."""
-    replay = _Replay() if replay is None else replay
+def _choice_runs(run: Callable[[Callable[[int, int], int]], tuple], replay: _Replay
+                 ) -> list[tuple[tuple[int, ...], tuple]]:
+    """[(choices, run(choose))] for every combination of choices `run` can make, depth
+    first (the last choice point varies fastest)."""
     replay.prefix = []
     choose = replay.choose
     results = []
     while True:
-        replay.made = made = []
-        replay.sizes = sizes = []
-        status, new_world, new_memory = tick(world, memory, choose)
-        if not made:
-            results.append(((), status, new_world, new_memory))
-            return results
-        results.append((tuple(made), status, new_world, new_memory))
+        replay.made, replay.sizes = made, sizes = [], []
+        result = run(choose)
+        results.append((tuple(made), result))
         j = len(made) - 1
         while j >= 0 and made[j] + 1 >= sizes[j]:
             j -= 1
         if j < 0:
             return results
         replay.prefix = made[:j] + [made[j] + 1]
+
+
+def tick_outcomes(tick: Callable, world: int, memory, replay: _Replay | None = None
+                  ) -> list[tuple[tuple[int, ...], Status, int, object]]:
+    """Every (choices, status, world', memory') one tick from (world, memory) can produce.
+
+    `replay` may be passed in to be reused across calls (it is reset here)."""
+    runs = _choice_runs(lambda choose: tick(world, memory, choose),
+                        _Replay() if replay is None else replay)
+    return [(choices,) + tuple(result) for choices, result in runs]
 
 
 def replay_choices(choices: tuple[int, ...]) -> Callable[[int, int], int]:
@@ -89,12 +103,17 @@ def replay_choices(choices: tuple[int, ...]) -> Callable[[int, int], int]:
     return choose
 
 
-@dataclass(frozen=True)
-class Terminal:
-    """Where a tick that ends the mission leads: root status and the final world."""
+class Terminal(NamedTuple):
+    """Where a tick that ends the mission leads: root status and the final world.
+
+    (An immutable record like a frozen dataclass, but one the search can create cheaply:
+    `--from all` may end tens of thousands of runs on their first tick.)"""
 
     status: Status
     world: int
+
+
+_STATUS = tuple(Status)  # int status -> Status
 
 
 @dataclass(frozen=True)
@@ -136,11 +155,19 @@ class ConfigGraph:
                    self.dist_label[first:first + self.dist_count[c]])
 
 
+Entry = tuple[tuple[int, int, int, int], ...]  # per outcome: (label, status, flip, memory id)
+
+
 class _Explorer:
-    """The breadth-first search itself; `explore` is its one entry point."""
+    """The breadth-first search itself; `explore` is its one entry point.
+
+    The search loop is written for speed (it runs once per configuration of R, up to
+    millions of times): the columns and dictionaries are local variables, and a new
+    configuration is added inline."""
 
     def __init__(self, exe, task, with_disturbances: bool, max_configurations: int):
         self.tick = exe.tick
+        self.tick_reads = getattr(exe, "tick_reads", None)
         self.replay = _Replay()
         self.fresh = exe.initial_memory
         self.shift = len(task.atoms)
@@ -163,41 +190,41 @@ class _Explorer:
         self.terminal_parent, self.terminal_label = array("i"), array("i")
         self.node_parent, self.node_label = array("i"), array("i")
         self.node_depth = array("i")
-        self.queue: deque[int] = deque()
         self.starts: list[int] = []
+        # the tick memo: memory id -> {read mask: {world & mask: Entry}}, and the same
+        # tables as a list, most recently used first
+        self.memo: dict[int, dict[int, dict[int, Entry]]] = {}
+        self.memo_order: dict[int, list[tuple[int, dict[int, Entry]]]] = {}
 
-    def config(self, w: int, mem) -> int:
+    def _limit_reached(self) -> LimitReached:
+        return LimitReached(
+            f"search limit reached: {self.limit} configurations explored without a "
+            f"verdict (raise --max-configurations, or verify from fewer start states)")
+
+    def intern(self, mem) -> int:
         mid = self.memory_ids.get(mem)
         if mid is None:
             mid = self.memory_ids[mem] = len(self.memories)
             self.memories.append(mem)
+        return mid
+
+    def config(self, w: int, mem) -> int:
+        """The id of configuration (w, mem), added (not yet discovered) if new."""
+        mid = self.intern(mem)
         key = mid << self.shift | w
         c = self.key_to_config.get(key)
         if c is None:
-            c = self.new_config(key, w, mid)
+            c = self.key_to_config[key] = len(self.world)
+            if c >= self.limit:
+                raise self._limit_reached()
+            self.world.append(w)
+            self.memory_id.append(mid)
+            for column in (self.tick_first, self.tick_count, self.dist_first, self.dist_count):
+                column.append(-1)
+            self.node_parent.extend((UNSEEN, UNSEEN))
+            self.node_label.extend((-1, -1))
+            self.node_depth.extend((-1, -1))
         return c
-
-    def new_config(self, key: int, w: int, mid: int) -> int:
-        c = self.key_to_config[key] = len(self.world)
-        if c >= self.limit:
-            raise LimitReached(
-                f"search limit reached: {self.limit} configurations explored without a "
-                f"verdict (raise --max-configurations, or verify from fewer start states)")
-        self.world.append(w)
-        self.memory_id.append(mid)
-        for column in (self.tick_first, self.tick_count, self.dist_first, self.dist_count):
-            column.append(-1)
-        self.node_parent.extend((UNSEEN, UNSEEN))
-        self.node_label.extend((-1, -1))
-        self.node_depth.extend((-1, -1))
-        return c
-
-    def discover(self, node: int, parent: int, label: int, depth: int) -> None:
-        if self.node_parent[node] == UNSEEN:
-            self.node_parent[node] = parent
-            self.node_label[node] = label
-            self.node_depth[node] = depth
-            self.queue.append(node)
 
     def label(self, choices: tuple[int, ...]) -> int:
         label = self.label_ids.get(choices)
@@ -206,73 +233,122 @@ class _Explorer:
             self.labels.append(choices)
         return label
 
-    def terminal(self, status: Status, w: int, node: int, label: int) -> int:
-        key = (int(status), w)
+    def terminal(self, status: int, w: int, node: int, label: int) -> int:
+        key = (status, w)
         t = self.terminal_ids.get(key)
         if t is None:
             t = self.terminal_ids[key] = len(self.terminals)
-            self.terminals.append(Terminal(Status(status), w))
+            self.terminals.append(Terminal(_STATUS[status], w))
             self.terminal_parent.append(node)
             self.terminal_label.append(label)
         return t
 
-    def expand_ticks(self, node: int, c: int, depth: int) -> None:
-        tick_target, tick_label = self.tick_target, self.tick_label
-        self.tick_first[c] = len(tick_target)
-        outcomes = tick_outcomes(self.tick, self.world[c], self.memories[self.memory_id[c]],
-                                 self.replay)
-        self.tick_count[c] = len(outcomes)
-        memory_ids, key_to_config, shift = self.memory_ids, self.key_to_config, self.shift
-        node_parent = self.node_parent
-        for choices, status, w2, m2 in outcomes:
-            label = self.label(choices) if choices else 0
-            if status == _RUNNING:
-                mid = memory_ids.get(m2)
-                if mid is None:
-                    mid = memory_ids[m2] = len(self.memories)
-                    self.memories.append(m2)
-                key = mid << shift | w2
-                c2 = key_to_config.get(key)
-                if c2 is None:
-                    c2 = self.new_config(key, w2, mid)
-                tick_target.append(c2)
-                if node_parent[2 * c2 + 1] == UNSEEN:
-                    self.discover(2 * c2 + 1, node, label, depth)
-            else:
-                tick_target.append(-1 - self.terminal(status, w2, node, label))
-            tick_label.append(label)
+    def entry(self, choices: tuple[int, ...], status: int, w: int, w2: int, m2) -> tuple:
+        """One outcome as the search stores it: (label, status, flip, memory id)."""
+        return (self.label(choices) if choices else 0, int(status), w ^ w2,
+                self.intern(m2) if status == RUNNING else -1)
 
-    def expand_disturbances(self, node: int, c: int, depth: int) -> None:
-        self.dist_first[c] = len(self.dist_target)
-        w, mid, n = self.world[c], self.memory_id[c], 0
-        for index, (pre_pos, pre_neg, add, delete) in enumerate(self.disturbance_moves):
-            if w & pre_pos == pre_pos and not w & pre_neg:
-                w2 = (w & ~delete) | add
-                c2 = self.key_to_config.get(mid << self.shift | w2)
-                if c2 is None:
-                    c2 = self.config(w2, self.memories[mid])
-                self.dist_target.append(c2)
-                self.dist_label.append(index)
-                n += 1
-                self.discover(2 * c2, node, index, depth)
-        self.dist_count[c] = n
+    def ticked(self, w: int, mid: int) -> Entry:
+        """Tick (w, memory mid) for every combination of choices; memoised (see above)."""
+        mem = self.memories[mid]
+        if self.tick_reads is None:
+            return tuple(self.entry(choices, status, w, w2, m2) for choices, status, w2, m2
+                         in tick_outcomes(self.tick, w, mem, self.replay))
+        traced = self.tick_reads
+        runs = _choice_runs(lambda choose: traced(w, mem, choose), self.replay)
+        reads = 0
+        for _, (_, _, _, r) in runs:
+            reads |= r
+        entry = tuple(self.entry(choices, status, w, w2, m2)
+                      for choices, (status, w2, m2, _) in runs)
+        tables = self.memo.setdefault(mid, {})
+        table = tables.get(reads)
+        if table is None:
+            table = tables[reads] = {}
+            self.memo_order.setdefault(mid, []).insert(0, (reads, table))
+        table[w & reads] = entry
+        return entry
 
     def run(self, start_worlds: Iterable[int]) -> None:
+        queue: deque[int] = deque()
+        node_parent, node_label, node_depth = self.node_parent, self.node_label, self.node_depth
         for w in start_worlds:
             c = self.config(w, self.fresh)
             self.starts.append(c)
-            self.discover(2 * c, NO_PARENT, -1, 0)
-        queue, tick_first, dist_first = self.queue, self.tick_first, self.dist_first
-        node_depth, disturbing = self.node_depth, bool(self.disturbance_moves)
+            if node_parent[2 * c] == UNSEEN:
+                node_parent[2 * c], node_label[2 * c], node_depth[2 * c] = NO_PARENT, -1, 0
+                queue.append(2 * c)
+        world, memory_id, memories = self.world, self.memory_id, self.memories
+        key_to_config, shift, limit = self.key_to_config, self.shift, self.limit
+        tick_first, tick_count = self.tick_first, self.tick_count
+        dist_first, dist_count = self.dist_first, self.dist_count
+        tick_target, tick_label = self.tick_target, self.tick_label
+        dist_target, dist_label = self.dist_target, self.dist_label
+        moves, memo_order = self.disturbance_moves, self.memo_order
+        columns = (tick_first, tick_count, dist_first, dist_count)
         while queue:
             node = queue.popleft()
             c = node >> 1
             depth = node_depth[node] + 1
-            if tick_first[c] < 0:
-                self.expand_ticks(node, c, depth)
-            if node & 1 and disturbing and dist_first[c] < 0:
-                self.expand_disturbances(node, c, depth)
-        for column in (self.dist_first, self.dist_count):
+            if tick_first[c] < 0:  # expand the ticks of c (once, from its first node)
+                w, mid = world[c], memory_id[c]
+                entry = None
+                tables = memo_order.get(mid)
+                if tables:
+                    for k, (reads, table) in enumerate(tables):
+                        entry = table.get(w & reads)
+                        if entry is not None:
+                            if k:
+                                tables.insert(0, tables.pop(k))
+                            break
+                if entry is None:
+                    entry = self.ticked(w, mid)
+                tick_first[c] = len(tick_target)
+                tick_count[c] = len(entry)
+                for label, status, flip, mid2 in entry:
+                    w2 = w ^ flip
+                    tick_label.append(label)
+                    if status != RUNNING:
+                        tick_target.append(-1 - self.terminal(status, w2, node, label))
+                        continue
+                    key = mid2 << shift | w2
+                    c2 = key_to_config.get(key)
+                    if c2 is None:  # a new configuration
+                        c2 = key_to_config[key] = len(world)
+                        if c2 >= limit:
+                            raise self._limit_reached()
+                        world.append(w2)
+                        memory_id.append(mid2)
+                        for column in columns:
+                            column.append(-1)
+                        node_parent.extend((UNSEEN, UNSEEN))
+                        node_label.extend((-1, -1))
+                        node_depth.extend((-1, -1))
+                    tick_target.append(c2)
+                    reached = 2 * c2 + 1
+                    if node_parent[reached] == UNSEEN:
+                        node_parent[reached], node_label[reached] = node, label
+                        node_depth[reached] = depth
+                        queue.append(reached)
+            if node & 1 and moves and dist_first[c] < 0:  # a disturbance may fire now
+                dist_first[c] = len(dist_target)
+                w, mid, n = world[c], memory_id[c], 0
+                for index, (pre_pos, pre_neg, add, delete) in enumerate(moves):
+                    if w & pre_pos == pre_pos and not w & pre_neg:
+                        w2 = (w & ~delete) | add
+                        c2 = key_to_config.get(mid << shift | w2)
+                        if c2 is None:
+                            c2 = self.config(w2, memories[mid])
+                        dist_target.append(c2)
+                        dist_label.append(index)
+                        n += 1
+                        reached = 2 * c2
+                        if node_parent[reached] == UNSEEN:
+                            node_parent[reached], node_label[reached] = node, index
+                            node_depth[reached] = depth
+                            queue.append(reached)
+                dist_count[c] = n
+        for column in (dist_first, dist_count):
             for c, value in enumerate(column):
                 if value < 0:
                     column[c] = 0
@@ -286,7 +362,7 @@ class _Explorer:
                            self.terminal_label)
 
 
-_RUNNING = Status.RUNNING
+RUNNING = int(Status.RUNNING)
 
 
 def explore(exe, task, start_worlds: Iterable[int], with_disturbances: bool,

@@ -10,7 +10,6 @@ and the states from which the goal can still be reached with the domain's skills
 from __future__ import annotations
 
 import heapq
-from collections import deque
 from dataclasses import dataclass
 from typing import Iterable
 
@@ -35,18 +34,72 @@ def other_moves(task: GroundTask, failures: str, disturbances: bool) -> tuple[Mo
 
 
 class Successors:
-    """The states one move away from a state (plain scan: measured as fast as bucketing
-    moves by precondition atoms on blocksworld, and simpler)."""
+    """The states one move away from a state.
+
+    Moves are bucketed by one *key* atom of their positive preconditions (the one that is a
+    key candidate of the fewest moves), and buckets are indexed by 8-atom chunks of the
+    state: for each chunk that holds a key, `table[byte]` lists the moves whose key atom is
+    set in that byte of the state. A state is then checked only against the moves whose key
+    atom it makes true (on blocksworld with 7 blocks: about 12 of 98 moves). Moves without
+    positive preconditions are always checked. The successors come in a fixed order (moves
+    without positive preconditions first, then by key atom), which callers do not depend on:
+    they compute sets.
+    """
 
     def __init__(self, moves: Iterable[Move]) -> None:
         self.moves = tuple(moves)
+        always, keyed = _bucket_moves(self.moves)
+        self.always = tuple((p, n, ~d, a) for p, n, a, d in always)
+        self.chunks = tuple((k, _byte_table(bucket)) for k, bucket in sorted(keyed.items()))
+        self.n_bytes = max((k for k, _ in self.chunks), default=-1) + 1
 
     def __bool__(self) -> bool:
         return bool(self.moves)
 
     def __call__(self, state: int) -> list[int]:
-        return [(state & ~delete) | add for pre_pos, pre_neg, add, delete in self.moves
-                if state & pre_pos == pre_pos and not state & pre_neg]
+        out = [(state & keep) | add for pre_pos, pre_neg, keep, add in self.always
+               if state & pre_pos == pre_pos and not state & pre_neg]
+        data = (state & ((1 << (8 * self.n_bytes)) - 1)).to_bytes(self.n_bytes, "little")
+        for k, table in self.chunks:
+            byte = data[k]
+            if byte:
+                for pre_pos, pre_neg, keep, add in table[byte]:
+                    if state & pre_pos == pre_pos and not state & pre_neg:
+                        out.append((state & keep) | add)
+        return out
+
+
+def _bucket_moves(moves: tuple[Move, ...]) -> tuple[list[Move], dict[int, list[tuple]]]:
+    """(moves without a positive precondition, {chunk: [(key bit in chunk, move)]})."""
+    uses: dict[int, int] = {}
+    for pre_pos, _, _, _ in moves:
+        for bit in _bits(pre_pos):
+            uses[bit] = uses.get(bit, 0) + 1
+    always: list[Move] = []
+    keyed: dict[int, list[tuple]] = {}
+    for move in moves:
+        bits = _bits(move[0])
+        if not bits:
+            always.append(move)
+            continue
+        key = min(bits, key=lambda b: (uses[b], b))
+        keyed.setdefault(key // 8, []).append((key % 8, move))
+    return always, keyed
+
+
+def _byte_table(bucket: list[tuple]) -> tuple[tuple, ...]:
+    """byte value -> the moves of `bucket` whose key bit is set in it, in bucket order."""
+    return tuple(tuple((p, n, ~d, a) for bit, (p, n, a, d) in bucket if byte >> bit & 1)
+                 for byte in range(256))
+
+
+def _bits(mask: int) -> list[int]:
+    out = []
+    while mask:
+        low = mask & -mask
+        out.append(low.bit_length() - 1)
+        mask ^= low
+    return out
 
 
 @dataclass(frozen=True)
@@ -60,33 +113,48 @@ class StateSpace:
 
 def state_space(task: GroundTask, failures: str = "none", disturbances: bool = False,
                 seeds: Iterable[int] | None = None) -> StateSpace:
-    """States reachable from `seeds` (default: the initial state) and which are recoverable."""
+    """States reachable from `seeds` (default: the initial state) and which are recoverable.
+
+    States get dense ids in discovery order; skill predecessors are kept per id, and the
+    recoverable states are those marked by a backward search from the goal states."""
     by_skill = Successors(skill_moves(task))
     by_other = Successors(other_moves(task, failures, disturbances))
-    start = (task.initial,) if seeds is None else tuple(seeds)
-    skill_preds: dict[int, list[int]] = {s: [] for s in start}
-    queue = deque(skill_preds)
+    index: dict[int, int] = {}
+    states: list[int] = []
+    for seed in ((task.initial,) if seeds is None else seeds):
+        if seed not in index:
+            index[seed] = len(states)
+            states.append(seed)
+    preds: list[list[int]] = [[] for _ in states]  # skill predecessors, by id
     has_other = bool(by_other)
-    while queue:
-        state = queue.popleft()
+    i = 0
+    while i < len(states):
+        state = states[i]
         for nxt in by_skill(state):
-            preds = skill_preds.get(nxt)
-            if preds is None:
-                skill_preds[nxt] = preds = []
-                queue.append(nxt)
-            preds.append(state)
+            j = index.get(nxt)
+            if j is None:
+                j = index[nxt] = len(states)
+                states.append(nxt)
+                preds.append([])
+            preds[j].append(i)
         for nxt in by_other(state) if has_other else ():
-            if nxt not in skill_preds:
-                skill_preds[nxt] = []
-                queue.append(nxt)
-    good = {s for s in skill_preds if task.goal_holds(s)}
-    queue = deque(good)
-    while queue:
-        for prev in skill_preds[queue.popleft()]:
-            if prev not in good:
-                good.add(prev)
-                queue.append(prev)
-    return StateSpace(tuple(sorted(skill_preds)), frozenset(good))
+            if nxt not in index:
+                index[nxt] = len(states)
+                states.append(nxt)
+                preds.append([])
+        i += 1
+    good = bytearray(len(states))
+    stack = [j for j, state in enumerate(states) if task.goal_holds(state)]
+    for j in stack:
+        good[j] = 1
+    while stack:
+        for p in preds[stack.pop()]:
+            if not good[p]:
+                good[p] = 1
+                stack.append(p)
+    recoverable_states = frozenset(state for state, g in zip(states, good) if g)
+    states.sort()
+    return StateSpace(tuple(states), recoverable_states)
 
 
 def reachable_states(task: GroundTask, failures: str = "none",

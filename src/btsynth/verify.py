@@ -19,12 +19,12 @@ from __future__ import annotations
 
 import time
 from array import array
-from collections import deque
 from dataclasses import dataclass
+from itertools import accumulate
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.bt.tick import compile_tree
-from btsynth.explore import ConfigGraph, NO_PARENT, explore, replay_choices
+from btsynth.explore import NO_PARENT, UNSEEN, ConfigGraph, explore, replay_choices
 from btsynth.ground import GroundTask
 from btsynth.regime import Regime
 from btsynth.statespace import Recoverability, StateSpace, reachable_states, state_space
@@ -156,49 +156,60 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
 # ---------------------------------------------------------------- analysis
 
 
-def _reverse(n: int, first: array, count: array, target: array) -> tuple[array, array]:
-    """Predecessor lists in CSR form for the configuration-to-configuration edges."""
-    degree = array("i", bytes(4 * (n + 1)))
+def _reverse(n: int, first: array, count: array, target: array) -> tuple[list, list]:
+    """Predecessor lists in CSR form for the configuration-to-configuration edges: the
+    predecessors of c are preds[offsets[c]:offsets[c + 1]]. (Plain lists: element access
+    is cheaper than on the graph's compact arrays, and these live only for the analysis.)"""
+    first, count, target = first.tolist(), count.tolist(), target.tolist()
+    degree = [0] * (n + 1)
     for t in target:
         if t >= 0:
             degree[t + 1] += 1
-    for i in range(n):
-        degree[i + 1] += degree[i]
-    fill = array("i", degree)
-    preds = array("i", bytes(4 * degree[n]))
+    offsets = list(accumulate(degree))
+    fill = offsets[:]
+    preds = [0] * offsets[n]
     for c in range(n):
         f = first[c]
         for t in target[f:f + count[c]]:
             if t >= 0:
                 preds[fill[t]] = c
                 fill[t] += 1
-    return degree, preds
+    return offsets, preds
 
 
-def _backward(seeds, offsets: array, preds: array, n: int) -> bytearray:
+def _backward(seeds, offsets: list, preds: list, n: int) -> bytearray:
     marked = bytearray(n)
-    queue = deque()
+    stack = []
     for c in seeds:
         if not marked[c]:
             marked[c] = 1
-            queue.append(c)
-    while queue:
-        c = queue.popleft()
+            stack.append(c)
+    while stack:  # any order: only the marked set matters
+        c = stack.pop()
         for p in preds[offsets[c]:offsets[c + 1]]:
             if not marked[p]:
                 marked[p] = 1
-                queue.append(p)
+                stack.append(p)
     return marked
 
 
+def _recoverable_worlds(rec: Recoverability, worlds) -> dict[int, bool]:
+    """Recoverability of each distinct world of `worlds`, asked once per world."""
+    ask = rec.recoverable
+    return {w: ask(w) for w in set(worlds)}
+
+
 def _classify_terminals(task: GroundTask, graph: ConfigGraph,
-                        rec: Recoverability) -> list[str | None]:
+                        known: dict[int, bool]) -> list[str | None]:
+    """DEAD_END, FALSE_SUCCESS or None per terminal; `known` holds the recoverability of
+    every world where the root returns FAILURE."""
     kinds: list[str | None] = []
-    for term in graph.terminals:
-        if term.status == Status.SUCCESS:
-            kinds.append(None if task.goal_holds(term.world) else FALSE_SUCCESS)
+    success, goal_holds = Status.SUCCESS, task.goal_holds
+    for status, world in graph.terminals:
+        if status == success:
+            kinds.append(None if goal_holds(world) else FALSE_SUCCESS)
         else:
-            kinds.append(DEAD_END if term.world in rec else None)
+            kinds.append(DEAD_END if known[world] else None)
     return kinds
 
 
@@ -206,23 +217,26 @@ def _classify_terminals(task: GroundTask, graph: ConfigGraph,
 class _TickFacts:
     """What the tick edges of R say, before any counterexample is built."""
 
-    recoverable: Recoverability
+    recoverable: dict[int, bool]  # world -> recoverable, for the worlds asked so far
     terminal_kinds: tuple[str | None, ...]  # per terminal: DEAD_END, FALSE_SUCCESS or None
     goal_terminals: frozenset[int]
     sources: dict  # DEAD_END / FALSE_SUCCESS -> configurations with a tick into such a terminal
-    offsets: array  # reverse tick edges (CSR)
-    preds: array
+    offsets: list  # reverse tick edges (CSR)
+    preds: list
     good: bytearray  # c -> goal-SUCCESS reachable by ticks
     doomed: bytearray  # c -> a dead end or false success reachable by ticks
 
 
 def _tick_facts(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> _TickFacts:
     n = graph.size
-    kinds = _classify_terminals(task, graph, rec)
+    known = _recoverable_worlds(rec, (t.world for t in graph.terminals
+                                      if t.status == Status.FAILURE))
+    kinds = _classify_terminals(task, graph, known)
     goal_terminals = frozenset(t for t, term in enumerate(graph.terminals)
                                if term.status == Status.SUCCESS and kinds[t] is None)
     goal_sources, sources = [], {DEAD_END: [], FALSE_SUCCESS: []}
-    tick_target, tick_first, tick_count = graph.tick_target, graph.tick_first, graph.tick_count
+    tick_target = graph.tick_target.tolist()
+    tick_first, tick_count = graph.tick_first.tolist(), graph.tick_count.tolist()
     for c in range(n):
         f = tick_first[c]
         for t in tick_target[f:f + tick_count[c]]:
@@ -232,10 +246,11 @@ def _tick_facts(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> _T
                     goal_sources.append(c)
                 elif kinds[t] is not None:
                     sources[kinds[t]].append(c)
-    offsets, preds = _reverse(n, tick_first, tick_count, tick_target)
+    offsets, preds = _reverse(n, graph.tick_first, graph.tick_count, graph.tick_target)
     good = _backward(goal_sources, offsets, preds, n)
     doomed = _backward(sources[DEAD_END] + sources[FALSE_SUCCESS], offsets, preds, n)
-    return _TickFacts(rec, tuple(kinds), goal_terminals, sources, offsets, preds, good, doomed)
+    return _TickFacts(known, tuple(kinds), goal_terminals, sources, offsets, preds, good,
+                      doomed)
 
 
 def _violations(exe, task: GroundTask, graph: ConfigGraph, facts: _TickFacts,
@@ -259,16 +274,16 @@ def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
     facts = _tick_facts(task, graph, rec)
     worlds, good = graph.world, facts.good
     blocked = [c for c in range(graph.size) if not good[c]]
-    stuck = [c for c in blocked if worlds[c] in rec]
+    known = facts.recoverable
+    known.update(_recoverable_worlds(rec, {worlds[c] for c in blocked} - known.keys()))
+    stuck = [c for c in blocked if known[worlds[c]]]
     livelocked = [c for c in stuck if not facts.doomed[c]]
     violations = _violations(exe, task, graph, facts, livelocked)
     bad = set(facts.sources[DEAD_END]) | set(facts.sources[FALSE_SUCCESS]) | set(stuck)
     region_worlds = _region(graph, bad, good, facts.offsets, facts.preds)
     acyclic, longest = (None, None) if violations else \
         _longest_ticks(graph, facts.goal_terminals, facts.offsets, facts.preds)
-    asked = {worlds[c] for c in blocked} | {t.world for t in graph.terminals
-                                             if t.status == Status.FAILURE}
-    unrecoverable = sorted(w for w in asked if w not in rec)
+    unrecoverable = sorted(w for w, recoverable in known.items() if not recoverable)
     return dict(
         verdict=DOES_NOT_CONVERGE if violations else CONVERGES, regime=regime,
         configurations=graph.size, world_states=len(set(worlds)),
@@ -282,48 +297,48 @@ def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
         tick_edges=len(graph.tick_target), acyclic=acyclic)
 
 
-def _region(graph: ConfigGraph, bad: set[int], good: bytearray, offsets: array,
-            preds: array) -> set[int]:
+def _region(graph: ConfigGraph, bad: set[int], good: bytearray, offsets: list,
+            preds: list) -> set[int]:
     """Start worlds whose start configuration reaches goal-SUCCESS by ticks and cannot
     reach a bad configuration by any run."""
     n = graph.size
     dist_offsets, dist_preds = _reverse(n, graph.dist_first, graph.dist_count, graph.dist_target)
-    seen = graph.node_parent
+    seen = graph.node_parent.tolist()
     marked = bytearray(2 * n)
-    queue = deque()
+    stack = []
     for c in bad:
         for node in (2 * c, 2 * c + 1):
-            if seen[node] != -2:
+            if seen[node] != UNSEEN:
                 marked[node] = 1
-                queue.append(node)
-    while queue:
-        node = queue.popleft()
+                stack.append(node)
+    while stack:  # any order: only the marked set matters
+        node = stack.pop()
         c = node >> 1
         if node & 1:  # reached by a tick: from either node of each tick predecessor
             for p in preds[offsets[c]:offsets[c + 1]]:
                 for q in (2 * p, 2 * p + 1):
-                    if not marked[q] and seen[q] != -2:
+                    if not marked[q] and seen[q] != UNSEEN:
                         marked[q] = 1
-                        queue.append(q)
+                        stack.append(q)
         else:  # reached by a disturbance: from the tick-reached node of its predecessor
             for p in dist_preds[dist_offsets[c]:dist_offsets[c + 1]]:
                 q = 2 * p + 1
-                if not marked[q] and seen[q] != -2:
+                if not marked[q] and seen[q] != UNSEEN:
                     marked[q] = 1
-                    queue.append(q)
-    bad_start_worlds = {graph.world[c] for c in graph.starts if marked[2 * c]}
-    return {graph.world[c] for c in graph.starts
-            if good[c] and graph.world[c] not in bad_start_worlds}
+                    stack.append(q)
+    worlds = graph.world
+    bad_start_worlds = {worlds[c] for c in graph.starts if marked[2 * c]}
+    return {worlds[c] for c in graph.starts if good[c] and worlds[c] not in bad_start_worlds}
 
 
-def _longest_ticks(graph: ConfigGraph, goal_terminals: set[int], offsets: array,
-                   preds: array) -> tuple[bool, int | None]:
+def _longest_ticks(graph: ConfigGraph, goal_terminals: frozenset[int], offsets: list,
+                   preds: list) -> tuple[bool, int | None]:
     """(acyclic?, the most ticks any configuration of R needs to reach goal-SUCCESS)."""
     n = graph.size
-    out_degree = array("i", bytes(4 * n))
-    for c in range(n):
-        f = graph.tick_first[c]
-        out_degree[c] = sum(1 for t in graph.tick_target[f:f + graph.tick_count[c]] if t >= 0)
+    first, count = graph.tick_first.tolist(), graph.tick_count.tolist()
+    target = graph.tick_target.tolist()
+    out_degree = [sum(1 for t in target[first[c]:first[c] + count[c]] if t >= 0)
+                  for c in range(n)]
     order = [c for c in range(n) if out_degree[c] == 0]
     longest: list[int | None] = [None] * n
     i = 0
@@ -331,7 +346,7 @@ def _longest_ticks(graph: ConfigGraph, goal_terminals: set[int], offsets: array,
         c = order[i]
         i += 1
         best = None
-        for t, _ in graph.ticks(c):
+        for t in target[first[c]:first[c] + count[c]]:
             if t >= 0:
                 value = None if longest[t] is None else longest[t] + 1
             else:

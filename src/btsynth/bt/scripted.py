@@ -11,7 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from btsynth.bt.control import RUNNING, Compiled, compile_program
+from btsynth.bt.control import (FRESH_MEMORY, RUNNING, Compiled, Memory, compile_program,
+                                freeze, thaw)
 from btsynth.bt.nodes import Category, Node, Status
 from btsynth.bt.tick import STATUS
 
@@ -19,11 +20,12 @@ Script = Callable[[int], int]  # leaf index -> RUNNING / SUCCESS / FAILURE (Stat
 
 
 class _Context:
-    __slots__ = ("script", "log")
+    __slots__ = ("script", "log", "reads")
 
     def __init__(self, script: Script, log: list | None):
         self.script = script
         self.log = log
+        self.reads = 0  # scripted leaves read no world; kept for the context's shape
 
 
 class _ScriptedBinding:
@@ -39,7 +41,7 @@ class _ScriptedBinding:
 
 
 def _condition(index: int) -> Compiled:
-    def tick(m: list, c: _Context) -> int:
+    def tick(m: dict, c: _Context) -> int:
         if c.log is not None:
             c.log.append(("tick", index))
         return c.script(index)
@@ -47,14 +49,14 @@ def _condition(index: int) -> Compiled:
 
 
 def _action(index: int, slot: int) -> Compiled:
-    def tick(m: list, c: _Context) -> int:
+    def tick(m: dict, c: _Context) -> int:
         if c.log is not None:
-            c.log.append(("running" if m[slot] else "start", index))
+            c.log.append(("running" if m.get(slot) else "start", index))
         status = c.script(index)
         m[slot] = 1 if status == RUNNING else 0
         return status
 
-    def halt(m: list, c: _Context) -> None:
+    def halt(m: dict, c: _Context) -> None:
         m[slot] = 0
         if c.log is not None:
             c.log.append(("halt", index))
@@ -65,22 +67,22 @@ def _action(index: int, slot: int) -> Compiled:
 class ScriptedExecutable:
     tree: Node
     leaves: tuple[Node, ...]
-    initial_memory: tuple[int, ...]
+    initial_memory: Memory
     root: Compiled
 
-    def tick(self, memory: tuple[int, ...], script: Script, log: list | None = None
-             ) -> tuple[Status, tuple[int, ...]]:
-        m = list(memory)
+    def tick(self, memory: Memory, script: Script, log: list | None = None
+             ) -> tuple[Status, Memory]:
+        m = thaw(memory)
         status = self.root.tick(m, _Context(script, log))
-        return STATUS[status], tuple(m)
+        return STATUS[status], freeze(m)
 
-    def halt(self, memory: tuple[int, ...], log: list | None = None) -> tuple[int, ...]:
+    def halt(self, memory: Memory, log: list | None = None) -> Memory:
         """Halt the whole tree (BehaviorTree.CPP's haltTree)."""
-        m = list(memory)
+        m = thaw(memory)
         root = self.root
-        if root.slot is not None and root.halt is not None and m[root.slot] & 1:
+        if root.slot is not None and root.halt is not None and m.get(root.slot, 0) & 1:
             root.halt(m, _Context(_no_script, log))
-        return tuple(m)
+        return freeze(m)
 
 
 def _no_script(index: int) -> int:
@@ -90,4 +92,4 @@ def _no_script(index: int) -> int:
 def compile_scripted(tree: Node) -> ScriptedExecutable:
     binding = _ScriptedBinding()
     program = compile_program(tree, binding)
-    return ScriptedExecutable(tree, tuple(binding.leaves), (0,) * program.slots, program.root)
+    return ScriptedExecutable(tree, tuple(binding.leaves), FRESH_MEMORY, program.root)

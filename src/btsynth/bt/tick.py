@@ -13,8 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from btsynth.bt.control import (FAILURE, NEVER_TEST, RUNNING, SUCCESS, Compiled,
-                                compile_program, test_node)
+from btsynth.bt.control import (FAILURE, FRESH_MEMORY, NEVER_TEST, RUNNING, SUCCESS,
+                                Compiled, Memory, compile_program, freeze, test_node, thaw)
 from btsynth.bt.nodes import Category, Node, Status
 from btsynth.errors import InputError
 from btsynth.ground import GroundSkill, GroundTask
@@ -38,14 +38,16 @@ class ActionInfo:
 
 
 class _Context:
-    """Mutable state of one tick call (never shared between calls)."""
+    """Mutable state of one tick call (never shared between calls). `reads` collects the
+    world bits the tick depended on: those its tests looked at and its effects wrote."""
 
-    __slots__ = ("world", "choose", "log")
+    __slots__ = ("world", "choose", "log", "reads")
 
     def __init__(self, world: int, choose: Choose, log: list | None):
         self.world = world
         self.choose = choose
         self.log = log
+        self.reads = 0
 
 
 def _outcome_effects(skill: GroundSkill, failures: str) -> tuple[tuple[str, int, int, int], ...]:
@@ -119,23 +121,26 @@ class _WorldBinding:
 
 
 def _never_starts(index: int, slot: int) -> Compiled:
-    def tick(m: list, c: _Context) -> int:
+    def tick(m: dict, c: _Context) -> int:
         if c.log is not None:
             c.log.append(("fail_start", index))
         return FAILURE
 
-    def halt(m: list, c: _Context) -> None:  # never RUNNING; kept for a uniform shape
+    def halt(m: dict, c: _Context) -> None:  # never RUNNING; kept for a uniform shape
         m[slot] = 0
     return Compiled(tick, halt, slot)
 
 
 def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes) -> Compiled:
     pre_pos, pre_neg, duration = skill.pre_pos, skill.pre_neg, skill.duration
+    pre_mask = pre_pos | pre_neg
     n_outcomes = len(outcomes)
     single = outcomes[0]
+    written = tuple(add | delete for _, add, delete, _ in outcomes)
 
     def complete(c: _Context) -> int:
         world = c.world
+        c.reads |= pre_mask
         if world & pre_pos != pre_pos or world & pre_neg:
             if c.log is not None:
                 c.log.append(("fail_complete", index))
@@ -143,14 +148,16 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes) -> Compi
         k = c.choose(index, n_outcomes) if n_outcomes > 1 else 0
         _, add, delete, status = outcomes[k] if n_outcomes > 1 else single
         c.world = (world & ~delete) | add
+        c.reads |= written[k]
         if c.log is not None:
             c.log.append(("complete", index, k))
         return status
 
-    def tick(m: list, c: _Context) -> int:
-        v = m[slot]
+    def tick(m: dict, c: _Context) -> int:
+        v = m.get(slot, 0)
         if not v:
             world = c.world
+            c.reads |= pre_mask
             if world & pre_pos != pre_pos or world & pre_neg:
                 if c.log is not None:
                     c.log.append(("fail_start", index))
@@ -170,7 +177,7 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes) -> Compi
         m[slot] = 0
         return complete(c)
 
-    def halt(m: list, c: _Context) -> None:
+    def halt(m: dict, c: _Context) -> None:
         m[slot] = 0
         if c.log is not None:
             c.log.append(("halt", index))
@@ -179,38 +186,60 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes) -> Compi
 
 @dataclass(frozen=True)
 class Executable:
-    """A tree compiled against a ground task; `tick` is pure (memory in, memory out)."""
+    """A tree compiled against a ground task; `tick` is pure (memory in, memory out).
+
+    A memory is the sparse tuple of `control.Memory` (fresh: `()`), hashable and canonical.
+    """
 
     tree: Node
     task: GroundTask
     failures: str
     actions: tuple[ActionInfo, ...]
-    initial_memory: tuple[int, ...]
+    initial_memory: Memory
     root: Compiled
+    slots: int = 0  # memory slots of the tree (dense size; the memory holds the non-zero ones)
 
-    def tick(self, world: int, memory: tuple[int, ...], choose: Choose,
-             log: list | None = None) -> tuple[Status, int, tuple[int, ...]]:
-        m = list(memory)
+    def tick(self, world: int, memory: Memory, choose: Choose,
+             log: list | None = None) -> tuple[Status, int, Memory]:
+        status, world, memory = self.tick_raw(world, memory, choose, log)
+        return STATUS[status], world, memory
+
+    def tick_raw(self, world: int, memory: Memory, choose: Choose,
+                 log: list | None = None) -> tuple[int, int, Memory]:
+        """`tick` with the root status as a plain int (1 RUNNING, 2 SUCCESS, 3 FAILURE)."""
+        m = thaw(memory)
         c = _Context(world, choose, log)
         status = self.root.tick(m, c)
-        return STATUS[status], c.world, tuple(m)
+        return status, c.world, freeze(m)
 
-    def running_actions(self, memory: tuple[int, ...]) -> tuple[int, ...]:
-        return tuple(a.index for a in self.actions if memory[a.slot] & 1)
+    def tick_reads(self, world: int, memory: Memory, choose: Choose
+                   ) -> tuple[int, int, Memory, int]:
+        """`tick_raw` that also returns the world bits the tick depended on: the bits its
+        tests looked at and its effects wrote. From any world that agrees with `world` on
+        them, the same tick (same choices) takes the same path, gives the same status and
+        memory, and changes the same bits: its new world is that world ^ (world ^ world')."""
+        m = thaw(memory)
+        c = _Context(world, choose, None)
+        status = self.root.tick(m, c)
+        return status, c.world, freeze(m), c.reads
 
-    def progress(self, memory: tuple[int, ...], action_index: int) -> int:
+    def running_actions(self, memory: Memory) -> tuple[int, ...]:
+        m = thaw(memory)
+        return tuple(a.index for a in self.actions if m.get(a.slot, 0) & 1)
+
+    def progress(self, memory: Memory, action_index: int) -> int:
         """Ticks the action has returned RUNNING since it started (0: not running)."""
-        return memory[self.actions[action_index].slot] >> 1
+        return thaw(memory).get(self.actions[action_index].slot, 0) >> 1
 
-    def halt(self, world: int, memory: tuple[int, ...], log: list | None = None
-             ) -> tuple[int, tuple[int, ...]]:
+    def halt(self, world: int, memory: Memory, log: list | None = None
+             ) -> tuple[int, Memory]:
         """Halt the whole tree (BehaviorTree.CPP's haltTree)."""
-        m = list(memory)
+        m = thaw(memory)
         c = _Context(world, _no_choice, log)
         root = self.root
-        if root.slot is not None and root.halt is not None and m[root.slot] & 1:
+        if root.slot is not None and root.halt is not None and m.get(root.slot, 0) & 1:
             root.halt(m, c)
-        return c.world, tuple(m)
+        return c.world, freeze(m)
 
 
 def _no_choice(index: int, n: int) -> int:
@@ -234,5 +263,5 @@ def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
         if error.file is None and source is not None:
             raise InputError(error.message, source) from None
         raise
-    return Executable(tree, task, failures, tuple(binding.actions), (0,) * program.slots,
-                      program.root)
+    return Executable(tree, task, failures, tuple(binding.actions), FRESH_MEMORY,
+                      program.root, program.slots)

@@ -10,8 +10,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from btsynth.errors import LimitReached
 from btsynth.spec.model import EQUALITY, Atom, Literal, Parameter, Spec
 from btsynth.spec.vocabulary import Vocabulary
+
+
+MAX_INSTANCES = 100_000  # ground instances of one lifted skill or disturbance (bounded work)
 
 
 @dataclass(frozen=True)
@@ -83,6 +87,8 @@ def _instances(order, name, parameters: tuple[Parameter, ...], preconditions, ef
     domains = [vocabulary.objects_of(p.type) for p in parameters]
     found = []
     for binding in _bindings(names, domains, checks, initial):
+        if len(found) == MAX_INSTANCES:
+            raise _too_many(name, parameters, domains)
         pre = [(_ground(l.atom, binding), l.positive) for l in fluent_pre]
         pos = tuple(sorted({a for a, positive in pre if positive}))
         neg = tuple(sorted({a for a, positive in pre if not positive}))
@@ -92,6 +98,16 @@ def _instances(order, name, parameters: tuple[Parameter, ...], preconditions, ef
                               _effects(effects, binding),
                               tuple(_effects(e, binding) for e in failure_effects)))
     return sorted(found, key=lambda i: i.args)
+
+
+def _too_many(name: str, parameters: tuple[Parameter, ...], domains) -> LimitReached:
+    bindings = 1
+    for domain in domains:
+        bindings *= len(domain)
+    sizes = " x ".join(f"{len(d)} {p.type}" for p, d in zip(parameters, domains))
+    return LimitReached(f"grounding limit reached: '{name}' has more than {MAX_INSTANCES}"
+                        f" ground instances ({bindings} bindings: {sizes}); use fewer objects"
+                        f" or static preconditions that rule bindings out")
 
 
 def _bindings(names, domains, checks, initial):

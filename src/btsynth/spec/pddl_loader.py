@@ -57,6 +57,8 @@ _FEATURE_PATTERNS = {
 def load_pddl(domain_path: str, problem_path: str) -> Spec:
     domain_text = _without_comments(read_text(domain_path)).lower()
     problem_text = _without_comments(read_text(problem_path)).lower()
+    _check_nesting(domain_text, domain_path)
+    _check_nesting(problem_text, problem_path)
     _check_requirements(domain_text, domain_path)
     domain = _domain_name(domain_text, domain_path)
     _check_problem_domain(problem_text, problem_path, domain)
@@ -79,6 +81,18 @@ def load_pddl(domain_path: str, problem_path: str) -> Spec:
 def _without_comments(text: str) -> str:
     """`;` comments blanked out; lines and columns stay where they were."""
     return re.sub(r";[^\n]*", lambda m: " " * len(m.group(0)), text)
+
+
+MAX_NESTING = 32  # parentheses within each other; unified-planning's reader recurses per level
+
+
+def _check_nesting(text: str, file: str) -> None:
+    depth = 0
+    for match in re.finditer(r"[()]", text):
+        depth += 1 if match.group(0) == "(" else -1
+        if depth > MAX_NESTING:
+            raise InputError(f"expected parentheses nested at most {MAX_NESTING} deep, found"
+                             f" deeper nesting", file, line_of(text, match.start()))
 
 
 def _check_requirements(text: str, file: str) -> None:
@@ -135,8 +149,35 @@ def _parse(reader: PDDLReader, file: str, domain_text: str, problem_text: str | 
         message = str(error) or type(error).__name__
         match = re.search(r"line:?\s*(\d+)", message)
         first = message.split("\n")[0].strip()
+        first = first.split("! Different elements")[0]  # UP's advice about its own flags
+        if isinstance(error, KeyError):  # unified-planning looked up a name nobody declared
+            first = f"unknown name {first}"
+        elif isinstance(error, (AttributeError, TypeError, IndexError, AssertionError)):
+            first = f"unified-planning's PDDL reader failed ({type(error).__name__}: {first})"
+        text = problem_text if problem_text is not None else domain_text
         raise InputError(f"PDDL error: {first}", file,
-                         int(match.group(1)) if match else None) from None
+                         int(match.group(1)) if match else _line_of_named(first, text)) from None
+
+
+# messages of unified-planning's reader that name the culprit but give no line:
+# (pattern, which occurrence in the file is the culprit: declarations come before uses)
+_NAMED_IN_MESSAGE = ((r"Name (\S+) already defined", 1),
+                     (r"Type (\S+) is declared more than once", 1),
+                     (r"unknown name '([^']+)'", 0))
+
+
+def _line_of_named(message: str, text: str) -> int:
+    """The line of the name a line-less message is about, else the line of `(define`."""
+    for pattern, occurrence in _NAMED_IN_MESSAGE:
+        named = re.search(pattern, message)
+        if named is None:
+            continue
+        hits = list(re.finditer(r"(?<![\w?:-])" + re.escape(named.group(1).lower())
+                                + r"(?![\w-])", text))
+        if hits:
+            return line_of(text, hits[min(occurrence, len(hits) - 1)].start())
+    define = re.search(r"\(\s*define\b", text)
+    return line_of(text, define.start()) if define else 1
 
 
 def _unclosed_section(text: str) -> tuple[int, str] | None:

@@ -17,6 +17,7 @@ from btsynth.errors import InputError
 from btsynth.spec.model import Where
 
 SCALAR, SEQUENCE, MAPPING = "scalar", "sequence", "mapping"
+MAX_NESTING = 100  # lists and mappings within each other; a spec needs about 6
 _NULL_TAG = "tag:yaml.org,2002:null"
 
 
@@ -65,6 +66,7 @@ class YNode:
 
 def parse_yaml(text: str, file: str) -> YNode | None:
     """The document's root node; None for a document with no content."""
+    _check_nesting(text, file)
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.MarkedYAMLError as error:
@@ -82,6 +84,24 @@ def parse_yaml(text: str, file: str) -> YNode | None:
     if root is None:
         return None
     return _convert(root, file, yaml.SafeLoader(""), ())
+
+
+def _check_nesting(text: str, file: str) -> None:
+    """Refuse lists and mappings nested deeper than MAX_NESTING (PyYAML's composer, and the
+    conversion below, recurse once per level). PyYAML's event parser does not recurse."""
+    depth = 0
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+                depth += 1
+                if depth > MAX_NESTING:
+                    raise InputError(f"expected lists and mappings nested at most {MAX_NESTING}"
+                                     f" deep, found deeper nesting", file,
+                                     event.start_mark.line + 1)
+            elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+                depth -= 1
+    except yaml.YAMLError:
+        return  # a syntax error: `yaml.compose` reports it, with its line, next
 
 
 def _where(node: yaml.Node, file: str) -> Where:

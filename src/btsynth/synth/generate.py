@@ -219,6 +219,28 @@ def _with_contingencies(task: GroundTask, mission: Node, recoveries) -> Node:
     return with_contingencies(task, task.spec, mission, recover)
 
 
+# -- the planner method's parts, for robust synthesis (`btsynth.synth.robust_planner`) -----
+
+def contingency_recoveries(task: GroundTask, options: PlannerOptions, deadline: Deadline,
+                           states) -> dict[str, tuple[Covering, tuple[int, ...]]]:
+    """Per contingency name: covering plans to its `achieve` from the `states` it triggers in."""
+    return _contingency_recoveries(task, options, deadline, states)
+
+
+def recovery_ends(task: GroundTask, achieve: tuple[Literal, ...], recovery: Covering,
+                  starts) -> tuple[int, ...]:
+    """The states a recovery's chained RLDC ends in (good weather) from `starts`."""
+    return _recovery_ends(task, achieve, recovery, starts)
+
+
+def planner_tree(task: GroundTask, options: PlannerOptions, plans,
+                 recoveries: dict[str, tuple[Covering, tuple[int, ...]]]) -> Node:
+    """The planner method's tree from its parts: the mission's plans shaped by
+    `options.shape`, with the contingencies' recoveries to its left."""
+    tree = _mission_tree(task, options, plans)
+    return _with_contingencies(task, tree, recoveries) if recoveries else tree
+
+
 # -- the table -----------------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -230,6 +252,12 @@ class Request:
     shape: str | None = None
     timeout: float | None = None
     complete: bool = False
+    # robust synthesis (`btsynth.synth.robust`): verify, cover what does not converge, repeat
+    robust: bool = False
+    start: str | None = None  # regime flags; None: the spec's `verify:` block, else defaults
+    failures: str | None = None
+    disturbances: str | None = None
+    max_rounds: int | None = None  # None: robust.DEFAULT_MAX_ROUNDS
 
 
 def _run_backchain(task: GroundTask, request: Request) -> Synthesis:
@@ -260,6 +288,10 @@ def generate(task: GroundTask, request: Request = Request()) -> Synthesis:
     if method is None:
         raise InputError(f"--method must be one of {', '.join(METHODS)}, found "
                          f"'{request.method}'")
+    if request.robust:
+        from btsynth.synth.robust import synthesize_robust
+
+        return synthesize_robust(task, request).synthesis
     return method(task, request)
 
 
@@ -269,5 +301,7 @@ def summary(result: Synthesis) -> str:
     label = result.method
     if "shape" in extra:
         label = f"{label} ({extra['planner']}, {extra['shape']})"
+    if extra.get("robust") == "yes" and "rounds" in extra:
+        label = f"{label}, robust after {extra['rounds']} round(s)"
     return (f"{label}: {size(result.tree)} nodes, depth {depth(result.tree)}, "
             f"{result.seconds:.2f} s")
