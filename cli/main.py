@@ -10,7 +10,7 @@ import argparse
 import os
 import sys
 
-from btsynth.errors import EXIT_BAD_INPUT, BtsynthError, InputError
+from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
 from btsynth_cli import (cmd_check, cmd_compare, cmd_export_pddl, cmd_generate, cmd_render,
                          cmd_show, cmd_simulate, cmd_validate, cmd_verify)
 
@@ -39,9 +39,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         code = args.run(args)
     except BtsynthError as error:
-        print(f"btsynth: {error}", file=sys.stderr) if not isinstance(error, InputError) \
-            else print(error, file=sys.stderr)
+        # bad input reads `file:line: message`; everything else is prefixed with the program
+        print(error if isinstance(error, InputError) else f"btsynth: {error}", file=sys.stderr)
         return error.exit_code
+    except MemoryError:
+        print("btsynth: limit reached: out of memory; lower the problem size or set a limit "
+              "(--max-configurations, --timeout)", file=sys.stderr)
+        return EXIT_NEGATIVE
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

@@ -211,3 +211,29 @@ def test_generate_replaces_an_existing_output_with_a_whole_tree(tmp_path, capsys
     assert old_file.read_bytes() == fresh.read_bytes()
     read_xml(old_file)  # a whole, readable tree
     assert leftovers(tmp_path) == []
+
+
+def test_write_atomic_all_refuses_or_fails_before_replacing_anything(tmp_path, monkeypatch):
+    first, second = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    first.write_text(OLD)
+    second.write_text(OLD)
+    with pytest.raises(InputError, match="also an input"):
+        btio.write_atomic_all(((first, "new"), (second, "new")), inputs=(str(second),))
+    real_fdopen, calls = os.fdopen, []
+
+    def second_write_fails(fd, mode):
+        calls.append(fd)
+        if len(calls) == 2:
+            os.close(fd)
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real_fdopen(fd, mode)
+
+    monkeypatch.setattr(btio.os, "fdopen", second_write_fails)
+    with pytest.raises(InputError, match="No space left"):
+        btio.write_atomic_all(((first, "new"), (second, "new")))
+    assert (first.read_text(), second.read_text()) == (OLD, OLD)
+    assert leftovers(tmp_path) == []
+    monkeypatch.setattr(btio.os, "fdopen", real_fdopen)
+    btio.write_atomic_all(((first, "new 1"), (second, "new 2")))
+    assert (first.read_text(), second.read_text()) == ("new 1", "new 2")
+    assert leftovers(tmp_path) == []

@@ -2,9 +2,10 @@
 
 `mutated_text(base, tokens)` is a hypothesis strategy: the text `base` after one to four
 random edits (delete, duplicate or swap lines, flip a character, truncate, insert a token
-from `tokens`, change a line's indentation). `random_bytes()` draws arbitrary bytes, with
-a bias towards almost-text. `check_input_error(error, files)` asserts the `file:line: message`
-contract of DESIGN §8 against the texts of the files involved.
+from `tokens`, change a line's indentation, give a `key: value` line another value).
+`random_bytes()` draws arbitrary bytes, with a bias towards almost-text.
+`check_input_error(error, files)` asserts the `file:line: message` contract of DESIGN §8
+against the texts of the files involved.
 
 The number of examples per fuzz test is `FUZZ_EXAMPLES` (env BTSYNTH_FUZZ_EXAMPLES, default
 60); the default run is derandomized so that CI sees the same inputs every time.
@@ -46,6 +47,12 @@ XML_TOKENS = ("<", ">", "</", "/>", "<Sequence>", "</Sequence>", "<Inverter>", "
               "-->", "<?xml version='1.0'?>", "\u00e9", "\t", "_meta=\"1\"",
               "<include path=\"a\"/>")
 
+# values a `key: value` line may get instead of its own (YAML's types, and near-misses)
+VALUES = ("[]", "{}", "~", "-1", "0", "1.5", ".inf", ".nan", "1e400", "0x1F", '"x"', "''",
+          "[a, b]", "{a: b}", "{a: [b]}", "[[a]]", "true", "robot_at(", "not", "not not p",
+          "p(a,, b)", "p()", "9" * 30, "[p(a), not]", "{from: location, from: location}",
+          "&x [*x]", "!!str 3", "|\n  text")
+
 SAFE_CHARS = st.characters(blacklist_categories=("Cs",))
 
 
@@ -55,7 +62,7 @@ def _edit(draw, lines: list[str], tokens: tuple[str, ...]) -> list[str]:
     if not lines:
         lines = [""]
     kind = draw(st.sampled_from(("delete", "duplicate", "swap", "flip", "truncate", "insert",
-                                 "indent", "dedent")))
+                                 "indent", "dedent", "revalue")))
     i = draw(st.integers(0, len(lines) - 1))
     lines = list(lines)
     if kind == "delete" and len(lines) > 1:
@@ -79,6 +86,8 @@ def _edit(draw, lines: list[str], tokens: tuple[str, ...]) -> list[str]:
         lines[i] = " " * draw(st.integers(1, 3)) + lines[i]
     elif kind == "dedent":
         lines[i] = lines[i].lstrip(" ")
+    elif kind == "revalue" and ": " in lines[i]:
+        lines[i] = lines[i][:lines[i].index(": ") + 2] + draw(st.sampled_from(VALUES))
     return lines
 
 

@@ -80,6 +80,8 @@ PROBLEM = ("(define (problem q) (:domain d)\n (:objects o - t)\n (:init (p o)\n 
      "(define (problem q) (:domain d) (:init) (:goal (and)))\n", "domain.pddl", 2),
     ("(define (domain d)\n\x00)\n", "(define (problem q) (:domain d))\n", "domain.pddl", 2),
     (DUPLICATES, PROBLEM, "domain.pddl", 5),
+    (DUPLICATES.replace("(p ?x)", "(and " * 3000 + "(p ?x)" + ")" * 3000), PROBLEM,
+     "domain.pddl", 7),
     (DUPLICATES.replace("(p ?x - t))", "(q ?x - t))").replace("(:types t)", "(:types t\n  t)"),
      PROBLEM, "domain.pddl", 4),
     (DUPLICATES.replace("(p ?x - t))", "(q ?x - t))"), PROBLEM.replace("(p o))", "(p zz))"),

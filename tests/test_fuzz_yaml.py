@@ -64,6 +64,9 @@ def test_random_bytes_as_a_yaml_spec_are_refused_with_a_line(fuzz_dir, data):
     ("a: &a [*a]\n", 1),
     ("domain: [\n", 2),
     ("", 1),
+    ("domain: x\nskills: " + "[" * 2000 + "]" * 2000 + "\n", 2),
+    ("domain: x\nskills:\n" + "".join("  " * i + f"k{i}:\n" for i in range(1500)), 103),
+    ("domain: x\nskills:\n  A: {parameters: {}, effects: [p]}\n\x07\n", 4),
 ])
 def test_hostile_yaml_corner_cases_name_their_line(fuzz_dir, text, line):
     path = fuzz_dir / "corner.yaml"

@@ -247,3 +247,73 @@ def test_regime_flags_override_the_spec_block():
                                              failures="none", disturbances="none"))
     assert result.regime == Regime("init", "none", "none")
     assert verify(task, result.synthesis.tree, result.regime).converges
+
+
+def _pick_place():
+    return load_task(ALL_DOMAINS[[domain_id(p) for p in ALL_DOMAINS].index("pick_place")])
+
+
+def test_situations_agree_with_the_verifier():
+    """The one-plan RLDC of pick_place: every dead end the verifier reports is among the
+    situations found, and the robust tree has none left."""
+    from btsynth.synth.generate import generate
+    from btsynth.synth.uncovered import find_situations
+
+    task, regime = _pick_place(), Regime()
+    plain = generate(task, Request(method="planner")).tree
+    proof = verify(task, plain, regime)
+    situations = find_situations(task, plain, regime)
+    assert not proof.converges and not situations.clean
+    dead_end = next(v for v in proof.violations if v.kind == "dead_end")
+    last = dead_end.counterexample[-1].world_after
+    assert any(tuple(map(str, task.true_atoms(w))) == last for w in situations.dead_ends)
+    assert situations.configurations == proof.configurations
+    robust = synthesize_robust(task, Request(method="planner", robust=True)).synthesis.tree
+    assert find_situations(task, robust, regime).clean
+
+
+def test_backchain_extension_steps_are_unique_and_nearest_to_goal_first():
+    from btsynth.synth import robust_backchain as rb
+    from btsynth.synth.uncovered import find_situations
+
+    task, regime = _pick_place(), Regime("all")
+    state = rb.begin(task, Request(method="backchain"), regime)
+    grown = rb.extend(task, state, find_situations(task, rb.tree(task, state), regime)).state
+    keys = [(s.step.condition, s.step.skill) for s in grown.steps]
+    assert len(keys) == len(set(keys)) and grown.chains >= 1
+    ranks = [s.rank for s in grown.steps]
+    assert ranks == sorted(ranks) and ranks[0] == 1
+    again = rb.extend(task, grown, find_situations(task, rb.tree(task, grown), regime))
+    assert again.added == 0  # nothing left to cover: no chain is added twice
+
+
+FROM_ALL = [pytest.param(paths, "backchain", id=f"{domain_id(paths)}-backchain")
+            for paths in ALL_DOMAINS] + \
+    [pytest.param(paths, "planner", id=f"{domain_id(paths)}-planner", marks=pytest.mark.slow)
+     for paths in ALL_DOMAINS]
+
+
+@pytest.mark.parametrize("paths, method", FROM_ALL)
+def test_from_all_converges_on_every_shipped_domain(paths, method):
+    """A universal plan as a behavior tree: the region of attraction is every recoverable
+    reachable state (brute force), for every shipped domain."""
+    task = load_task(paths)
+    result = synthesize_robust(task, Request(method=method, robust=True, start="all"))
+    everything = world_states(task)
+    assert result.verification.converges
+    assert result.verification.states_considered == len(everything)
+    assert result.verification.region_of_attraction == len(recoverable_states(task, everything))
+
+
+def test_generate_dispatches_robust_requests():
+    """`generate(task, Request(..., robust=True))` (what compare and check call) is the
+    robust loop's tree, with the rounds in its details."""
+    from btsynth.synth.generate import generate, summary
+
+    task = _pick_place()
+    made = generate(task, Request(method="backchain", robust=True, start="all"))
+    details = dict(made.details)
+    assert details["robust"] == "yes" and details["rounds"] == "1"
+    assert details["region_of_attraction"] == "40/40"
+    assert "robust after 1 round(s)" in summary(made)
+    assert verify(task, made.tree, Regime("all")).converges

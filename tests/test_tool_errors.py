@@ -144,14 +144,9 @@ def test_an_unknown_engine_names_the_installed_ones(task):
 
 # the planner module reports an answer that is not a PlanGenerationResult by the Python error
 # it causes ("'str' object has no attribute 'status'"), not by what the engine answered
-GARBAGE_UNQUOTED = pytest.mark.xfail(strict=True, reason="planner.py does not quote a "
-                                     "non-result answer")
-
-
 @pytest.mark.parametrize("engine, words", [("btsynth-fake-raising", RAISE_WORDS),
                                            ("btsynth-fake-internalerror", LOG_WORDS),
-                                           pytest.param("btsynth-fake-garbage", "SOLVED!",
-                                                        marks=GARBAGE_UNQUOTED)])
+                                           ("btsynth-fake-garbage", "SOLVED!")])
 def test_generate_with_a_failing_planner_exits_3_and_writes_nothing(tmp_path, capsys, engine,
                                                                     words):
     out = tmp_path / "tree.xml"

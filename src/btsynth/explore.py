@@ -210,20 +210,28 @@ class _Explorer:
 
     def config(self, w: int, mem) -> int:
         """The id of configuration (w, mem), added (not yet discovered) if new."""
-        mid = self.intern(mem)
-        key = mid << self.shift | w
+        key = self.intern(mem) << self.shift | w
         c = self.key_to_config.get(key)
-        if c is None:
-            c = self.key_to_config[key] = len(self.world)
-            if c >= self.limit:
-                raise self._limit_reached()
-            self.world.append(w)
-            self.memory_id.append(mid)
-            for column in (self.tick_first, self.tick_count, self.dist_first, self.dist_count):
-                column.append(-1)
-            self.node_parent.extend((UNSEEN, UNSEEN))
-            self.node_label.extend((-1, -1))
-            self.node_depth.extend((-1, -1))
+        return self.add_config(key, w, key >> self.shift) if c is None else c
+
+    def add_config(self, key: int, w: int, mid: int) -> int:
+        """Add configuration (w, memory mid), whose key is not known yet.
+
+        Its tick columns are appended when it is expanded: configurations are created in
+        the order their first node is queued, so (the queue being FIFO) they are expanded
+        in creation order. Its disturbance columns start at -1 (not expanded), when the
+        search has disturbances at all."""
+        c = self.key_to_config[key] = len(self.world)
+        if c >= self.limit:
+            raise self._limit_reached()
+        self.world.append(w)
+        self.memory_id.append(mid)
+        if self.disturbance_moves:
+            self.dist_first.append(-1)
+            self.dist_count.append(-1)
+        self.node_parent.extend(_UNSEEN_PAIR)
+        self.node_label.extend(_NO_LABEL_PAIR)
+        self.node_depth.extend(_NO_LABEL_PAIR)
         return c
 
     def label(self, choices: tuple[int, ...]) -> int:
@@ -272,25 +280,30 @@ class _Explorer:
     def run(self, start_worlds: Iterable[int]) -> None:
         queue: deque[int] = deque()
         node_parent, node_label, node_depth = self.node_parent, self.node_label, self.node_depth
+        key_to_config, shift = self.key_to_config, self.shift
+        fresh = self.intern(self.fresh)
         for w in start_worlds:
-            c = self.config(w, self.fresh)
+            key = fresh << shift | w
+            c = key_to_config.get(key)
+            if c is None:
+                c = self.add_config(key, w, fresh)
             self.starts.append(c)
             if node_parent[2 * c] == UNSEEN:
                 node_parent[2 * c], node_label[2 * c], node_depth[2 * c] = NO_PARENT, -1, 0
                 queue.append(2 * c)
         world, memory_id, memories = self.world, self.memory_id, self.memories
-        key_to_config, shift, limit = self.key_to_config, self.shift, self.limit
         tick_first, tick_count = self.tick_first, self.tick_count
         dist_first, dist_count = self.dist_first, self.dist_count
         tick_target, tick_label = self.tick_target, self.tick_label
         dist_target, dist_label = self.dist_target, self.dist_label
         moves, memo_order = self.disturbance_moves, self.memo_order
-        columns = (tick_first, tick_count, dist_first, dist_count)
+        terminal_ids, terminal = self.terminal_ids, self.terminal
+        add_config = self.add_config
         while queue:
             node = queue.popleft()
             c = node >> 1
             depth = node_depth[node] + 1
-            if tick_first[c] < 0:  # expand the ticks of c (once, from its first node)
+            if c == len(tick_first):  # expand the ticks of c (once, from its first node)
                 w, mid = world[c], memory_id[c]
                 entry = None
                 tables = memo_order.get(mid)
@@ -303,27 +316,20 @@ class _Explorer:
                             break
                 if entry is None:
                     entry = self.ticked(w, mid)
-                tick_first[c] = len(tick_target)
-                tick_count[c] = len(entry)
+                tick_first.append(len(tick_target))
+                tick_count.append(len(entry))
                 for label, status, flip, mid2 in entry:
                     w2 = w ^ flip
                     tick_label.append(label)
                     if status != RUNNING:
-                        tick_target.append(-1 - self.terminal(status, w2, node, label))
+                        t = terminal_ids.get((status, w2))
+                        tick_target.append(-1 - (terminal(status, w2, node, label)
+                                                 if t is None else t))
                         continue
                     key = mid2 << shift | w2
                     c2 = key_to_config.get(key)
-                    if c2 is None:  # a new configuration
-                        c2 = key_to_config[key] = len(world)
-                        if c2 >= limit:
-                            raise self._limit_reached()
-                        world.append(w2)
-                        memory_id.append(mid2)
-                        for column in columns:
-                            column.append(-1)
-                        node_parent.extend((UNSEEN, UNSEEN))
-                        node_label.extend((-1, -1))
-                        node_depth.extend((-1, -1))
+                    if c2 is None:
+                        c2 = add_config(key, w2, mid2)
                     tick_target.append(c2)
                     reached = 2 * c2 + 1
                     if node_parent[reached] == UNSEEN:
@@ -336,9 +342,10 @@ class _Explorer:
                 for index, (pre_pos, pre_neg, add, delete) in enumerate(moves):
                     if w & pre_pos == pre_pos and not w & pre_neg:
                         w2 = (w & ~delete) | add
-                        c2 = key_to_config.get(mid << shift | w2)
+                        key = mid << shift | w2
+                        c2 = key_to_config.get(key)
                         if c2 is None:
-                            c2 = self.config(w2, memories[mid])
+                            c2 = add_config(key, w2, mid)
                         dist_target.append(c2)
                         dist_label.append(index)
                         n += 1
@@ -348,10 +355,14 @@ class _Explorer:
                             node_depth[reached] = depth
                             queue.append(reached)
                 dist_count[c] = n
-        for column in (dist_first, dist_count):
-            for c, value in enumerate(column):
-                if value < 0:
-                    column[c] = 0
+        if moves:
+            for column in (dist_first, dist_count):
+                for c, value in enumerate(column):
+                    if value < 0:
+                        column[c] = 0
+        else:
+            for column in (dist_first, dist_count):  # no disturbance anywhere
+                column.frombytes(bytes(column.itemsize * len(world)))
 
     def graph(self) -> ConfigGraph:
         return ConfigGraph(self.world, self.memory_id, tuple(self.memories), tuple(self.starts),
@@ -363,6 +374,8 @@ class _Explorer:
 
 
 RUNNING = int(Status.RUNNING)
+_UNSEEN_PAIR = (UNSEEN, UNSEEN)
+_NO_LABEL_PAIR = (-1, -1)
 
 
 def explore(exe, task, start_worlds: Iterable[int], with_disturbances: bool,

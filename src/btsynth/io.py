@@ -49,7 +49,34 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, inputs: tuple[str, 
     An interrupted write leaves the old file intact; an output equal to one of `inputs` is
     refused (nothing a user wrote is overwritten without being asked).
     """
-    refuse_input_as_output(path, inputs)
+    write_atomic_all(((path, data),), inputs)
+
+
+def write_atomic_all(files, inputs: tuple[str, ...] = ()) -> None:
+    """Write several `(path, data)` files (an export of two PDDL files, say): every output is
+    checked and every temporary file written before the first rename, so a refusal or a
+    failed write (a full disk) leaves all the old files as they were."""
+    files = tuple(files)
+    for path, _ in files:
+        refuse_input_as_output(path, inputs)
+    written: list[tuple[str, Path, str | os.PathLike]] = []
+    try:
+        for path, data in files:
+            written.append((_write_temporary(path, data), _resolved(path), path))
+        for tmp, target, path in written:
+            try:
+                os.replace(tmp, target)
+            except OSError as error:
+                raise InputError(f"cannot write the file: {error.strerror or error}",
+                                 str(path)) from None
+    finally:
+        for tmp, _, _ in written:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+
+
+def _write_temporary(path: str | os.PathLike, data: str | bytes) -> str:
+    """A complete, synced temporary copy of the new `path`, beside it, with its final mode."""
     target = _resolved(path)
     if target.is_dir():
         raise InputError("expected an output file, found a directory", str(path))
@@ -69,11 +96,10 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, inputs: tuple[str, 
             handle.flush()
             os.fsync(handle.fileno())
         os.chmod(tmp, mode)
-        os.replace(tmp, target)
     except BaseException as error:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        os.unlink(tmp)
         if isinstance(error, OSError):
             raise InputError(f"cannot write the file: {error.strerror or error}",
                              str(path)) from None
         raise
+    return tmp

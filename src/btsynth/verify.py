@@ -17,8 +17,10 @@ takes about half of the time).
 
 from __future__ import annotations
 
+import gc
 import time
 from array import array
+from contextlib import contextmanager
 from dataclasses import dataclass
 from itertools import accumulate
 
@@ -142,15 +144,33 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
                       began: float | None = None) -> Verification:
     """`verify` for an already compiled tree (anything with the `compile_tree` interface)."""
     began = time.perf_counter() if began is None else began
-    if regime.start == "all":
-        space = regime_space(task, regime)
-        starts, recoverability = space.states, Recoverability(task, space)
-    else:
-        starts, recoverability = (task.initial,), Recoverability(task)
-    graph = explore(exe, task, starts, regime.with_disturbances, max_configurations)
-    result = _analyse(exe, task, regime, graph, recoverability)
+    with _collector_paused():
+        if regime.start == "all":
+            space = regime_space(task, regime)
+            starts, recoverability = space.states, Recoverability(task, space)
+        else:
+            starts, recoverability = (task.initial,), Recoverability(task)
+        graph = explore(exe, task, starts, regime.with_disturbances, max_configurations)
+        result = _analyse(exe, task, regime, graph, recoverability)
     seconds = time.perf_counter() - began
     return Verification(seconds=seconds, **result)
+
+
+@contextmanager
+def _collector_paused():
+    """Pause Python's cyclic garbage collector while the search builds its graph.
+
+    The search allocates millions of small objects and frees none of them until it ends,
+    so the collector's passes find nothing to collect and only cost time (10-15% of a
+    verification on blocksworld with 7 blocks). The graph holds no reference cycles; the
+    collector is switched back on (if it was on) however the search ends."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 # ---------------------------------------------------------------- analysis

@@ -10,7 +10,7 @@ from pathlib import Path
 from unified_planning.io import PDDLWriter
 
 from btsynth.errors import InputError
-from btsynth.io import write_atomic
+from btsynth.io import write_atomic_all
 from btsynth.spec.model import Spec
 from btsynth.spec.up_bridge import to_problem
 
@@ -48,6 +48,5 @@ def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tup
                 raise InputError(f"output {path} is also an input; refusing to overwrite it",
                                  path)
     target.mkdir(parents=True, exist_ok=True)
-    for path, text in zip(paths, (domain_text, problem_text)):
-        write_atomic(path, text, inputs)
+    write_atomic_all(zip(paths, (domain_text, problem_text)), inputs)
     return paths

@@ -23,6 +23,8 @@ import time
 import warnings
 from dataclasses import dataclass
 
+from unified_planning.engines.results import PlanGenerationResult
+
 from btsynth.errors import InputError, NoTreeError, ToolError
 from btsynth.ground import GroundSkill, GroundTask
 from btsynth.spec.model import Atom, Literal, Spec
@@ -112,6 +114,9 @@ def _solve_here(problem, engine: str, timeout: float | None):
         solvable, map_backs = _compiled_for(factory.engine(engine), problem)
         with factory.OneshotPlanner(name=engine, problem_kind=solvable.kind) as planner:
             result = planner.solve(solvable, timeout=timeout)
+        if not isinstance(result, PlanGenerationResult):  # an engine that breaks UP's contract
+            return ("error", "garbage", f"answered {str(result)[:500]!r} instead of a "
+                                        "plan generation result")
         status = result.status.name
         if result.plan is None or status not in SOLVED:
             return ("result", status, (), "", _log_tail(result.log_messages))
