@@ -1,0 +1,122 @@
+"""Python source generation for compiled trees, and the layout of tree memory.
+
+`control` compiles every node of a tree to a small Python function, specialised to that
+node: slot numbers, masks and thresholds are literals, loops over children are unrolled,
+world tests and status-mapping decorators are inlined into the parent. The functions of
+one tree live in one namespace (a `Generator`), where every other value they need (a
+leaf's closure, a halt function) is bound to a fresh name.
+
+Memory layout. A tree's memory has one int slot per stateful node, 0 when fresh. Between
+ticks it is a canonical, hashable value (`Memory`); during a tick it is mutable:
+- *dense* (trees with at most `DENSE_LIMIT` slots): a tuple of every slot, a list during
+  the tick; copying a short tuple in and out is cheaper than any sparse structure;
+- *sparse* (larger trees): the sorted tuple of the (slot, value) pairs whose value is not 0
+  (a fresh memory is `()`), a dict during the tick, read with `m.get(slot, 0)`. A tick
+  then costs in proportion to the nodes it ticks and the nodes that are RUNNING, not to
+  the size of the tree (copying a dense tuple of every slot dominated large trees).
+Only reads differ between the two (`Generator.get`); writes are `m[slot] = value` in both.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+DENSE_LIMIT = 64  # measured: below this many slots, a dense tuple is copied faster
+
+Memory = tuple  # dense: one int per slot; sparse: sorted (slot, value) pairs, value != 0
+
+
+def _freeze_sparse(m: dict[int, int]) -> Memory:
+    items = [item for item in m.items() if item[1]]
+    items.sort()
+    return tuple(items)
+
+
+@dataclass(frozen=True)
+class MemoryLayout:
+    """How one compiled tree stores its memory (see the module docstring)."""
+
+    slots: int
+    dense: bool
+
+    @property
+    def initial(self) -> Memory:
+        return (0,) * self.slots if self.dense else ()
+
+    def thaw(self, memory: Memory) -> list[int] | dict[int, int]:
+        """The mutable form of `memory`, for one tick."""
+        return list(memory) if self.dense else dict(memory)
+
+    def freeze(self, m) -> Memory:
+        """The canonical form of a mutable memory."""
+        return tuple(m) if self.dense else _freeze_sparse(m)
+
+    def read(self, memory: Memory, slot: int) -> int:
+        """One slot of a frozen memory (for inspection, not for ticking)."""
+        if self.dense:
+            return memory[slot]
+        for s, value in memory:
+            if s == slot:
+                return value
+        return 0
+
+
+def is_dense(slots: int) -> bool:
+    return slots <= DENSE_LIMIT
+
+
+class Generator:
+    """The namespace of one tree's generated functions."""
+
+    def __init__(self, dense: bool, constants: dict[str, object]) -> None:
+        self.dense = dense
+        self.namespace: dict[str, object] = dict(constants)
+        self.names: dict[int, str] = {}  # id(value) -> its name in the namespace
+        self.sources: list[str] = []
+
+    def get(self, slot: int) -> str:
+        """Source that reads memory slot `slot` of the mutable memory `m`."""
+        return f"m[{slot}]" if self.dense else f"m.get({slot}, 0)"
+
+    def name(self, value: object, prefix: str) -> str:
+        """The name of `value` in the namespace (bound once per value)."""
+        key = id(value)
+        name = self.names.get(key)
+        if name is None:
+            name = self.names[key] = f"{prefix}{len(self.namespace)}"
+            self.namespace[name] = value
+        return name
+
+    def call(self, kid) -> str:
+        """An expression that ticks the compiled subtree `kid` (its `expr`, else a call)."""
+        if kid.expr is not None:
+            return kid.expr
+        return f"{self.name(kid.tick, '_t')}(m, c)"
+
+    def define(self, prefix: str, body: list[str], params: str = "m, c") -> tuple[Callable, str]:
+        """Define `def NAME(params):` with `body` (lines indented one level); returns the
+        function and the expression that calls it."""
+        name = f"{prefix}{len(self.namespace)}"
+        lines = [f"def {name}({params}):"] + ["    " + line for line in body or ["pass"]]
+        source = "\n".join(lines) + "\n"
+        exec(compile(source, f"<tree {name}>", "exec"), self.namespace)
+        self.sources.append(source)
+        function = self.namespace[name]
+        self.names[id(function)] = name
+        return function, f"{name}({params})"
+
+    def entry(self, root_expr: str) -> Callable:
+        """`entry(memory, c) -> (status, memory')`: thaw, tick the root, freeze."""
+        if self.dense:
+            body = ["m = list(memory)", f"s = {root_expr}", "return s, tuple(m)"]
+        else:
+            body = ["m = dict(memory)", f"s = {root_expr}",
+                    "items = [item for item in m.items() if item[1]]", "items.sort()",
+                    "return s, tuple(items)"]
+        function, _ = self.define("_entry", body, "memory, c")
+        return function
+
+    @property
+    def source(self) -> str:
+        return "\n".join(self.sources)
