@@ -111,12 +111,30 @@
               </ForceSuccess>
             </ReactiveSequence>
             <ReactiveSequence>
+              <HandEmpty name="hand_empty"/>
+              <InFixture p="base" name="in_fixture(base)"/>
+              <Mounted t="gripper" name="mounted(gripper)"/>
+              <OnTable p="cover" name="on_table(cover)"/>
+              <ForceSuccess>
+                <PickFromTable p="cover" name="PickFromTable(cover)" _skill="PickFromTable" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
               <Holding p="base" name="holding(base)"/>
               <Mounted t="gripper" name="mounted(gripper)"/>
               <Stocked p="cover" name="stocked(cover)"/>
               <ToFetch p="cover" name="to_fetch(cover)"/>
               <ForceSuccess>
                 <PlaceInFixture p="base" name="PlaceInFixture(base)" _skill="PlaceInFixture" _step="4"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <HandEmpty name="hand_empty"/>
+              <InFixture p="base" name="in_fixture(base)"/>
+              <NoTool name="no_tool"/>
+              <OnTable p="cover" name="on_table(cover)"/>
+              <ForceSuccess>
+                <Mount t="gripper" name="Mount(gripper)" _skill="Mount" _step="2"/>
               </ForceSuccess>
             </ReactiveSequence>
             <ReactiveSequence>
@@ -128,6 +146,15 @@
               <ToFetch p="cover" name="to_fetch(cover)"/>
               <ForceSuccess>
                 <PickFromFeeder p="base" name="PickFromFeeder(base)" _skill="PickFromFeeder" _step="3"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <HandEmpty name="hand_empty"/>
+              <InFixture p="base" name="in_fixture(base)"/>
+              <Mounted t="screwdriver" name="mounted(screwdriver)"/>
+              <OnTable p="cover" name="on_table(cover)"/>
+              <ForceSuccess>
+                <Unmount t="screwdriver" name="Unmount(screwdriver)" _skill="Unmount" _step="1"/>
               </ForceSuccess>
             </ReactiveSequence>
             <ReactiveSequence>
@@ -180,11 +207,17 @@
       <input_port name="t" type="std::string"/>
     </Condition>
     <Condition ID="NoTool"/>
+    <Condition ID="OnTable">
+      <input_port name="p" type="std::string"/>
+    </Condition>
     <Condition ID="OnTop">
       <input_port name="top" type="std::string"/>
       <input_port name="bottom" type="std::string"/>
     </Condition>
     <Action ID="PickFromFeeder">
+      <input_port name="p" type="std::string"/>
+    </Action>
+    <Action ID="PickFromTable">
       <input_port name="p" type="std::string"/>
     </Action>
     <Action ID="PlaceInFixture">

@@ -67,6 +67,17 @@
               <Inverter name="not door_open(lab_door_a)">
                 <DoorOpen d="lab_door_a" name="door_open(lab_door_a)"/>
               </Inverter>
+              <Localized name="localized"/>
+              <Locked d="lab_door_a" name="locked(lab_door_a)"/>
+              <RobotAt r="hall_a" name="robot_at(hall_a)"/>
+              <ForceSuccess>
+                <RequestUnlock d="lab_door_a" r="hall_a" name="RequestUnlock(lab_door_a, hall_a)" _skill="RequestUnlock" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not door_open(lab_door_a)">
+                <DoorOpen d="lab_door_a" name="door_open(lab_door_a)"/>
+              </Inverter>
               <Inverter name="not door_open(office_door)">
                 <DoorOpen d="office_door" name="door_open(office_door)"/>
               </Inverter>
@@ -80,6 +91,23 @@
               <RobotAt r="office" name="robot_at(office)"/>
               <ForceSuccess>
                 <OpenDoor d="office_door" r="office" name="OpenDoor(office_door, office)" _skill="OpenDoor" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not door_open(lab_door_a)">
+                <DoorOpen d="lab_door_a" name="door_open(lab_door_a)"/>
+              </Inverter>
+              <Inverter name="not door_open(office_door)">
+                <DoorOpen d="office_door" name="door_open(office_door)"/>
+              </Inverter>
+              <Localized name="localized"/>
+              <Inverter name="not locked(lab_door_a)">
+                <Locked d="lab_door_a" name="locked(lab_door_a)"/>
+              </Inverter>
+              <Locked d="office_door" name="locked(office_door)"/>
+              <RobotAt r="office" name="robot_at(office)"/>
+              <ForceSuccess>
+                <RequestUnlock d="office_door" r="office" name="RequestUnlock(office_door, office)" _skill="RequestUnlock" _step="1"/>
               </ForceSuccess>
             </ReactiveSequence>
           </ReactiveFallback>
@@ -105,6 +133,10 @@
       <input_port name="to" type="std::string"/>
     </Action>
     <Action ID="Relocalize"/>
+    <Action ID="RequestUnlock">
+      <input_port name="d" type="std::string"/>
+      <input_port name="r" type="std::string"/>
+    </Action>
     <Condition ID="RobotAt">
       <input_port name="r" type="std::string"/>
     </Condition>

@@ -53,6 +53,18 @@
             </ReactiveSequence>
             <ReactiveSequence>
               <Carrying m="antibiotics" name="carrying(antibiotics)"/>
+              <Delivered m="insulin" name="delivered(insulin)"/>
+              <Disinfected name="disinfected"/>
+              <Inverter name="not nurse_present">
+                <NursePresent name="nurse_present"/>
+              </Inverter>
+              <RobotAt p="ward" name="robot_at(ward)"/>
+              <ForceSuccess>
+                <PageNurse name="PageNurse" _skill="PageNurse" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Carrying m="antibiotics" name="carrying(antibiotics)"/>
               <Carrying m="insulin" name="carrying(insulin)"/>
               <Disinfected name="disinfected"/>
               <Inverter name="not nurse_present">
@@ -131,6 +143,19 @@
               <Carrying m="antibiotics" name="carrying(antibiotics)"/>
               <Carrying m="insulin" name="carrying(insulin)"/>
               <Disinfected name="disinfected"/>
+              <ElevatorAt p="lobby_1" name="elevator_at(lobby_1)"/>
+              <Inverter name="not nurse_present">
+                <NursePresent name="nurse_present"/>
+              </Inverter>
+              <RobotAt p="pharmacy" name="robot_at(pharmacy)"/>
+              <ForceSuccess>
+                <Drive from="pharmacy" to="lobby_1" name="Drive(pharmacy, lobby_1)" _skill="Drive" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Carrying m="antibiotics" name="carrying(antibiotics)"/>
+              <Carrying m="insulin" name="carrying(insulin)"/>
+              <Disinfected name="disinfected"/>
               <ElevatorAt p="lobby_2" name="elevator_at(lobby_2)"/>
               <Inverter name="not nurse_present">
                 <NursePresent name="nurse_present"/>
@@ -138,6 +163,19 @@
               <RobotAt p="pharmacy" name="robot_at(pharmacy)"/>
               <ForceSuccess>
                 <Drive from="pharmacy" to="lobby_1" name="Drive(pharmacy, lobby_1)" _skill="Drive" _step="3"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Carrying m="insulin" name="carrying(insulin)"/>
+              <Disinfected name="disinfected"/>
+              <ElevatorAt p="lobby_1" name="elevator_at(lobby_1)"/>
+              <MedAt m="antibiotics" p="pharmacy" name="med_at(antibiotics, pharmacy)"/>
+              <Inverter name="not nurse_present">
+                <NursePresent name="nurse_present"/>
+              </Inverter>
+              <RobotAt p="pharmacy" name="robot_at(pharmacy)"/>
+              <ForceSuccess>
+                <LoadMedication m="antibiotics" p="pharmacy" name="LoadMedication(antibiotics, pharmacy)" _skill="LoadMedication" _step="1"/>
               </ForceSuccess>
             </ReactiveSequence>
             <ReactiveSequence>
@@ -151,6 +189,19 @@
               <RobotAt p="pharmacy" name="robot_at(pharmacy)"/>
               <ForceSuccess>
                 <LoadMedication m="antibiotics" p="pharmacy" name="LoadMedication(antibiotics, pharmacy)" _skill="LoadMedication" _step="2"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Disinfected name="disinfected"/>
+              <ElevatorAt p="lobby_1" name="elevator_at(lobby_1)"/>
+              <MedAt m="antibiotics" p="pharmacy" name="med_at(antibiotics, pharmacy)"/>
+              <MedAt m="insulin" p="pharmacy" name="med_at(insulin, pharmacy)"/>
+              <Inverter name="not nurse_present">
+                <NursePresent name="nurse_present"/>
+              </Inverter>
+              <RobotAt p="pharmacy" name="robot_at(pharmacy)"/>
+              <ForceSuccess>
+                <LoadMedication m="insulin" p="pharmacy" name="LoadMedication(insulin, pharmacy)" _skill="LoadMedication" _step="1"/>
               </ForceSuccess>
             </ReactiveSequence>
             <ReactiveSequence>

@@ -39,6 +39,15 @@
                   <MoveTo from="origin" to="charger" name="MoveTo(origin, charger)" _skill="MoveTo" _step="1"/>
                 </ForceSuccess>
               </ReactiveSequence>
+              <ReactiveSequence>
+                <Inverter name="not battery_ok">
+                  <BatteryOk name="battery_ok"/>
+                </Inverter>
+                <RobotAt l="shelf" name="robot_at(shelf)"/>
+                <ForceSuccess>
+                  <MoveTo from="shelf" to="charger" name="MoveTo(shelf, charger)" _skill="MoveTo" _step="1"/>
+                </ForceSuccess>
+              </ReactiveSequence>
             </ReactiveFallback>
           </KeepRunningUntilFailure>
         </ReactiveFallback>
@@ -73,11 +82,37 @@
             </ReactiveSequence>
             <ReactiveSequence>
               <BatteryOk name="battery_ok"/>
+              <Holding o="box" name="holding(box)"/>
+              <RobotAt l="shelf" name="robot_at(shelf)"/>
+              <ForceSuccess>
+                <MoveTo from="shelf" to="goal" name="MoveTo(shelf, goal)" _skill="MoveTo" _step="4"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <BatteryOk name="battery_ok"/>
               <HandEmpty name="hand_empty"/>
               <ObjectAt o="box" l="origin" name="object_at(box, origin)"/>
               <RobotAt l="origin" name="robot_at(origin)"/>
               <ForceSuccess>
                 <Pick o="box" l="origin" name="Pick(box, origin)" _skill="Pick" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <BatteryOk name="battery_ok"/>
+              <HandEmpty name="hand_empty"/>
+              <ObjectAt o="box" l="charger" name="object_at(box, charger)"/>
+              <RobotAt l="charger" name="robot_at(charger)"/>
+              <ForceSuccess>
+                <Pick o="box" l="charger" name="Pick(box, charger)" _skill="Pick" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <BatteryOk name="battery_ok"/>
+              <HandEmpty name="hand_empty"/>
+              <ObjectAt o="box" l="shelf" name="object_at(box, shelf)"/>
+              <RobotAt l="shelf" name="robot_at(shelf)"/>
+              <ForceSuccess>
+                <Pick o="box" l="shelf" name="Pick(box, shelf)" _skill="Pick" _step="3"/>
               </ForceSuccess>
             </ReactiveSequence>
             <ReactiveSequence>
@@ -92,10 +127,37 @@
             <ReactiveSequence>
               <BatteryOk name="battery_ok"/>
               <HandEmpty name="hand_empty"/>
+              <ObjectAt o="box" l="shelf" name="object_at(box, shelf)"/>
+              <RobotAt l="goal" name="robot_at(goal)"/>
+              <ForceSuccess>
+                <MoveTo from="goal" to="shelf" name="MoveTo(goal, shelf)" _skill="MoveTo" _step="2"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <BatteryOk name="battery_ok"/>
+              <HandEmpty name="hand_empty"/>
               <ObjectAt o="box" l="origin" name="object_at(box, origin)"/>
               <RobotAt l="charger" name="robot_at(charger)"/>
               <ForceSuccess>
                 <MoveTo from="charger" to="goal" name="MoveTo(charger, goal)" _skill="MoveTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <BatteryOk name="battery_ok"/>
+              <HandEmpty name="hand_empty"/>
+              <ObjectAt o="box" l="shelf" name="object_at(box, shelf)"/>
+              <RobotAt l="charger" name="robot_at(charger)"/>
+              <ForceSuccess>
+                <MoveTo from="charger" to="goal" name="MoveTo(charger, goal)" _skill="MoveTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <BatteryOk name="battery_ok"/>
+              <HandEmpty name="hand_empty"/>
+              <ObjectAt o="box" l="shelf" name="object_at(box, shelf)"/>
+              <RobotAt l="origin" name="robot_at(origin)"/>
+              <ForceSuccess>
+                <MoveTo from="origin" to="goal" name="MoveTo(origin, goal)" _skill="MoveTo" _step="1"/>
               </ForceSuccess>
             </ReactiveSequence>
           </ReactiveFallback>

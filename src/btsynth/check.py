@@ -10,7 +10,8 @@ trees:
   - tree: pick_place.backchain.xml        # a generated tree: regenerated and diffed
     domain: pick_place.yaml               # or [pddl/x/domain.pddl, pddl/x/problem.pddl]
     generate: {method: backchain}         # or {method: planner, planner: NAME, shape: rldc};
-                                          # `complete: true` as `generate --complete`
+                                          # `complete: true` as `generate --complete`,
+                                          # `robust: true` as `generate --robust`
     picture: pick_place.backchain.svg     # optional (.svg): `btsynth render` of the tree,
                                           #   rewritten by --update, diffed by check
     verify: {from: init, failures: declared, disturbances: declared}   # optional
@@ -191,16 +192,16 @@ def _kind(node: yaml.Node | None) -> str:
 
 
 def _read_recipe(reader: _Reader, node: yaml.Node) -> Recipe:
-    items = reader.mapping(node, "generate", ("method", "planner", "shape", "complete"),
+    items = reader.mapping(node, "generate", ("method", "planner", "shape", "complete", "robust"),
                            ("method",))
     method = reader.choice(items["method"], "generate.method", METHODS)
     planner = reader.scalar(items["planner"], "generate.planner") if "planner" in items else None
     shape = reader.choice(items["shape"], "generate.shape", SHAPES) if "shape" in items else None
-    complete = reader.choice(items["complete"], "generate.complete", ("true", "false")) \
-        == "true" if "complete" in items else False
+    complete, robust = (reader.choice(items[key], f"generate.{key}", ("true", "false")) == "true"
+                        if key in items else False for key in ("complete", "robust"))
     if method == "backchain" and (planner or shape):
         raise reader.fail(node, "generate: 'planner' and 'shape' apply to method planner only")
-    return Recipe(method, planner, shape, complete)
+    return Recipe(method, planner, shape, complete, robust)
 
 
 def _read_verify(reader: _Reader, node: yaml.Node) -> tuple[tuple[str, str], ...]:

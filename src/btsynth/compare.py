@@ -37,9 +37,11 @@ class Recipe:
     planner: str | None = None
     shape: str | None = None
     complete: bool = False
+    robust: bool = False  # `--robust`: counterexample-guided, under the domain's verify: regime
 
     def describe(self) -> str:
-        parts = (self.method, self.planner, self.shape, "complete" if self.complete else None)
+        parts = (self.method, self.planner, self.shape, "complete" if self.complete else None,
+                 "robust" if self.robust else None)
         return "/".join(p for p in parts if p)
 
 
@@ -71,6 +73,8 @@ class CompareMethod:
 COMPARED: tuple[CompareMethod, ...] = (
     CompareMethod("backchain", "backward chaining", Recipe("backchain")),
     CompareMethod("planner", "planner RLDC", Recipe("planner", shape="rldc")),
+    CompareMethod("planner_robust", "planner RLDC, robust",
+                  Recipe("planner", shape="rldc", robust=True)),
     CompareMethod("sequence", "good-weather sequence", Recipe("planner", shape="sequence")),
 )
 
@@ -146,7 +150,7 @@ class CompareReport:
 def synthesize(task: GroundTask, recipe: Recipe) -> Synthesis:
     """The tree `btsynth generate` makes with this recipe (same library call, same bytes)."""
     return generate(task, Request(method=recipe.method, engine=recipe.planner, shape=recipe.shape,
-                                  complete=recipe.complete))
+                                  complete=recipe.complete, robust=recipe.robust))
 
 
 def tree_figures(tree: Node) -> TreeFigures:

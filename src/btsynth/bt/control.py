@@ -1,17 +1,12 @@
 """The one implementation of BehaviorTree.CPP v4 control-node semantics (DESIGN §4).
 
-A tree is compiled once into closures over a memory of int slots, one slot per stateful
-node (numbered in pre-order), 0 when fresh. Bit 0 of a slot is "this node's status is
-RUNNING"; the higher bits hold the node's own state (current child, Parallel results, retry
-count, action progress).
-
-Memory is *sparse*: between ticks it is a `Memory`, the sorted tuple of the (slot, value)
-pairs whose value is not 0 (a fresh tree's memory is `()`); during a tick it is a dict
-(`thaw`), read with `m.get(slot, 0)`, and `freeze` turns it back. A tick therefore costs
-in proportion to the nodes it ticks and the nodes that are RUNNING, not to the size of the
-tree (a dense tuple of every slot, copied in and out of each tick, dominated the tick time
-of large trees). Leaves come from a *binding* (scripted statuses for the differential test, or the
-world model of DESIGN §5), so every binding runs the same control code.
+A tree is compiled once into generated Python functions (`codegen`), one per node, over a
+memory of int slots: one slot per stateful node (numbered in pre-order), 0 when fresh. Bit
+0 of a slot is "this node's status is RUNNING"; the higher bits hold the node's own state
+(current child, Parallel results, retry count, action progress). Small trees keep a dense
+memory, large ones a sparse one (`codegen.MemoryLayout`). Leaves come from a *binding*
+(scripted statuses for the differential test, or the world model of DESIGN §5), so every
+binding runs the same control code.
 
 Semantics follow BehaviorTree.CPP 4.x, checked against the real engine (behaviortreepy):
 - Sequence / Fallback resume at their RUNNING child and reset when they complete; halting
@@ -31,8 +26,12 @@ Semantics follow BehaviorTree.CPP 4.x, checked against the real engine (behavior
 - Halting a node halts its RUNNING descendants in child order; a halted action loses its
   progress.
 
-Memory is a canonical value: equal behaviour, equal tuple (unbounded counters of
-RetryUntilSuccessful(-1)/Repeat(-1) are not kept, and zero slots are left out).
+Memory is a canonical value: equal behaviour, equal memory (unbounded counters of
+RetryUntilSuccessful(-1)/Repeat(-1) are not kept; a sparse memory leaves zero slots out).
+
+Each builder below returns a `Compiled` whose `tick` is a generated function; the source it
+generates is a line-by-line transcription of the semantics above (read `Program.source` to
+see a tree's code).
 """
 
 from __future__ import annotations
@@ -40,28 +39,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Protocol
 
+from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.errors import InputError
 
 RUNNING, SUCCESS, FAILURE = 1, 2, 3
 
-TickFn = Callable[[dict, object], int]
-HaltFn = Callable[[dict, object], None]
-
-Memory = tuple[tuple[int, int], ...]  # sorted (slot, value) pairs, value != 0
-FRESH_MEMORY: Memory = ()
-
-
-def thaw(memory: Memory) -> dict[int, int]:
-    """The mutable form of a memory, for one tick."""
-    return dict(memory)
-
-
-def freeze(m: dict[int, int]) -> Memory:
-    """The canonical form of a mutable memory: its non-zero slots, sorted by slot."""
-    items = [item for item in m.items() if item[1]]
-    items.sort()
-    return tuple(items)
+TickFn = Callable[[object, object], int]  # (mutable memory, context) -> status
+HaltFn = Callable[[object, object], None]
 
 
 # A pure test of the world state (context attribute `world`): SUCCESS iff
@@ -87,9 +72,9 @@ class Compiled:
     """A compiled subtree: `tick(memory, context) -> status`; `halt` only if it can run.
 
     `expr`, when set, is a Python expression with the same effect as `tick(m, c)`, written
-    over the names of the program's namespace (`_Generator`), so that a generated parent
-    can inline it; `any_of`, when set, says the subtree is a pure world test that holds iff
-    one of these tests holds (a parent inlines it as a boolean condition)."""
+    over the names of the tree's namespace, so that a generated parent can inline it;
+    `any_of`, when set, says the subtree is a pure world test that holds iff one of these
+    tests holds (a parent inlines it as a condition)."""
 
     tick: TickFn
     halt: HaltFn | None = None
@@ -104,7 +89,7 @@ def test_node(test: Test) -> Compiled:
     pos, neg = test
     mask = read_mask((test,))
 
-    def tick(m: dict, c) -> int:
+    def tick(m, c) -> int:
         w = c.world
         c.reads |= mask
         return SUCCESS if w & pos == pos and not w & neg else FAILURE
@@ -114,7 +99,7 @@ def test_node(test: Test) -> Compiled:
 def _any_test(tests: tuple[Test, ...]) -> Compiled:
     mask = read_mask(tests)
 
-    def tick(m: dict, c) -> int:
+    def tick(m, c) -> int:
         w = c.world
         c.reads |= mask
         for pos, neg in tests:
@@ -136,49 +121,15 @@ def _test_source(test: Test, w: str) -> str:
     return f"{w} & {pos} == {pos} and not {w} & {neg}"
 
 
-def _condition_source(tests: tuple[Test, ...], w: str) -> str:
-    """Python source, in parentheses, of "one of `tests` holds" on the world state `w`."""
-    return "(" + " or ".join(f"({_test_source(t, w)})" for t in tests) + ")"
+def _condition_source(tests: tuple[Test, ...]) -> str:
+    """Python source, in parentheses, of "one of `tests` holds" on the world `w`."""
+    return "(" + " or ".join(f"({_test_source(t, 'w')})" for t in tests) + ")"
 
 
 def _read_source(tests: tuple[Test, ...]) -> list[str]:
-    """Generated lines that load the world into `w` and record what `tests` look at."""
+    """Lines that load the world into `w` and record what `tests` look at."""
     mask = read_mask(tests)
     return ["w = c.world"] + ([f"c.reads |= {mask}"] if mask else [])
-
-
-class _Generator:
-    """The namespace of one program's generated tick functions.
-
-    Control nodes whose cost is dominated by interpretation overhead (Sequence, Fallback,
-    their reactive forms) are compiled to Python source specialised to their children: the
-    loop over children unrolled, slot numbers and masks as literals, world tests and
-    status-mapping decorators inlined. Every other value a generated function needs (a
-    child's tick closure, a halt table) is bound to a fresh name here."""
-
-    def __init__(self) -> None:
-        self.namespace: dict[str, object] = {"_FLIP": _FLIP, "_FORCE_SUCCESS": _FORCE_SUCCESS,
-                                             "_FORCE_FAILURE": _FORCE_FAILURE}
-        self.sources: list[str] = []
-
-    def bind(self, value: object, prefix: str) -> str:
-        name = f"{prefix}{len(self.namespace)}"
-        self.namespace[name] = value
-        return name
-
-    def call(self, kid: Compiled) -> str:
-        """An expression that ticks `kid`."""
-        if kid.expr is not None:
-            return kid.expr
-        return f"{self.bind(kid.tick, '_t')}(m, c)"
-
-    def define(self, prefix: str, body: list[str]) -> tuple[TickFn, str]:
-        """Define `def NAME(m, c):` with `body` (lines indented by one level)."""
-        name = f"{prefix}{len(self.namespace)}"
-        source = "\n".join([f"def {name}(m, c):"] + ["    " + line for line in body]) + "\n"
-        exec(compile(source, f"<tree {name}>", "exec"), self.namespace)
-        self.sources.append(source)
-        return self.namespace[name], f"{name}(m, c)"
 
 
 def _group_tests(kids: tuple[Compiled, ...], conjunctive: bool) -> tuple[Compiled, ...]:
@@ -213,34 +164,41 @@ def _group_tests(kids: tuple[Compiled, ...], conjunctive: bool) -> tuple[Compile
 
 
 class LeafBinding(Protocol):
-    def leaf(self, node: Node, allocate: Callable[[], int]) -> Compiled:
-        """Compile a domain Condition or Action leaf."""
+    def leaf(self, node: Node, allocate: Callable[[], int], gen: Generator) -> Compiled:
+        """Compile a domain Condition or Action leaf (generating its code in `gen`)."""
 
 
-def _halt_all(kids: tuple[Compiled, ...], slot: int, keep_mask: int = 0) -> HaltFn:
-    runnable = tuple((k.slot, k.halt) for k in kids if k.slot is not None and k.halt is not None)
-
-    def halt(m: dict, c) -> None:
-        m[slot] = m.get(slot, 0) & keep_mask
-        for s, h in runnable:
-            if m.get(s, 0) & 1:
-                h(m, c)
-    return halt
+def _haltable(kid: Compiled) -> bool:
+    return kid.slot is not None and kid.halt is not None
 
 
-def _halt_indexed(kids: tuple[Compiled, ...], slot: int, keep_mask: int = 0) -> HaltFn:
-    """Halt for nodes with at most one RUNNING child, whose index is memory[slot] >> 1."""
-    halts = tuple((k.slot, k.halt) if k.slot is not None and k.halt is not None else None
-                  for k in kids)
-    n = len(halts)
+def _halt_if_running(kid: Compiled, gen: Generator, pad: str = "") -> list[str]:
+    return [pad + f"if {gen.get(kid.slot)} & 1:",
+            pad + f"    {gen.name(kid.halt, '_h')}(m, c)"]
 
-    def halt(m: dict, c) -> None:
-        i = m.get(slot, 0) >> 1
-        m[slot] = m.get(slot, 0) & keep_mask
-        entry = halts[i] if i < n else None
-        if entry is not None and m.get(entry[0], 0) & 1:
-            entry[1](m, c)
-    return halt
+
+def _halt_all(kids: tuple[Compiled, ...], slot: int, gen: Generator) -> HaltFn:
+    """Reset the node and halt, in child order, every RUNNING child."""
+    body = [f"m[{slot}] = 0"]
+    for kid in kids:
+        if _haltable(kid):
+            body += _halt_if_running(kid, gen)
+    return gen.define("_halt", body)[0]
+
+
+def _halt_indexed(kids: tuple[Compiled, ...], slot: int, gen: Generator,
+                  keep_place: bool = False) -> HaltFn:
+    """Halt for nodes with at most one RUNNING child, whose index is memory[slot] >> 1;
+    `keep_place` keeps that index (SequenceWithMemory), else the node is reset."""
+    body = [f"v = {gen.get(slot)}", f"m[{slot}] = v & -2" if keep_place else f"m[{slot}] = 0",
+            "i = v >> 1"]
+    first = True
+    for k, kid in enumerate(kids):
+        if _haltable(kid):
+            body.append(f"{'if' if first else 'elif'} i == {k}:")
+            body += _halt_if_running(kid, gen, "    ")
+            first = False
+    return gen.define("_halt", body)[0]
 
 
 def _int_port(node: Node, key: str) -> int:
@@ -253,12 +211,12 @@ def _int_port(node: Node, key: str) -> int:
                          f"found {raw!r}") from None
 
 
-def _can_run(kid: Compiled) -> bool:
-    return kid.slot is not None
+def _was_running(kid: Compiled, gen: Generator) -> str:
+    return f"{gen.get(kid.slot)} & 1" if kid.slot is not None else "0"
 
 
-def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: _Generator) -> Compiled:
-    """Sequence (go_on = SUCCESS) and Fallback (go_on = FAILURE), as generated source.
+def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator) -> Compiled:
+    """Sequence (go_on = SUCCESS) and Fallback (go_on = FAILURE).
 
     The slot holds (i << 1) | 1 while child i is RUNNING, else 0; the next tick resumes at
     child i. Child k is guarded by `if i <= k` only when a later child can be RUNNING."""
@@ -266,15 +224,15 @@ def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: _Generator) -
     if len(kids) == 1 and kids[0].test is not None:
         return kids[0]  # only tests: the node is a test itself (its slot stays 0)
     stop = FAILURE if go_on == SUCCESS else SUCCESS  # the status that ends the node early
-    last = max((k for k, kid in enumerate(kids) if _can_run(kid)), default=0)
-    body = [f"i = m.get({slot}, 0) >> 1"] if last > 0 else []
+    last = max((k for k, kid in enumerate(kids) if kid.slot is not None), default=0)
+    body = [f"i = {gen.get(slot)} >> 1"] if last > 0 else []
     for k, kid in enumerate(kids):
         pad = ""
         if k < last:
             body.append(f"if i <= {k}:")
             pad = "    "
         if kid.any_of is not None:
-            holds = _condition_source(kid.any_of, "w")
+            holds = _condition_source(kid.any_of)
             body += [pad + line for line in _read_source(kid.any_of)]
             body += [pad + (f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"),
                      pad + f"    m[{slot}] = 0",
@@ -289,73 +247,68 @@ def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: _Generator) -
                  pad + "    return s"]
     body += [f"m[{slot}] = 0", f"return {go_on}"]
     tick, expr = gen.define("_seq" if go_on == SUCCESS else "_fb", body)
-    return Compiled(tick, _halt_indexed(kids, slot), slot, expr=expr)
+    return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
 
-def _sequence(node: Node, kids: tuple[Compiled, ...], slot: int, gen: _Generator) -> Compiled:
+def _sequence(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
     return _chain(kids, slot, SUCCESS, gen)
 
 
-def _fallback(node: Node, kids: tuple[Compiled, ...], slot: int, gen: _Generator) -> Compiled:
+def _fallback(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
     return _chain(kids, slot, FAILURE, gen)
 
 
-def _running_probe(kid: Compiled) -> Callable[[dict], int]:
-    if kid.slot is None:
-        return lambda m: 0
-    s = kid.slot
-    return lambda m: m.get(s, 0) & 1
-
-
 def _sequence_with_memory(node: Node, kids: tuple[Compiled, ...], slot: int,
-                          gen: _Generator) -> Compiled:
-    ticks = tuple(k.tick for k in kids)
-    probes = tuple(_running_probe(k) for k in kids)
-    n = len(ticks)
-
-    def tick(m: dict, c) -> int:
-        i = m.get(slot, 0) >> 1
-        while i < n:
-            was_running = probes[i](m)
-            status = ticks[i](m, c)
-            if status == RUNNING:
-                m[slot] = (i << 1) | 1
-                return RUNNING
-            if status == FAILURE:
-                m[slot] = i << 1  # keeps its place: resumes at this child
-                return FAILURE
-            i += 1
-            if not was_running and i < n:
-                m[slot] = (i << 1) | 1  # BT.CPP's wake-up yield
-                return RUNNING
-        m[slot] = 0
-        return SUCCESS
+                          gen: Generator) -> Compiled:
+    """The slot holds the current child i: (i << 1) | 1 while RUNNING, i << 1 after a
+    FAILURE (it resumes there); it may be any child, so every child but the last is
+    guarded by `if i <= k`."""
+    n = len(kids)
+    body = [f"i = {gen.get(slot)} >> 1"] if n > 1 else []
+    for k, kid in enumerate(kids):
+        pad = "    " if k < n - 1 else ""
+        if pad:
+            body.append(f"if i <= {k}:")
+        body += [pad + f"r = {_was_running(kid, gen)}",
+                 pad + f"s = {gen.call(kid)}",
+                 pad + f"if s == {RUNNING}:",
+                 pad + f"    m[{slot}] = {(k << 1) | 1}",
+                 pad + f"    return {RUNNING}",
+                 pad + f"if s == {FAILURE}:",
+                 pad + f"    m[{slot}] = {k << 1}  # keeps its place: resumes at this child",
+                 pad + f"    return {FAILURE}"]
+        if k < n - 1:
+            body += [pad + "if not r:",
+                     pad + f"    m[{slot}] = {((k + 1) << 1) | 1}  # BT.CPP's wake-up yield",
+                     pad + f"    return {RUNNING}"]
+    body += [f"m[{slot}] = 0", f"return {SUCCESS}"]
+    tick, expr = gen.define("_swm", body)
     # halting keeps the current child (BT.CPP does not reset it)
-    return Compiled(tick, _halt_indexed(kids, slot, keep_mask=~1), slot)
+    return Compiled(tick, _halt_indexed(kids, slot, gen, keep_place=True), slot, expr=expr)
 
 
-def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: _Generator) -> Compiled:
+def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator) -> Compiled:
     """ReactiveSequence (go_on = SUCCESS) and ReactiveFallback (go_on = FAILURE).
 
     At most one child is RUNNING between ticks (the others were halted), so the slot keeps
-    its index r: (r << 1) | 1 while RUNNING, 0 otherwise. Generated source: every child is
-    ticked in order (world tests inline); when child k returns something other than
-    `go_on`, the RUNNING child r > k (not ticked this time) is halted and the node returns.
-    The slot is only read then, and only if a child right of k can be RUNNING: a tick that
-    passes through the node costs no memory access.
+    its index r: (r << 1) | 1 while RUNNING, 0 otherwise. Every child is ticked in order
+    (world tests inline); when child k returns something other than `go_on`, the RUNNING
+    child r > k (not ticked this time) is halted and the node returns. The slot is only
+    read then, and only if a child right of k can be RUNNING: a tick that passes through
+    the node costs no memory access.
     """
     kids = _group_tests(kids, conjunctive=go_on == SUCCESS)
     if len(kids) == 1 and kids[0].test is not None:
         return kids[0]  # only tests: the node is a test itself (its slot stays 0)
-    halts = gen.bind(tuple(k.halt for k in kids), "_h")
-    last = max((k for k, kid in enumerate(kids) if _can_run(kid)), default=-1)
+    halts = gen.name(tuple(k.halt for k in kids), "_hs")
+    last = max((k for k, kid in enumerate(kids) if kid.slot is not None), default=-1)
     body = []
     for k, kid in enumerate(kids):
-        halt_right = [f"    r = m.get({slot}, 0) >> 1",  # 0 also when nothing is RUNNING
+        halt_right = [f"    r = {gen.get(slot)} >> 1",  # 0 also when nothing is RUNNING
                       f"    if r > {k}:",
                       f"        {halts}[r](m, c)"] if last > k else []
         if kid.any_of is not None:
-            holds = _condition_source(kid.any_of, "w")
+            holds = _condition_source(kid.any_of)
             stop = SUCCESS if go_on == FAILURE else FAILURE  # the status of a stopping test
             body += _read_source(kid.any_of)
             body += [f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"]
@@ -365,16 +318,16 @@ def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: _Generator
         body += [f"    m[{slot}] = {(k << 1) | 1} if s == {RUNNING} else 0", "    return s"]
     body += [f"m[{slot}] = 0", f"return {go_on}"]
     tick, expr = gen.define("_rseq" if go_on == SUCCESS else "_rfb", body)
-    return Compiled(tick, _halt_indexed(kids, slot), slot, expr=expr)
+    return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
 
 def _reactive_sequence(node: Node, kids: tuple[Compiled, ...], slot: int,
-                       gen: _Generator) -> Compiled:
+                       gen: Generator) -> Compiled:
     return _reactive(kids, slot, SUCCESS, gen)
 
 
 def _reactive_fallback(node: Node, kids: tuple[Compiled, ...], slot: int,
-                       gen: _Generator) -> Compiled:
+                       gen: Generator) -> Compiled:
     return _reactive(kids, slot, FAILURE, gen)
 
 
@@ -387,119 +340,107 @@ def _threshold(node: Node, key: str, n: int) -> int:
     return threshold
 
 
-def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int,
-              gen: _Generator) -> Compiled:
-    ticks = tuple(k.tick for k in kids)
-    halts = tuple((k.slot, k.halt) if k.slot is not None and k.halt is not None else None
-                  for k in kids)
-    n = len(ticks)
+def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
+    """The slot holds 1 | succeeded << 1 | failed << (n + 1), bit sets of the children
+    that finished (they are not ticked again until the node completes)."""
+    n = len(kids)
     need_success = _threshold(node, "success_count", n)
     need_failure = _threshold(node, "failure_count", n)
     full = (1 << n) - 1
     degenerate = need_success == 0 or need_failure == 0  # completes after the first child
-
-    def halt_unfinished(m: dict, c, unfinished: int) -> None:
-        """Halt, in child order, the RUNNING children among the `unfinished` bit set."""
-        while unfinished:
-            low = unfinished & -unfinished
-            unfinished ^= low
-            entry = halts[low.bit_length() - 1]
-            if entry is not None and m.get(entry[0], 0) & 1:
-                entry[1](m, c)
-
-    def tick(m: dict, c) -> int:
-        v = m.get(slot, 0)
-        succeeded = (v >> 1) & full
-        failed = v >> (n + 1)
-        n_success = succeeded.bit_count()
-        n_failure = failed.bit_count()
-        pending = full & ~(succeeded | failed)  # finished children are not ticked again
-        while pending:
-            bit = pending & -pending
-            pending ^= bit
-            status = ticks[bit.bit_length() - 1](m, c)
-            if status == SUCCESS:
-                succeeded |= bit
-                n_success += 1
-            elif status == FAILURE:
-                failed |= bit
-                n_failure += 1
-            elif not degenerate:
-                continue  # RUNNING changes no count: the thresholds cannot be met now
-            if n_success >= need_success:
-                m[slot] = 0
-                halt_unfinished(m, c, full & ~(succeeded | failed))
-                return SUCCESS
-            if n - n_failure < need_success or n_failure == need_failure:
-                m[slot] = 0
-                halt_unfinished(m, c, full & ~(succeeded | failed))
-                return FAILURE
-        m[slot] = 1 | (succeeded << 1) | (failed << (n + 1))
-        return RUNNING
-
-    def halt(m: dict, c) -> None:
-        v = m.get(slot, 0)
-        m[slot] = 0
-        halt_unfinished(m, c, full & ~(((v >> 1) & full) | (v >> (n + 1))))
-    return Compiled(tick, halt, slot)
+    unfinished_body = []  # halt, in child order, the RUNNING children among `unfinished`
+    for k, kid in enumerate(kids):
+        if _haltable(kid):
+            unfinished_body += [f"if unfinished & {1 << k}:"]
+            unfinished_body += _halt_if_running(kid, gen, "    ")
+    unfinished, _ = gen.define("_punf", unfinished_body, "m, c, unfinished")
+    halt_unfinished = f"{gen.name(unfinished, '_punf')}(m, c, {full} & ~(succeeded | failed))"
+    done = [f"if ns >= {need_success}:",
+            f"    m[{slot}] = 0",
+            f"    {halt_unfinished}",
+            f"    return {SUCCESS}",
+            f"if {n} - nf < {need_success} or nf == {need_failure}:",
+            f"    m[{slot}] = 0",
+            f"    {halt_unfinished}",
+            f"    return {FAILURE}"]
+    body = [f"v = {gen.get(slot)}", f"succeeded = (v >> 1) & {full}", f"failed = v >> {n + 1}",
+            "ns = succeeded.bit_count()", "nf = failed.bit_count()"]
+    for k, kid in enumerate(kids):
+        bit = 1 << k
+        body += [f"if not (succeeded | failed) & {bit}:",
+                 f"    s = {gen.call(kid)}",
+                 f"    if s == {SUCCESS}:",
+                 f"        succeeded |= {bit}",
+                 "        ns += 1",
+                 f"    elif s == {FAILURE}:",
+                 f"        failed |= {bit}",
+                 "        nf += 1"]
+        if degenerate:
+            body += ["    " + line for line in done]
+        else:  # RUNNING changes no count: the thresholds cannot be met then
+            body += [f"    if s != {RUNNING}:"] + ["        " + line for line in done]
+    body += [f"m[{slot}] = 1 | (succeeded << 1) | (failed << {n + 1})", f"return {RUNNING}"]
+    tick, expr = gen.define("_par", body)
+    halt = gen.define("_halt", [f"v = {gen.get(slot)}", f"m[{slot}] = 0",
+                                f"succeeded = (v >> 1) & {full}", f"failed = v >> {n + 1}",
+                                halt_unfinished])[0]
+    return Compiled(tick, halt, slot, expr=expr)
 
 
-def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: str) -> Compiled:
-    """RetryUntilSuccessful (stop_on SUCCESS) and Repeat (stop_on FAILURE)."""
+def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: str,
+                    gen: Generator) -> Compiled:
+    """RetryUntilSuccessful (stop_on SUCCESS) and Repeat (stop_on FAILURE): the slot holds
+    (attempts so far << 1) | 1 while RUNNING (attempts are not counted when unbounded)."""
     limit = _int_port(node, port)
     forever = limit == -1
-    child = kid.tick
-    probe = _running_probe(kid)
     exhausted = FAILURE if stop_on == SUCCESS else SUCCESS  # the looping status, when used up
-
-    def tick(m: dict, c) -> int:
-        count = m.get(slot, 0) >> 1
-        while forever or count < limit:
-            was_running = probe(m)
-            status = child(m, c)
-            if status == RUNNING:
-                m[slot] = (count << 1) | 1
-                return RUNNING
-            if status == stop_on:
-                m[slot] = 0
-                return stop_on
-            if not forever:
-                count += 1
-            if (forever or count < limit) and not was_running:
-                m[slot] = (count << 1) | 1  # BT.CPP's wake-up yield
-                return RUNNING
-        m[slot] = 0
-        return exhausted
-    return Compiled(tick, _halt_all((kid,), slot), slot)
-
-
-def _retry(node: Node, kids: tuple[Compiled, ...], slot: int,
-           gen: _Generator) -> Compiled:
-    return _loop_decorator(node, kids[0], slot, SUCCESS, "num_attempts")
+    running = "1" if forever else "(count << 1) | 1"
+    body = [] if forever else [f"count = {gen.get(slot)} >> 1"]
+    body += ["while True:" if forever else f"while count < {limit}:",
+             f"    r = {_was_running(kid, gen)}",
+             f"    s = {gen.call(kid)}",
+             f"    if s == {RUNNING}:",
+             f"        m[{slot}] = {running}",
+             f"        return {RUNNING}",
+             f"    if s == {stop_on}:",
+             f"        m[{slot}] = 0",
+             f"        return {stop_on}"]
+    if forever:
+        body += ["    if not r:"]
+    else:
+        body += ["    count += 1", f"    if count < {limit} and not r:"]
+    body += [f"        m[{slot}] = {running}  # BT.CPP's wake-up yield",
+             f"        return {RUNNING}",
+             f"m[{slot}] = 0",
+             f"return {exhausted}"]
+    tick, expr = gen.define("_loop", body)
+    return Compiled(tick, _halt_all((kid,), slot, gen), slot, expr=expr)
 
 
-def _repeat(node: Node, kids: tuple[Compiled, ...], slot: int,
-            gen: _Generator) -> Compiled:
-    return _loop_decorator(node, kids[0], slot, FAILURE, "num_cycles")
+def _retry(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
+    return _loop_decorator(node, kids[0], slot, SUCCESS, "num_attempts", gen)
+
+
+def _repeat(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
+    return _loop_decorator(node, kids[0], slot, FAILURE, "num_cycles", gen)
 
 
 def _keep_running_until_failure(node: Node, kids: tuple[Compiled, ...], slot: int,
-                                gen: _Generator) -> Compiled:
-    child = kids[0].tick
-
-    def tick(m: dict, c) -> int:
-        status = child(m, c)
-        if status == FAILURE:
-            m[slot] = 0
-            return FAILURE
-        m[slot] = 1
-        return RUNNING
-    return Compiled(tick, _halt_all(kids, slot), slot)
+                                gen: Generator) -> Compiled:
+    tick, expr = gen.define("_kruf", [f"s = {gen.call(kids[0])}",
+                                      f"if s == {FAILURE}:",
+                                      f"    m[{slot}] = 0",
+                                      f"    return {FAILURE}",
+                                      f"m[{slot}] = 1",
+                                      f"return {RUNNING}"])
+    return Compiled(tick, _halt_all(kids, slot, gen), slot, expr=expr)
 
 
 _FLIP = (0, RUNNING, FAILURE, SUCCESS)
 _FORCE_SUCCESS = (0, RUNNING, SUCCESS, SUCCESS)
 _FORCE_FAILURE = (0, RUNNING, FAILURE, FAILURE)
+_STATUS_MAPS = {"_FLIP": _FLIP, "_FORCE_SUCCESS": _FORCE_SUCCESS,
+                "_FORCE_FAILURE": _FORCE_FAILURE}  # in every tree's namespace
 
 
 def _invert_test(test: Test) -> Test | None:
@@ -525,9 +466,9 @@ _TEST_MAPS = {
 def _mapping_decorator(table_name: str, test_map: str):
     """Decorators that only map the child's status share the child's slot and halt; a
     generated parent inlines them as a table lookup on the child's status."""
-    table = globals()[table_name]
+    table = _STATUS_MAPS[table_name]
 
-    def build(node: Node, kids: tuple[Compiled, ...], gen: _Generator) -> Compiled:
+    def build(node: Node, kids: tuple[Compiled, ...], gen: Generator) -> Compiled:
         kid = kids[0]
         if kid.test is not None:
             mapped = _TEST_MAPS[test_map](kid.test)
@@ -535,19 +476,19 @@ def _mapping_decorator(table_name: str, test_map: str):
                 return test_node(mapped)
         child = kid.tick
 
-        def tick(m: dict, c) -> int:
+        def tick(m, c) -> int:
             return table[child(m, c)]
         return Compiled(tick, kid.halt, kid.slot, expr=f"{table_name}[{gen.call(kid)}]")
     return build
 
 
 def _constant(status: int):
-    def build(node: Node, kids: tuple[Compiled, ...], gen: _Generator) -> Compiled:
+    def build(node: Node, kids: tuple[Compiled, ...], gen: Generator) -> Compiled:
         return Compiled(lambda m, c: status, expr=str(status))
     return build
 
 
-def _subtree(node: Node, kids: tuple[Compiled, ...], gen: _Generator) -> Compiled:
+def _subtree(node: Node, kids: tuple[Compiled, ...], gen: Generator) -> Compiled:
     return kids[0]
 
 
@@ -578,7 +519,13 @@ _STATELESS = {
 class Program:
     root: Compiled
     slots: int
-    source: str = ""  # the generated tick functions (for reading and debugging)
+    source: str = ""  # the generated functions (for reading and debugging)
+    layout: MemoryLayout | None = None
+    entry: Callable | None = None  # (memory, context) -> (status, memory'): one whole tick
+
+    @property
+    def initial_memory(self):
+        return self.layout.initial
 
 
 class _SlotCounter:
@@ -603,6 +550,13 @@ def _check_shape(node: Node) -> None:
         raise InputError(f"{node.kind} is a leaf, found {n} children")
 
 
+def _expected_slots(tree: Node) -> int:
+    """The slots compiling `tree` allocates: one per stateful control node and one per
+    domain action leaf (what both bindings allocate)."""
+    return sum(1 for n in tree.walk() if n.kind in _STATEFUL or
+               (n.kind not in BUILTINS and n.category is Category.ACTION))
+
+
 MAX_DEPTH = 400  # ticking recurses once per level; Python's default limit is 1000 frames
 
 
@@ -617,18 +571,20 @@ def _deeper_than(tree: Node, limit: int) -> bool:
     return False
 
 
-def compile_program(tree: Node, binding: LeafBinding) -> Program:
-    """Compile `tree`'s control structure, with leaves from `binding`."""
+def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None) -> Program:
+    """Compile `tree`'s control structure, with leaves from `binding`. `dense` chooses the
+    memory layout (default: dense for small trees, see `codegen`); both behave the same."""
     if _deeper_than(tree, MAX_DEPTH):
         raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
     allocate = _SlotCounter()
-    gen = _Generator()
+    dense = is_dense(_expected_slots(tree)) if dense is None else dense
+    gen = Generator(dense, _STATUS_MAPS)
 
     def build(node: Node) -> Compiled:
         if node.kind not in BUILTINS:
             if node.children or node.category not in (Category.CONDITION, Category.ACTION):
                 raise InputError(f"unknown node kind {node.kind}")
-            return binding.leaf(node, allocate)
+            return binding.leaf(node, allocate, gen)
         _check_shape(node)
         if node.kind in _STATELESS:
             return _STATELESS[node.kind](node, tuple(build(c) for c in node.children), gen)
@@ -637,7 +593,8 @@ def compile_program(tree: Node, binding: LeafBinding) -> Program:
         return _STATEFUL[node.kind](node, kids, slot, gen)
 
     root = build(tree)
-    return Program(root, allocate.count, "\n".join(gen.sources))
+    layout = MemoryLayout(allocate.count, gen.dense)
+    return Program(root, allocate.count, gen.source, layout, gen.entry(gen.call(root)))
 
 
 def supported_kinds() -> tuple[str, ...]:

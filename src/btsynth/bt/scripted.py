@@ -11,8 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from btsynth.bt.control import (FRESH_MEMORY, RUNNING, Compiled, Memory, compile_program,
-                                freeze, thaw)
+from btsynth.bt.codegen import Generator, Memory, MemoryLayout
+from btsynth.bt.control import RUNNING, Compiled, compile_program
 from btsynth.bt.nodes import Category, Node, Status
 from btsynth.bt.tick import STATUS
 
@@ -32,35 +32,33 @@ class _ScriptedBinding:
     def __init__(self) -> None:
         self.leaves: list[Node] = []
 
-    def leaf(self, node: Node, allocate) -> Compiled:
+    def leaf(self, node: Node, allocate, gen: Generator) -> Compiled:
         index = len(self.leaves)
         self.leaves.append(node)
         if node.category is Category.CONDITION:
             return _condition(index)
-        return _action(index, allocate())
+        return _action(index, allocate(), gen)
 
 
 def _condition(index: int) -> Compiled:
-    def tick(m: dict, c: _Context) -> int:
+    def tick(m, c: _Context) -> int:
         if c.log is not None:
             c.log.append(("tick", index))
         return c.script(index)
     return Compiled(tick)
 
 
-def _action(index: int, slot: int) -> Compiled:
-    def tick(m: dict, c: _Context) -> int:
-        if c.log is not None:
-            c.log.append(("running" if m.get(slot) else "start", index))
-        status = c.script(index)
-        m[slot] = 1 if status == RUNNING else 0
-        return status
-
-    def halt(m: dict, c: _Context) -> None:
-        m[slot] = 0
-        if c.log is not None:
-            c.log.append(("halt", index))
-    return Compiled(tick, halt, slot)
+def _action(index: int, slot: int, gen: Generator) -> Compiled:
+    tick, expr = gen.define("_act", [
+        "if c.log is not None:",
+        f"    c.log.append(('running' if {gen.get(slot)} else 'start', {index}))",
+        f"s = c.script({index})",
+        f"m[{slot}] = 1 if s == {RUNNING} else 0",
+        "return s"])
+    halt, _ = gen.define("_halt", [f"m[{slot}] = 0",
+                                   "if c.log is not None:",
+                                   f"    c.log.append(('halt', {index}))"])
+    return Compiled(tick, halt, slot, expr=expr)
 
 
 @dataclass(frozen=True)
@@ -69,27 +67,32 @@ class ScriptedExecutable:
     leaves: tuple[Node, ...]
     initial_memory: Memory
     root: Compiled
+    layout: MemoryLayout | None = None
+    entry: Callable | None = None  # generated: (memory, context) -> (status, memory')
 
     def tick(self, memory: Memory, script: Script, log: list | None = None
              ) -> tuple[Status, Memory]:
-        m = thaw(memory)
-        status = self.root.tick(m, _Context(script, log))
-        return STATUS[status], freeze(m)
+        status, memory = self.entry(memory, _Context(script, log))
+        return STATUS[status], memory
 
     def halt(self, memory: Memory, log: list | None = None) -> Memory:
         """Halt the whole tree (BehaviorTree.CPP's haltTree)."""
-        m = thaw(memory)
-        root = self.root
-        if root.slot is not None and root.halt is not None and m.get(root.slot, 0) & 1:
+        root, layout = self.root, self.layout
+        if root.slot is not None and root.halt is not None and \
+                layout.read(memory, root.slot) & 1:
+            m = layout.thaw(memory)
             root.halt(m, _Context(_no_script, log))
-        return freeze(m)
+            memory = layout.freeze(m)
+        return memory
 
 
 def _no_script(index: int) -> int:
     raise AssertionError("halting ticks no leaf")
 
 
-def compile_scripted(tree: Node) -> ScriptedExecutable:
+def compile_scripted(tree: Node, dense: bool | None = None) -> ScriptedExecutable:
+    """`dense` chooses the memory layout (default: by tree size; see `codegen`)."""
     binding = _ScriptedBinding()
-    program = compile_program(tree, binding)
-    return ScriptedExecutable(tree, tuple(binding.leaves), FRESH_MEMORY, program.root)
+    program = compile_program(tree, binding, dense)
+    return ScriptedExecutable(tree, tuple(binding.leaves), program.initial_memory,
+                              program.root, program.layout, program.entry)

@@ -13,8 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from btsynth.bt.control import (FAILURE, FRESH_MEMORY, NEVER_TEST, RUNNING, SUCCESS,
-                                Compiled, Memory, compile_program, freeze, test_node, thaw)
+from btsynth.bt.codegen import Generator, Memory, MemoryLayout
+from btsynth.bt.control import (FAILURE, NEVER_TEST, RUNNING, SUCCESS, Compiled,
+                                compile_program, test_node)
 from btsynth.bt.nodes import Category, Node, Status
 from btsynth.errors import InputError
 from btsynth.ground import GroundSkill, GroundTask
@@ -86,10 +87,10 @@ class _WorldBinding:
                 raise InputError(f"node {node.kind} {node.name or ''}: {value!r} is not an "
                                  f"object of domain {self.task.spec.domain}", self.source)
 
-    def leaf(self, node: Node, allocate) -> Compiled:
+    def leaf(self, node: Node, allocate, gen: Generator) -> Compiled:
         if node.category is Category.CONDITION:
             return self.condition(node)
-        return self.action(node, allocate())
+        return self.action(node, allocate(), gen)
 
     def condition(self, node: Node) -> Compiled:
         predicate = self.predicates.get(node.kind)
@@ -103,7 +104,7 @@ class _WorldBinding:
             return test_node((0, 0) if bit else NEVER_TEST)
         return test_node((bit, 0))
 
-    def action(self, node: Node, slot: int) -> Compiled:
+    def action(self, node: Node, slot: int, gen: Generator) -> Compiled:
         skill = self.skills.get(node.kind)
         if skill is None:
             raise InputError(f"action {node.kind} is not a skill node of domain "
@@ -117,7 +118,7 @@ class _WorldBinding:
             return _never_starts(index, slot)
         outcomes = _outcome_effects(ground, self.failures)
         self.actions.append(ActionInfo(index, node, ground, tuple(o[0] for o in outcomes), slot))
-        return _ground_action(index, slot, ground, outcomes)
+        return _ground_action(index, slot, ground, outcomes, gen)
 
 
 def _never_starts(index: int, slot: int) -> Compiled:
@@ -131,7 +132,13 @@ def _never_starts(index: int, slot: int) -> Compiled:
     return Compiled(tick, halt, slot)
 
 
-def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes) -> Compiled:
+def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
+                   gen: Generator) -> Compiled:
+    """An action of duration d: its slot is (progress << 1) | 1 while RUNNING, where
+    progress counts the ticks it returned RUNNING; it completes on the tick after d of
+    them (d = 0: on the tick that starts it). Generated: the start and the progress are
+    memory work; completing (checking the preconditions again, drawing an outcome,
+    applying its effects) is a closure the generated code calls."""
     pre_pos, pre_neg, duration = skill.pre_pos, skill.pre_neg, skill.duration
     pre_mask = pre_pos | pre_neg
     n_outcomes = len(outcomes)
@@ -153,42 +160,42 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes) -> Compi
             c.log.append(("complete", index, k))
         return status
 
-    def tick(m: dict, c: _Context) -> int:
-        v = m.get(slot, 0)
-        if not v:
-            world = c.world
-            c.reads |= pre_mask
-            if world & pre_pos != pre_pos or world & pre_neg:
-                if c.log is not None:
-                    c.log.append(("fail_start", index))
-                return FAILURE
-            if c.log is not None:
-                c.log.append(("start", index))
-            if duration <= 0:
-                return complete(c)
-            m[slot] = 3  # progress 1, RUNNING
-            return RUNNING
-        progress = v >> 1
-        if progress < duration:
-            m[slot] = ((progress + 1) << 1) | 1
-            if c.log is not None:
-                c.log.append(("running", index))
-            return RUNNING
-        m[slot] = 0
-        return complete(c)
-
-    def halt(m: dict, c: _Context) -> None:
-        m[slot] = 0
-        if c.log is not None:
-            c.log.append(("halt", index))
-    return Compiled(tick, halt, slot)
+    done = gen.name(complete, "_complete")
+    unmet = " or ".join(([f"w & {pre_pos} != {pre_pos}"] if pre_pos else []) +
+                        ([f"w & {pre_neg}"] if pre_neg else [])) or "False"
+    body = [f"v = {gen.get(slot)}",
+            "if not v:",
+            "    w = c.world"]
+    body += [f"    c.reads |= {pre_mask}"] if pre_mask else []
+    body += [f"    if {unmet}:",
+             "        if c.log is not None:",
+             f"            c.log.append(('fail_start', {index}))",
+             f"        return {FAILURE}",
+             "    if c.log is not None:",
+             f"        c.log.append(('start', {index}))"]
+    if duration <= 0:
+        body += [f"    return {done}(c)"]
+    else:
+        body += [f"    m[{slot}] = 3  # progress 1, RUNNING", f"    return {RUNNING}",
+                 f"if v >> 1 < {duration}:",
+                 f"    m[{slot}] = v + 2  # one more tick of progress, still RUNNING",
+                 "    if c.log is not None:",
+                 f"        c.log.append(('running', {index}))",
+                 f"    return {RUNNING}"]
+    body += [f"m[{slot}] = 0", f"return {done}(c)"]
+    tick, expr = gen.define("_act", body)
+    halt, _ = gen.define("_halt", [f"m[{slot}] = 0",
+                                   "if c.log is not None:",
+                                   f"    c.log.append(('halt', {index}))"])
+    return Compiled(tick, halt, slot, expr=expr)
 
 
 @dataclass(frozen=True)
 class Executable:
     """A tree compiled against a ground task; `tick` is pure (memory in, memory out).
 
-    A memory is the sparse tuple of `control.Memory` (fresh: `()`), hashable and canonical.
+    A memory is a hashable, canonical tuple (`codegen.MemoryLayout`; fresh:
+    `initial_memory`); read it through `running_actions` and `progress`.
     """
 
     tree: Node
@@ -197,20 +204,22 @@ class Executable:
     actions: tuple[ActionInfo, ...]
     initial_memory: Memory
     root: Compiled
-    slots: int = 0  # memory slots of the tree (dense size; the memory holds the non-zero ones)
+    slots: int = 0  # memory slots of the tree
+    layout: MemoryLayout | None = None
+    entry: Callable | None = None  # generated: (memory, context) -> (status, memory')
 
     def tick(self, world: int, memory: Memory, choose: Choose,
              log: list | None = None) -> tuple[Status, int, Memory]:
-        status, world, memory = self.tick_raw(world, memory, choose, log)
-        return STATUS[status], world, memory
+        c = _Context(world, choose, log)
+        status, memory = self.entry(memory, c)
+        return STATUS[status], c.world, memory
 
     def tick_raw(self, world: int, memory: Memory, choose: Choose,
                  log: list | None = None) -> tuple[int, int, Memory]:
         """`tick` with the root status as a plain int (1 RUNNING, 2 SUCCESS, 3 FAILURE)."""
-        m = thaw(memory)
         c = _Context(world, choose, log)
-        status = self.root.tick(m, c)
-        return status, c.world, freeze(m)
+        status, memory = self.entry(memory, c)
+        return status, c.world, memory
 
     def tick_reads(self, world: int, memory: Memory, choose: Choose
                    ) -> tuple[int, int, Memory, int]:
@@ -218,28 +227,29 @@ class Executable:
         tests looked at and its effects wrote. From any world that agrees with `world` on
         them, the same tick (same choices) takes the same path, gives the same status and
         memory, and changes the same bits: its new world is that world ^ (world ^ world')."""
-        m = thaw(memory)
         c = _Context(world, choose, None)
-        status = self.root.tick(m, c)
-        return status, c.world, freeze(m), c.reads
+        status, memory = self.entry(memory, c)
+        return status, c.world, memory, c.reads
 
     def running_actions(self, memory: Memory) -> tuple[int, ...]:
-        m = thaw(memory)
-        return tuple(a.index for a in self.actions if m.get(a.slot, 0) & 1)
+        read = self.layout.read
+        return tuple(a.index for a in self.actions if read(memory, a.slot) & 1)
 
     def progress(self, memory: Memory, action_index: int) -> int:
         """Ticks the action has returned RUNNING since it started (0: not running)."""
-        return thaw(memory).get(self.actions[action_index].slot, 0) >> 1
+        return self.layout.read(memory, self.actions[action_index].slot) >> 1
 
     def halt(self, world: int, memory: Memory, log: list | None = None
              ) -> tuple[int, Memory]:
         """Halt the whole tree (BehaviorTree.CPP's haltTree)."""
-        m = thaw(memory)
         c = _Context(world, _no_choice, log)
-        root = self.root
-        if root.slot is not None and root.halt is not None and m.get(root.slot, 0) & 1:
+        root, layout = self.root, self.layout
+        if root.slot is not None and root.halt is not None and \
+                layout.read(memory, root.slot) & 1:
+            m = layout.thaw(memory)
             root.halt(m, c)
-        return c.world, freeze(m)
+            memory = layout.freeze(m)
+        return c.world, memory
 
 
 def _no_choice(index: int, n: int) -> int:
@@ -247,21 +257,22 @@ def _no_choice(index: int, n: int) -> int:
 
 
 def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
-                 source: str | None = None) -> Executable:
+                 source: str | None = None, *, dense: bool | None = None) -> Executable:
     """Compile `tree` for ticking in `task`'s world (DESIGN §5).
 
     InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
     or a port value is not an object; `source` names the tree file in such messages.
+    `dense` chooses the memory layout (default: by tree size; both behave the same).
     """
     if failures not in FAILURE_REGIMES:
         raise InputError(f"failures must be one of {', '.join(FAILURE_REGIMES)}, "
                          f"found {failures!r}")
     binding = _WorldBinding(task, failures, source)
     try:
-        program = compile_program(tree, binding)
+        program = compile_program(tree, binding, dense)
     except InputError as error:
         if error.file is None and source is not None:
             raise InputError(error.message, source) from None
         raise
-    return Executable(tree, task, failures, tuple(binding.actions), FRESH_MEMORY,
-                      program.root, program.slots)
+    return Executable(tree, task, failures, tuple(binding.actions), program.initial_memory,
+                      program.root, program.slots, program.layout, program.entry)
