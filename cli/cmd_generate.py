@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from btsynth.errors import EXIT_OK
+from btsynth.synth.result import DEFAULT_MAX_NODES
+from btsynth_cli.arguments import positive_float, positive_int
 
 
 def register(sub) -> None:
@@ -16,8 +18,11 @@ def register(sub) -> None:
                    help="unified-planning OneshotPlanner engine (default fast-downward)")
     p.add_argument("--shape", choices=("rldc", "sequence", "parallel"), default=None,
                    help="how the plan becomes a tree (planner method; default rldc)")
-    p.add_argument("--timeout", type=float, metavar="S", default=None,
+    p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="seconds allowed for synthesis (planner calls included)")
+    p.add_argument("--max-nodes", type=positive_int, metavar="N", default=DEFAULT_MAX_NODES,
+                   help=f"stop (exit 1) rather than build a tree of more than N nodes "
+                        f"(default {DEFAULT_MAX_NODES:,})")
     p.add_argument("--complete", action="store_true",
                    help="backchain: complete search; planner: also plan from every reachable "
                         "state the plan does not cover")
@@ -83,7 +88,8 @@ def run(args) -> int:
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
                       timeout=args.timeout, complete=args.complete, robust=args.robust,
                       start=args.start, failures=args.failures,
-                      disturbances=args.disturbances, max_rounds=args.max_rounds)
+                      disturbances=args.disturbances, max_rounds=args.max_rounds,
+                      max_nodes=args.max_nodes)
     result = _run_robust(task, request) if args.robust else generate(task, request)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
     print(summary(result))

@@ -35,7 +35,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as stop:  # --help (0) or a usage error (2): already printed
+        return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     try:
         code = args.run(args)
     except BtsynthError as error:

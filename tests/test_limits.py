@@ -2,9 +2,9 @@
 ("limit reached", with the figures reached) and leave no output file; the verifier's memory
 per stored configuration stays small.
 
-Limits on the command line today: `generate --timeout`, `verify --max-configurations`.
-The backward-chaining node limit exists in the library (`synthesize(max_nodes=...)`) and is
-tested there."""
+Limits on the command line: `generate --timeout`, `generate --max-nodes`,
+`verify --max-configurations`, `verify --timeout`. The backward-chaining search-node limit
+exists in the library (`synthesize(max_nodes=...)`) and is tested there."""
 
 from __future__ import annotations
 
@@ -50,13 +50,28 @@ def test_generate_planner_timeout_is_a_tool_timeout_and_writes_nothing(tmp_path,
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.xfail(strict=True, reason="generate does not check --timeout; the planner "
-                   "method reports a non-positive one as a spent budget (exit 3)")
 @pytest.mark.parametrize("value", ["0", "-5"])
 def test_generate_refuses_a_timeout_that_is_not_positive(tmp_path, capsys, value):
     code, err = run_cli(capsys, "generate", HOSPITAL, "--method", "planner", "--timeout", value,
                         "-o", tmp_path / "tree.xml")
     assert code == 2, err
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("method", ["backchain", "planner"])
+def test_generate_tree_size_limit_is_limit_reached_and_writes_nothing(tmp_path, capsys, method):
+    code, err = run_cli(capsys, "generate", HOSPITAL, "--method", method, "--max-nodes", "20",
+                        "-o", tmp_path / "tree.xml")
+    assert code == EXIT_NEGATIVE, err
+    assert re.search(r"limit reached: .* tree of [\d,]+ nodes, more than --max-nodes 20", err), err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_robust_generate_stops_at_the_tree_size_limit(tmp_path, capsys):
+    code, err = run_cli(capsys, "generate", HOSPITAL, "--method", "planner", "--robust",
+                        "--max-nodes", "130", "-o", tmp_path / "tree.xml")
+    assert code == EXIT_NEGATIVE, err
+    assert "limit reached: robust round" in err and "--max-nodes 130" in err, err
     assert list(tmp_path.iterdir()) == []
 
 

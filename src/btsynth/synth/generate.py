@@ -29,7 +29,7 @@ from btsynth.spec.model import Literal
 from btsynth.statespace import reachable_states, recoverable
 from btsynth.synth import planner as planners
 from btsynth.synth import rldc
-from btsynth.synth.result import Synthesis
+from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis, within_size
 
 SHAPES = ("rldc", "sequence", "parallel")
 MAX_STATES = 100_000  # reachable world states enumerated for covering plans
@@ -258,6 +258,7 @@ class Request:
     failures: str | None = None
     disturbances: str | None = None
     max_rounds: int | None = None  # None: robust.DEFAULT_MAX_ROUNDS
+    max_nodes: int | None = DEFAULT_MAX_NODES  # the largest tree any method may build
 
 
 def _run_backchain(task: GroundTask, request: Request) -> Synthesis:
@@ -292,7 +293,9 @@ def generate(task: GroundTask, request: Request = Request()) -> Synthesis:
         from btsynth.synth.robust import synthesize_robust
 
         return synthesize_robust(task, request).synthesis
-    return method(task, request)
+    result = method(task, request)
+    within_size(result.tree, request.max_nodes)
+    return result
 
 
 def summary(result: Synthesis) -> str:

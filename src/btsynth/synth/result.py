@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from btsynth.bt.nodes import Node
+from btsynth.bt.nodes import Node, size
+from btsynth.errors import LimitReached
+
+DEFAULT_MAX_NODES = 200_000  # `generate --max-nodes`: the largest tree synthesis may build
 
 
 @dataclass(frozen=True)
@@ -13,3 +16,12 @@ class Synthesis:
     tree: Node
     seconds: float
     details: tuple[tuple[str, str], ...] = field(default=())  # e.g. (("planner", "fast-downward"), ("plan_length", "4"))
+
+
+def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> Node:
+    """`tree`, unless it has more nodes than `max_nodes` allows (LimitReached, exit 1)."""
+    nodes = size(tree)
+    if max_nodes is not None and nodes > max_nodes:
+        raise LimitReached(f"limit reached: {stage} built a tree of {nodes:,} nodes, more than "
+                           f"--max-nodes {max_nodes:,}")
+    return tree

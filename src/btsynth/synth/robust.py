@@ -27,7 +27,7 @@ from btsynth.errors import InputError, LimitReached, NotCovered
 from btsynth.ground import GroundTask
 from btsynth.regime import Regime, regime_for
 from btsynth.synth import robust_backchain, robust_planner
-from btsynth.synth.result import Synthesis
+from btsynth.synth.result import Synthesis, within_size
 from btsynth.synth.robust_types import Growth, Left, RobustMethod
 from btsynth.synth.uncovered import Situations, find_situations
 from btsynth.verify import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
@@ -141,6 +141,7 @@ class _Loop:
     max_configurations: int
     deadline: float | None
     on_round: Callable[[Round], None] | None
+    max_nodes: int | None = None
 
     def report(self, r: Round) -> None:
         if self.on_round is not None:
@@ -196,7 +197,8 @@ def _run(loop: _Loop, state) -> tuple[object, Node, tuple[Round, ...], Verificat
         situations = _situations(loop, current, result)
         _check_limits(loop, number, result, situations.to_cover)
         growth = method.extend(task, state, situations)
-        grown = method.tree(task, growth.state)
+        grown = within_size(method.tree(task, growth.state), loop.max_nodes,
+                            f"robust round {number}")
         r = _with_growth(r, situations, growth, size(grown))
         loop.report(r)
         rounds.append(r)
@@ -228,7 +230,7 @@ def synthesize_robust(task: GroundTask, request,
     regime = request_regime(task, request)
     deadline = None if request.timeout is None else time.monotonic() + request.timeout
     loop = _Loop(task, method, request.method, regime, max_rounds, max_configurations,
-                 deadline, on_round)
+                 deadline, on_round, request.max_nodes)
     state = method.begin(task, request, regime)
     state, tree, rounds, result = _run(loop, state)
     details = method.details(state) + (
