@@ -14,7 +14,8 @@ ticks it is a canonical, hashable value (`Memory`); during a tick it is mutable:
   (a fresh memory is `()`), a dict during the tick, read with `m.get(slot, 0)`. A tick
   then costs in proportion to the nodes it ticks and the nodes that are RUNNING, not to
   the size of the tree (copying a dense tuple of every slot dominated large trees).
-Only reads differ between the two (`Generator.get`); writes are `m[slot] = value` in both.
+Only reading a slot and resetting it to 0 differ between the two (`Generator.get`,
+`Generator.clear`: a sparse memory never holds a 0, so that freezing it is one sort).
 """
 
 from __future__ import annotations
@@ -28,9 +29,7 @@ Memory = tuple  # dense: one int per slot; sparse: sorted (slot, value) pairs, v
 
 
 def _freeze_sparse(m: dict[int, int]) -> Memory:
-    items = [item for item in m.items() if item[1]]
-    items.sort()
-    return tuple(items)
+    return tuple(sorted(m.items()))  # the generated code never stores a 0 (`clear`)
 
 
 @dataclass(frozen=True)
@@ -79,6 +78,14 @@ class Generator:
         """Source that reads memory slot `slot` of the mutable memory `m`."""
         return f"m[{slot}]" if self.dense else f"m.get({slot}, 0)"
 
+    def clear(self, slot: int) -> str:
+        """Source that resets slot `slot` to 0 (a sparse memory drops it: it holds no 0)."""
+        return f"m[{slot}] = 0" if self.dense else f"m.pop({slot}, None)"
+
+    def put(self, slot: int, value: int) -> str:
+        """Source that sets slot `slot` to the constant `value`."""
+        return f"m[{slot}] = {value}" if value else self.clear(slot)
+
     def name(self, value: object, prefix: str) -> str:
         """The name of `value` in the namespace (bound once per value)."""
         key = id(value)
@@ -111,9 +118,7 @@ class Generator:
         if self.dense:
             body = ["m = list(memory)", f"s = {root_expr}", "return s, tuple(m)"]
         else:
-            body = ["m = dict(memory)", f"s = {root_expr}",
-                    "items = [item for item in m.items() if item[1]]", "items.sort()",
-                    "return s, tuple(items)"]
+            body = ["m = dict(memory)", f"s = {root_expr}", "return s, tuple(sorted(m.items()))"]
         function, _ = self.define("_entry", body, "memory, c")
         return function
 

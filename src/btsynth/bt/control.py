@@ -179,7 +179,7 @@ def _halt_if_running(kid: Compiled, gen: Generator, pad: str = "") -> list[str]:
 
 def _halt_all(kids: tuple[Compiled, ...], slot: int, gen: Generator) -> HaltFn:
     """Reset the node and halt, in child order, every RUNNING child."""
-    body = [f"m[{slot}] = 0"]
+    body = [gen.clear(slot)]
     for kid in kids:
         if _haltable(kid):
             body += _halt_if_running(kid, gen)
@@ -190,8 +190,12 @@ def _halt_indexed(kids: tuple[Compiled, ...], slot: int, gen: Generator,
                   keep_place: bool = False) -> HaltFn:
     """Halt for nodes with at most one RUNNING child, whose index is memory[slot] >> 1;
     `keep_place` keeps that index (SequenceWithMemory), else the node is reset."""
-    body = [f"v = {gen.get(slot)}", f"m[{slot}] = v & -2" if keep_place else f"m[{slot}] = 0",
-            "i = v >> 1"]
+    body = [f"v = {gen.get(slot)}"]
+    if keep_place:
+        body += ["if v > 1:", f"    m[{slot}] = v & -2", "else:", f"    {gen.clear(slot)}"]
+    else:
+        body += [gen.clear(slot)]
+    body += ["i = v >> 1"]
     first = True
     for k, kid in enumerate(kids):
         if _haltable(kid):
@@ -235,7 +239,7 @@ def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator) ->
             holds = _condition_source(kid.any_of)
             body += [pad + line for line in _read_source(kid.any_of)]
             body += [pad + (f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"),
-                     pad + f"    m[{slot}] = 0",
+                     pad + f"    {gen.clear(slot)}",
                      pad + f"    return {stop}"]
             continue
         body += [pad + f"s = {gen.call(kid)}",
@@ -243,9 +247,9 @@ def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator) ->
                  pad + f"    if s == {RUNNING}:",
                  pad + f"        m[{slot}] = {(k << 1) | 1}",
                  pad + f"        return {RUNNING}",
-                 pad + f"    m[{slot}] = 0",
+                 pad + f"    {gen.clear(slot)}",
                  pad + "    return s"]
-    body += [f"m[{slot}] = 0", f"return {go_on}"]
+    body += [gen.clear(slot), f"return {go_on}"]
     tick, expr = gen.define("_seq" if go_on == SUCCESS else "_fb", body)
     return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
@@ -275,13 +279,13 @@ def _sequence_with_memory(node: Node, kids: tuple[Compiled, ...], slot: int,
                  pad + f"    m[{slot}] = {(k << 1) | 1}",
                  pad + f"    return {RUNNING}",
                  pad + f"if s == {FAILURE}:",
-                 pad + f"    m[{slot}] = {k << 1}  # keeps its place: resumes at this child",
+                 pad + f"    {gen.put(slot, k << 1)}  # keeps its place: resumes here",
                  pad + f"    return {FAILURE}"]
         if k < n - 1:
             body += [pad + "if not r:",
                      pad + f"    m[{slot}] = {((k + 1) << 1) | 1}  # BT.CPP's wake-up yield",
                      pad + f"    return {RUNNING}"]
-    body += [f"m[{slot}] = 0", f"return {SUCCESS}"]
+    body += [gen.clear(slot), f"return {SUCCESS}"]
     tick, expr = gen.define("_swm", body)
     # halting keeps the current child (BT.CPP does not reset it)
     return Compiled(tick, _halt_indexed(kids, slot, gen, keep_place=True), slot, expr=expr)
@@ -312,11 +316,12 @@ def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator)
             stop = SUCCESS if go_on == FAILURE else FAILURE  # the status of a stopping test
             body += _read_source(kid.any_of)
             body += [f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"]
-            body += halt_right + [f"    m[{slot}] = 0", f"    return {stop}"]
+            body += halt_right + [f"    {gen.clear(slot)}", f"    return {stop}"]
             continue
         body += [f"s = {gen.call(kid)}", f"if s != {go_on}:"] + halt_right
-        body += [f"    m[{slot}] = {(k << 1) | 1} if s == {RUNNING} else 0", "    return s"]
-    body += [f"m[{slot}] = 0", f"return {go_on}"]
+        body += [f"    if s == {RUNNING}:", f"        m[{slot}] = {(k << 1) | 1}",
+                 "    else:", f"        {gen.clear(slot)}", "    return s"]
+    body += [gen.clear(slot), f"return {go_on}"]
     tick, expr = gen.define("_rseq" if go_on == SUCCESS else "_rfb", body)
     return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
@@ -356,11 +361,11 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
     unfinished, _ = gen.define("_punf", unfinished_body, "m, c, unfinished")
     halt_unfinished = f"{gen.name(unfinished, '_punf')}(m, c, {full} & ~(succeeded | failed))"
     done = [f"if ns >= {need_success}:",
-            f"    m[{slot}] = 0",
+            f"    {gen.clear(slot)}",
             f"    {halt_unfinished}",
             f"    return {SUCCESS}",
             f"if {n} - nf < {need_success} or nf == {need_failure}:",
-            f"    m[{slot}] = 0",
+            f"    {gen.clear(slot)}",
             f"    {halt_unfinished}",
             f"    return {FAILURE}"]
     body = [f"v = {gen.get(slot)}", f"succeeded = (v >> 1) & {full}", f"failed = v >> {n + 1}",
@@ -381,7 +386,7 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
             body += [f"    if s != {RUNNING}:"] + ["        " + line for line in done]
     body += [f"m[{slot}] = 1 | (succeeded << 1) | (failed << {n + 1})", f"return {RUNNING}"]
     tick, expr = gen.define("_par", body)
-    halt = gen.define("_halt", [f"v = {gen.get(slot)}", f"m[{slot}] = 0",
+    halt = gen.define("_halt", [f"v = {gen.get(slot)}", gen.clear(slot),
                                 f"succeeded = (v >> 1) & {full}", f"failed = v >> {n + 1}",
                                 halt_unfinished])[0]
     return Compiled(tick, halt, slot, expr=expr)
@@ -403,7 +408,7 @@ def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: st
              f"        m[{slot}] = {running}",
              f"        return {RUNNING}",
              f"    if s == {stop_on}:",
-             f"        m[{slot}] = 0",
+             f"        {gen.clear(slot)}",
              f"        return {stop_on}"]
     if forever:
         body += ["    if not r:"]
@@ -411,7 +416,7 @@ def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: st
         body += ["    count += 1", f"    if count < {limit} and not r:"]
     body += [f"        m[{slot}] = {running}  # BT.CPP's wake-up yield",
              f"        return {RUNNING}",
-             f"m[{slot}] = 0",
+             gen.clear(slot),
              f"return {exhausted}"]
     tick, expr = gen.define("_loop", body)
     return Compiled(tick, _halt_all((kid,), slot, gen), slot, expr=expr)
@@ -429,7 +434,7 @@ def _keep_running_until_failure(node: Node, kids: tuple[Compiled, ...], slot: in
                                 gen: Generator) -> Compiled:
     tick, expr = gen.define("_kruf", [f"s = {gen.call(kids[0])}",
                                       f"if s == {FAILURE}:",
-                                      f"    m[{slot}] = 0",
+                                      f"    {gen.clear(slot)}",
                                       f"    return {FAILURE}",
                                       f"m[{slot}] = 1",
                                       f"return {RUNNING}"])

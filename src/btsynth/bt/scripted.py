@@ -53,9 +53,12 @@ def _action(index: int, slot: int, gen: Generator) -> Compiled:
         "if c.log is not None:",
         f"    c.log.append(('running' if {gen.get(slot)} else 'start', {index}))",
         f"s = c.script({index})",
-        f"m[{slot}] = 1 if s == {RUNNING} else 0",
+        f"if s == {RUNNING}:",
+        f"    m[{slot}] = 1",
+        "else:",
+        f"    {gen.clear(slot)}",
         "return s"])
-    halt, _ = gen.define("_halt", [f"m[{slot}] = 0",
+    halt, _ = gen.define("_halt", [gen.clear(slot),
                                    "if c.log is not None:",
                                    f"    c.log.append(('halt', {index}))"])
     return Compiled(tick, halt, slot, expr=expr)

@@ -182,9 +182,9 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
                  "    if c.log is not None:",
                  f"        c.log.append(('running', {index}))",
                  f"    return {RUNNING}"]
-    body += [f"m[{slot}] = 0", f"return {done}(c)"]
+    body += [gen.clear(slot), f"return {done}(c)"]
     tick, expr = gen.define("_act", body)
-    halt, _ = gen.define("_halt", [f"m[{slot}] = 0",
+    halt, _ = gen.define("_halt", [gen.clear(slot),
                                    "if c.log is not None:",
                                    f"    c.log.append(('halt', {index}))"])
     return Compiled(tick, halt, slot, expr=expr)
