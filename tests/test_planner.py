@@ -1,16 +1,12 @@
-"""Running unified-planning engines: plans, validation, and every way an engine can fail."""
+"""Running unified-planning engines: plans, validation, unsolvable and missing engines."""
 
 from __future__ import annotations
-
-import os
-import time
 
 import pytest
 
 from catalogue import ALL_DOMAINS, domain_id, load_task, pddl_pair, spec_path
 
 from btsynth.errors import NoTreeError, ToolError
-from btsynth.spec.up_bridge import to_problem
 from btsynth.synth import planner as planners
 
 
@@ -103,89 +99,4 @@ def test_plan_naming_an_unknown_action_is_a_tool_error():
         planners.ground_steps(task, raw, task.initial, planners.goal_masks(task, task.spec.goal))
 
 
-# -- fake engines, registered with unified-planning's factory, run in the child process ----
-
-from unified_planning.engines import Engine, PlanGenerationResult, PlanGenerationResultStatus  # noqa: E402
-from unified_planning.engines.mixins import OneshotPlannerMixin  # noqa: E402
-from unified_planning.model import ProblemKind  # noqa: E402
-from unified_planning.plans import ActionInstance, SequentialPlan  # noqa: E402
-
-
-class _Fake(Engine, OneshotPlannerMixin):
-    def __init__(self, **options):
-        Engine.__init__(self)
-        OneshotPlannerMixin.__init__(self)
-
-    @property
-    def name(self) -> str:
-        return type(self).__name__
-
-    @staticmethod
-    def supported_kind() -> ProblemKind:
-        return ProblemKind()
-
-    @staticmethod
-    def supports(problem_kind) -> bool:
-        return True
-
-    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
-        raise NotImplementedError
-
-
-class SleepingPlanner(_Fake):
-    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
-        time.sleep(60)
-
-
-class CrashingPlanner(_Fake):
-    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
-        os._exit(7)
-
-
-class RaisingPlanner(_Fake):
-    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
-        raise RuntimeError("segfault in the heuristic")
-
-
-class GarbagePlanner(_Fake):
-    """Answers a plan whose first action is not applicable."""
-
-    def _solve(self, problem, heuristic=None, timeout=None, output_stream=None):
-        action = problem.action("Place")
-        step = ActionInstance(action, (problem.object("box"), problem.object("goal")))
-        return PlanGenerationResult(PlanGenerationResultStatus.SOLVED_SATISFICING,
-                                    SequentialPlan([step]), self.name)
-
-
-@pytest.fixture(scope="module")
-def fakes():
-    problem = to_problem(load_task(ALL_DOMAINS[[domain_id(p) for p in ALL_DOMAINS]
-                                               .index("pick_place")]).spec)
-    factory = problem.environment.factory
-    for cls in (SleepingPlanner, CrashingPlanner, RaisingPlanner, GarbagePlanner):
-        if cls.__name__ not in factory.engines:
-            factory.add_engine(cls.__name__, __name__, cls.__name__)
-    return problem
-
-
-def test_timeout_is_enforced_even_when_the_engine_ignores_it(fakes, monkeypatch):
-    monkeypatch.setattr(planners, "GRACE_SECONDS", 0.1)
-    with pytest.raises(ToolError, match="SleepingPlanner timed out after 0.5 s"):
-        planners.run_engine(fakes, "SleepingPlanner", timeout=0.5)
-
-
-def test_a_crashing_engine_is_a_tool_error(fakes):
-    with pytest.raises(ToolError, match="CrashingPlanner crashed .*code 7"):
-        planners.run_engine(fakes, "CrashingPlanner", timeout=30)
-
-
-def test_an_engine_exception_is_a_tool_error_with_its_message(fakes):
-    with pytest.raises(ToolError, match="RuntimeError: segfault in the heuristic"):
-        planners.run_engine(fakes, "RaisingPlanner", timeout=30)
-
-
-def test_a_garbage_plan_is_caught_by_unified_planning_validation(fakes):
-    raw = planners.run_engine(fakes, "GarbagePlanner", timeout=30)
-    assert raw.validation == "INVALID"
-    with pytest.raises(ToolError, match="validator finds invalid"):
-        planners.check_result(raw, 30)
+# Engines that crash, raise, hang or answer an invalid plan: tests/test_tool_errors.py.

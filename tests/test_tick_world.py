@@ -9,7 +9,6 @@ from btsynth.bt import build
 from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.tick import compile_tree
 from btsynth.errors import InputError
-from btsynth.spec.model import Atom
 
 SPEC = pick_place_spec()
 TASK = pick_place_task()

@@ -149,7 +149,7 @@ class _BtcppSession:
     def __init__(self, engine: BtcppEngine):
         bt = engine.bt
         self.bt = bt
-        self.world = world = _World(engine.task)
+        self.world = _World(engine.task)
         self.leaves = engine.leaves
         factory = bt.BehaviorTreeFactory()
         for i, leaf in enumerate(engine.leaves):

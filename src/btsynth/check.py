@@ -251,7 +251,7 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
     directory = Path(directory)
     file = directory / MANIFEST_NAME
     if not directory.is_dir():
-        raise InputError(f"expected a directory of checked-in trees, found no directory",
+        raise InputError("expected a directory of checked-in trees, found no directory",
                          str(directory))
     if not file.is_file():
         raise InputError(f"expected a manifest {MANIFEST_NAME} listing the trees to check "

@@ -122,14 +122,13 @@ class _WorldBinding:
 
 
 def _never_starts(index: int, slot: int) -> Compiled:
-    def tick(m: dict, c: _Context) -> int:
+    """An action whose ground skill does not exist: it fails at start, never RUNNING (so
+    it is never halted; it keeps its slot only for a uniform numbering)."""
+    def tick(m, c: _Context) -> int:
         if c.log is not None:
             c.log.append(("fail_start", index))
         return FAILURE
-
-    def halt(m: dict, c: _Context) -> None:  # never RUNNING; kept for a uniform shape
-        m[slot] = 0
-    return Compiled(tick, halt, slot)
+    return Compiled(tick, None, slot)
 
 
 def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
