@@ -1,7 +1,10 @@
-"""`btsynth render TREE.xml -o FILE.svg|.png`: a picture of a tree."""
+"""`btsynth render TREE.xml -o FILE.svg|.png [--layout auto|top-down|left-right]`."""
 
 from __future__ import annotations
 
+import sys
+
+from btsynth.bt.layout import AUTO, AUTO_ASPECT, AUTO_MAX_WIDTH, ORIENTATIONS
 from btsynth.bt.render import render
 from btsynth.bt.xml import read_xml
 
@@ -14,10 +17,16 @@ def register(sub) -> None:
     p.add_argument("tree", metavar="TREE.xml", help="a BehaviorTree.CPP v4 XML file")
     p.add_argument("-o", "--output", required=True, metavar="FILE",
                    help="the picture to write; .svg or .png")
+    p.add_argument("--layout", choices=ORIENTATIONS, default=AUTO,
+                   help=f"root at the top, or on the left with children stacked downwards; "
+                        f"auto (default) draws left-right when the top-down picture would be "
+                        f"wider than {AUTO_MAX_WIDTH:.0f} px and more than {AUTO_ASPECT:g} "
+                        f"times as wide as tall")
     p.set_defaults(run=run)
 
 
 def run(args) -> int:
     tree = read_xml(args.tree)
-    render(tree, args.output, inputs=(args.tree,))
+    for note in render(tree, args.output, inputs=(args.tree,), orientation=args.layout):
+        print(f"btsynth: {note}", file=sys.stderr)
     return 0

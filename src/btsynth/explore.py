@@ -277,20 +277,34 @@ class _Explorer:
         table[w & reads] = entry
         return entry
 
+    def add_starts(self, start_worlds: Iterable[int]) -> deque[int]:
+        """The start configurations (world, fresh memory), in order, as the first
+        configurations of the graph; returns the queue of their nodes (flag 0)."""
+        worlds = list(start_worlds)
+        ids = dict.fromkeys(worlds)  # distinct worlds, in order of first appearance
+        n = len(ids)
+        if n > self.limit:
+            raise self._limit_reached()
+        fresh = self.intern(self.fresh)
+        shift = self.shift
+        for c, w in enumerate(ids):
+            ids[w] = c
+        self.key_to_config.update((fresh << shift | w, c) for w, c in ids.items())
+        self.world.extend(ids)
+        self.memory_id.extend([fresh] * n)
+        if self.disturbance_moves:
+            self.dist_first.extend([-1] * n)
+            self.dist_count.extend([-1] * n)
+        self.node_parent.extend((NO_PARENT, UNSEEN) * n)
+        self.node_label.extend(_NO_LABEL_PAIR * n)
+        self.node_depth.extend((0, -1) * n)
+        self.starts = [ids[w] for w in worlds]
+        return deque(range(0, 2 * n, 2))
+
     def run(self, start_worlds: Iterable[int]) -> None:
-        queue: deque[int] = deque()
+        queue = self.add_starts(start_worlds)
         node_parent, node_label, node_depth = self.node_parent, self.node_label, self.node_depth
         key_to_config, shift = self.key_to_config, self.shift
-        fresh = self.intern(self.fresh)
-        for w in start_worlds:
-            key = fresh << shift | w
-            c = key_to_config.get(key)
-            if c is None:
-                c = self.add_config(key, w, fresh)
-            self.starts.append(c)
-            if node_parent[2 * c] == UNSEEN:
-                node_parent[2 * c], node_label[2 * c], node_depth[2 * c] = NO_PARENT, -1, 0
-                queue.append(2 * c)
         world, memory_id, memories = self.world, self.memory_id, self.memories
         tick_first, tick_count = self.tick_first, self.tick_count
         dist_first, dist_count = self.dist_first, self.dist_count

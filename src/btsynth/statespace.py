@@ -39,11 +39,11 @@ class Successors:
     Moves are bucketed by one *key* atom of their positive preconditions (the one that is a
     key candidate of the fewest moves), and buckets are indexed by 8-atom chunks of the
     state: for each chunk that holds a key, `table[byte]` lists the moves whose key atom is
-    set in that byte of the state. A state is then checked only against the moves whose key
-    atom it makes true (on blocksworld with 7 blocks: about 12 of 98 moves). Moves without
-    positive preconditions are always checked. The successors come in a fixed order (moves
-    without positive preconditions first, then by key atom), which callers do not depend on:
-    they compute sets.
+    set in that byte of the state. A state is then checked only against the moves whose
+    key atom it makes true (on blocksworld with 7 blocks: about 10 of 98 moves). Moves
+    without positive preconditions are always checked. The successors come in a fixed
+    order (moves without positive preconditions first, then by key atom), which callers
+    do not depend on: they compute sets.
     """
 
     def __init__(self, moves: Iterable[Move]) -> None:

@@ -321,6 +321,25 @@ def _region(graph: ConfigGraph, bad: set[int], good: bytearray, offsets: list,
             preds: list) -> set[int]:
     """Start worlds whose start configuration reaches goal-SUCCESS by ticks and cannot
     reach a bad configuration by any run."""
+    marked = (_bad_starts_by_node if graph.dist_target else _bad_starts_by_config)(
+        graph, bad, offsets, preds)
+    worlds = graph.world
+    bad_start_worlds = {worlds[c] for c in graph.starts if marked[c]}
+    return {worlds[c] for c in graph.starts if good[c] and worlds[c] not in bad_start_worlds}
+
+
+def _bad_starts_by_config(graph: ConfigGraph, bad: set[int], offsets: list,
+                          preds: list) -> bytearray:
+    """c -> a bad configuration is reachable from c; exact when there are no
+    disturbances, as both nodes of a configuration then have the same (tick) edges."""
+    return _backward(bad, offsets, preds, graph.size)
+
+
+def _bad_starts_by_node(graph: ConfigGraph, bad: set[int], offsets: list,
+                        preds: list) -> bytearray:
+    """c -> a bad configuration is reachable from node (c, flag 0), searching the nodes
+    backwards: a tick-reached node from either node of its tick predecessors, a
+    disturbance-reached node from the tick-reached node of its predecessor."""
     n = graph.size
     dist_offsets, dist_preds = _reverse(n, graph.dist_first, graph.dist_count, graph.dist_target)
     seen = graph.node_parent.tolist()
@@ -334,21 +353,19 @@ def _region(graph: ConfigGraph, bad: set[int], good: bytearray, offsets: list,
     while stack:  # any order: only the marked set matters
         node = stack.pop()
         c = node >> 1
-        if node & 1:  # reached by a tick: from either node of each tick predecessor
+        if node & 1:
             for p in preds[offsets[c]:offsets[c + 1]]:
                 for q in (2 * p, 2 * p + 1):
                     if not marked[q] and seen[q] != UNSEEN:
                         marked[q] = 1
                         stack.append(q)
-        else:  # reached by a disturbance: from the tick-reached node of its predecessor
+        else:
             for p in dist_preds[dist_offsets[c]:dist_offsets[c + 1]]:
                 q = 2 * p + 1
                 if not marked[q] and seen[q] != UNSEEN:
                     marked[q] = 1
                     stack.append(q)
-    worlds = graph.world
-    bad_start_worlds = {worlds[c] for c in graph.starts if marked[2 * c]}
-    return {worlds[c] for c in graph.starts if good[c] and worlds[c] not in bad_start_worlds}
+    return marked[0::2]
 
 
 def _longest_ticks(graph: ConfigGraph, goal_terminals: frozenset[int], offsets: list,

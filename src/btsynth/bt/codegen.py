@@ -101,15 +101,35 @@ class Generator:
             return kid.expr
         return f"{self.name(kid.tick, '_t')}(m, c)"
 
-    def define(self, prefix: str, body: list[str], params: str = "m, c") -> tuple[Callable, str]:
+    def define(self, prefix: str, body: list[str], params: str = "m, c",
+               eager: bool = False) -> tuple[Callable, str]:
         """Define `def NAME(params):` with `body` (lines indented one level); returns the
-        function and the expression that calls it."""
+        function and the expression that calls it.
+
+        Compiling Python source is the dearest part of compiling a tree (about 0.1 ms a
+        function), and a verification from the initial state may tick a small part of a
+        large tree. So the source is compiled when the function is first called: until
+        then NAME is bound to a stand-in that compiles it, rebinds NAME to the compiled
+        function and calls that. Generated code calls functions by name, so later calls go
+        straight to the compiled function; `eager` compiles at once (for a function that
+        is also held as an object, such as the entry)."""
         name = f"{prefix}{len(self.namespace)}"
         lines = [f"def {name}({params}):"] + ["    " + line for line in body or ["pass"]]
         source = "\n".join(lines) + "\n"
-        exec(compile(source, f"<tree {name}>", "exec"), self.namespace)
         self.sources.append(source)
-        function = self.namespace[name]
+        namespace = self.namespace
+
+        def compile_on_first_call(*args):
+            function = namespace[name]
+            if function is compile_on_first_call:
+                exec(compile(source, f"<tree {name}>", "exec"), namespace)
+                function = namespace[name]
+            return function(*args)
+
+        namespace[name] = compile_on_first_call
+        if eager:
+            exec(compile(source, f"<tree {name}>", "exec"), namespace)
+        function = namespace[name]
         self.names[id(function)] = name
         return function, f"{name}({params})"
 
@@ -119,7 +139,7 @@ class Generator:
             body = ["m = list(memory)", f"s = {root_expr}", "return s, tuple(m)"]
         else:
             body = ["m = dict(memory)", f"s = {root_expr}", "return s, tuple(sorted(m.items()))"]
-        function, _ = self.define("_entry", body, "memory, c")
+        function, _ = self.define("_entry", body, "memory, c", eager=True)
         return function
 
     @property

@@ -172,37 +172,61 @@ def _haltable(kid: Compiled) -> bool:
     return kid.slot is not None and kid.halt is not None
 
 
-def _halt_if_running(kid: Compiled, gen: Generator, pad: str = "") -> list[str]:
-    return [pad + f"if {gen.get(kid.slot)} & 1:",
-            pad + f"    {gen.name(kid.halt, '_h')}(m, c)"]
-
+# Halting is rarer than ticking, so halt functions are plain closures (generating them
+# would double the source a tree compiles to); `dense` selects the memory layout's reads.
 
 def _halt_all(kids: tuple[Compiled, ...], slot: int, gen: Generator) -> HaltFn:
     """Reset the node and halt, in child order, every RUNNING child."""
-    body = [gen.clear(slot)]
-    for kid in kids:
-        if _haltable(kid):
-            body += _halt_if_running(kid, gen)
-    return gen.define("_halt", body)[0]
+    dense = gen.dense
+    runnable = tuple((k.slot, k.halt) for k in kids if _haltable(k))
+
+    def halt(m, c) -> None:
+        if dense:
+            m[slot] = 0
+        else:
+            m.pop(slot, None)
+        for s, h in runnable:
+            if (m[s] if dense else m.get(s, 0)) & 1:
+                h(m, c)
+    return halt
 
 
 def _halt_indexed(kids: tuple[Compiled, ...], slot: int, gen: Generator,
                   keep_place: bool = False) -> HaltFn:
     """Halt for nodes with at most one RUNNING child, whose index is memory[slot] >> 1;
     `keep_place` keeps that index (SequenceWithMemory), else the node is reset."""
-    body = [f"v = {gen.get(slot)}"]
-    if keep_place:
-        body += ["if v > 1:", f"    m[{slot}] = v & -2", "else:", f"    {gen.clear(slot)}"]
-    else:
-        body += [gen.clear(slot)]
-    body += ["i = v >> 1"]
-    first = True
-    for k, kid in enumerate(kids):
-        if _haltable(kid):
-            body.append(f"{'if' if first else 'elif'} i == {k}:")
-            body += _halt_if_running(kid, gen, "    ")
-            first = False
-    return gen.define("_halt", body)[0]
+    dense = gen.dense
+    halts = tuple((k.slot, k.halt) if _haltable(k) else None for k in kids)
+    n = len(halts)
+
+    def halt(m, c) -> None:
+        v = m[slot] if dense else m.get(slot, 0)
+        kept = v & -2 if keep_place else 0
+        if kept or dense:
+            m[slot] = kept
+        else:
+            m.pop(slot, None)
+        i = v >> 1
+        entry = halts[i] if i < n else None
+        if entry is not None and (m[entry[0]] if dense else m.get(entry[0], 0)) & 1:
+            entry[1](m, c)
+    return halt
+
+
+def _halt_unfinished(kids: tuple[Compiled, ...], gen: Generator):
+    """`halt(m, c, unfinished)`: halt, in child order, the RUNNING children among the
+    `unfinished` bit set (Parallel)."""
+    dense = gen.dense
+    halts = tuple((k.slot, k.halt) if _haltable(k) else None for k in kids)
+
+    def halt(m, c, unfinished: int) -> None:
+        while unfinished:
+            low = unfinished & -unfinished
+            unfinished ^= low
+            entry = halts[low.bit_length() - 1]
+            if entry is not None and (m[entry[0]] if dense else m.get(entry[0], 0)) & 1:
+                entry[1](m, c)
+    return halt
 
 
 def _int_port(node: Node, key: str) -> int:
@@ -353,13 +377,8 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
     need_failure = _threshold(node, "failure_count", n)
     full = (1 << n) - 1
     degenerate = need_success == 0 or need_failure == 0  # completes after the first child
-    unfinished_body = []  # halt, in child order, the RUNNING children among `unfinished`
-    for k, kid in enumerate(kids):
-        if _haltable(kid):
-            unfinished_body += [f"if unfinished & {1 << k}:"]
-            unfinished_body += _halt_if_running(kid, gen, "    ")
-    unfinished, _ = gen.define("_punf", unfinished_body, "m, c, unfinished")
-    halt_unfinished = f"{gen.name(unfinished, '_punf')}(m, c, {full} & ~(succeeded | failed))"
+    unfinished = gen.name(_halt_unfinished(kids, gen), "_punf")
+    halt_unfinished = f"{unfinished}(m, c, {full} & ~(succeeded | failed))"
     done = [f"if ns >= {need_success}:",
             f"    {gen.clear(slot)}",
             f"    {halt_unfinished}",
@@ -386,9 +405,16 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
             body += [f"    if s != {RUNNING}:"] + ["        " + line for line in done]
     body += [f"m[{slot}] = 1 | (succeeded << 1) | (failed << {n + 1})", f"return {RUNNING}"]
     tick, expr = gen.define("_par", body)
-    halt = gen.define("_halt", [f"v = {gen.get(slot)}", gen.clear(slot),
-                                f"succeeded = (v >> 1) & {full}", f"failed = v >> {n + 1}",
-                                halt_unfinished])[0]
+    unfinished_of = gen.namespace[unfinished]
+    dense = gen.dense
+
+    def halt(m, c) -> None:
+        v = m[slot] if dense else m.get(slot, 0)
+        if dense:
+            m[slot] = 0
+        else:
+            m.pop(slot, None)
+        unfinished_of(m, c, full & ~(((v >> 1) & full) | (v >> (n + 1))))
     return Compiled(tick, halt, slot, expr=expr)
 
 

@@ -1,24 +1,49 @@
-"""A tidy top-down layout of a behavior tree, shared by the SVG and PNG pictures.
+"""A compact tidy layout of a behavior tree, shared by the SVG and PNG pictures.
 
-Every subtree gets a horizontal extent as wide as its own box or the sum of its children's
-extents, whichever is larger; children sit side by side inside it and a parent is centred
-over its children. An Inverter directly over a condition is drawn as one "not ..." ellipse.
+The tree is packed the Reingold–Tilford way: every subtree keeps its contour (the extent it
+occupies on each level below its root), siblings are pushed together until their contours are
+one gap apart, and a parent is centred over its first and last child. Packing from the left
+alone crowds small subtrees to the left; the layout packs the children from both sides and
+takes the mean of the two placements, which satisfies every spacing constraint the two satisfy
+(they are linear), so it is as tight and symmetric.
+
+Two orientations share this packing. `top-down`: levels are rows, siblings side by side. In
+`left-right` the root is on the left and children are stacked downwards like an outline:
+levels are columns as wide as their widest box, and the picture grows in height with the
+number of leaves, which stays readable when scrolled. `auto` draws top-down unless that
+picture would be wider than `AUTO_MAX_WIDTH` and more than `AUTO_ASPECT` times as wide as it
+is tall. Edges are elbows (parent, half-way, child) in both orientations.
+
+An Inverter directly over a condition is drawn as one "not ..." ellipse. A legend of the
+shapes and symbols the tree uses sits in a band above the tree.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from btsynth.bt.labels import is_negation, leaf_text, short_symbol
+from btsynth.bt.labels import SYMBOLS, is_negation, leaf_text, short_symbol
 from btsynth.bt.nodes import Category, Node
 
 CHAR_WIDTH = 7.0  # px per character at FONT_SIZE, a generous sans-serif estimate
 FONT_SIZE = 12
 BOX_HEIGHT = 30.0
 PADDING = 14.0
-H_GAP = 12.0
-LEVEL_HEIGHT = 70.0
+H_GAP = 12.0  # between neighbouring boxes across a level
+V_GAP = 8.0  # between stacked boxes in a left-right column
+LEVEL_HEIGHT = 64.0  # top-down: from one row to the next
+COLUMN_GAP = 36.0  # left-right: between one column and the next
 MARGIN = 20.0
+LEGEND_GAP = 16.0  # between the legend band and the tree
+LEGEND_SAMPLE = 34.0  # width of a legend's sample shape
+LEGEND_MIN_WIDTH = 480.0  # a legend wraps at the tree's width, but never narrower than this
+
+TOP_DOWN = "top-down"
+LEFT_RIGHT = "left-right"
+AUTO = "auto"
+ORIENTATIONS = (AUTO, TOP_DOWN, LEFT_RIGHT)
+AUTO_MAX_WIDTH = 2000.0  # px: a top-down picture wider than this and ...
+AUTO_ASPECT = 2.5  # ... more than this many times as wide as tall is drawn left-right
 
 
 @dataclass(frozen=True)
@@ -33,6 +58,31 @@ class Box:
     label: str
     title: str  # a longer description (kind, ports, metadata)
 
+    @property
+    def left(self) -> float:
+        return self.x - self.width / 2
+
+    @property
+    def right(self) -> float:
+        return self.x + self.width / 2
+
+    @property
+    def top(self) -> float:
+        return self.y - self.height / 2
+
+    @property
+    def bottom(self) -> float:
+        return self.y + self.height / 2
+
+
+@dataclass(frozen=True)
+class LegendEntry:
+    """A sample shape (with its symbol, if any) and what it means, to the sample's right."""
+
+    sample: Box
+    text: str
+    text_x: float  # left end of the text; the text is vertically centred on sample.y
+
 
 @dataclass(frozen=True)
 class Layout:
@@ -40,6 +90,9 @@ class Layout:
     edges: tuple[tuple[int, int], ...]  # (parent box, child box)
     width: float
     height: float
+    orientation: str = TOP_DOWN
+    routes: tuple[tuple[tuple[float, float], ...], ...] = ()  # one polyline per edge
+    legend: tuple[LegendEntry, ...] = ()
 
 
 def _shape(node: Node) -> str:
@@ -86,42 +139,233 @@ class _Measured:
     label: str
     shape: str
     width: float  # own box width
-    extent: float  # subtree width
     children: tuple["_Measured", ...]
 
 
 def _measure(node: Node) -> _Measured:
     shape, label = _shape(node), _label(node)
-    width = _box_width(label, shape)
     kids = tuple(_measure(c) for c in _drawn_children(node))
-    span = sum(k.extent for k in kids) + H_GAP * max(0, len(kids) - 1)
-    return _Measured(node, label, shape, width, max(width, span), kids)
+    return _Measured(node, label, shape, _box_width(label, shape), kids)
 
 
-def layout(tree: Node) -> Layout:
+# --- packing along the breadth axis (x top-down, y left-right) -------------------------------
+
+Contour = tuple[tuple[float, float], ...]  # per level below a subtree's root: (low, high)
+
+
+@dataclass(frozen=True)
+class _Packed:
+    """A subtree packed around its root at breadth 0: children's offsets and its contour."""
+
+    offsets: tuple[float, ...]  # each child's root, relative to this root
+    children: tuple["_Packed", ...]
+    contour: Contour
+
+
+def _shifted(contour: Contour, by: float) -> Contour:
+    return tuple((low + by, high + by) for low, high in contour)
+
+
+def _union(a: Contour, b: Contour) -> Contour:
+    common = min(len(a), len(b))
+    merged = tuple((min(a[i][0], b[i][0]), max(a[i][1], b[i][1])) for i in range(common))
+    return merged + a[common:] + b[common:]
+
+
+def _pack_from_left(contours: list[Contour], gap: float) -> list[float]:
+    placed, positions = contours[0], [0.0]
+    for contour in contours[1:]:
+        shift = max(placed[i][1] + gap - contour[i][0]
+                    for i in range(min(len(placed), len(contour))))
+        positions.append(shift)
+        placed = _union(placed, _shifted(contour, shift))
+    return positions
+
+
+def _pack_from_right(contours: list[Contour], gap: float) -> list[float]:
+    placed, positions = contours[-1], [0.0]
+    for contour in reversed(contours[:-1]):
+        shift = min(placed[i][0] - gap - contour[i][1]
+                    for i in range(min(len(placed), len(contour))))
+        positions.append(shift)
+        placed = _union(placed, _shifted(contour, shift))
+    positions.reverse()
+    return [p - positions[0] for p in positions]
+
+
+def _pack(m: _Measured, breadth_of, gap: float) -> _Packed:
+    half = breadth_of(m) / 2
+    kids = tuple(_pack(k, breadth_of, gap) for k in m.children)
+    if not kids:
+        return _Packed((), (), ((-half, half),))
+    contours = [k.contour for k in kids]
+    left, right = _pack_from_left(contours, gap), _pack_from_right(contours, gap)
+    positions = [(a + b) / 2 for a, b in zip(left, right)]
+    centre = (positions[0] + positions[-1]) / 2
+    offsets = tuple(p - centre for p in positions)
+    below: Contour = ()
+    for offset, kid in zip(offsets, kids):
+        below = _union(below, _shifted(kid.contour, offset))
+    return _Packed(offsets, kids, ((-half, half),) + below)
+
+
+# --- placing boxes ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Tree:
+    """Boxes in pre-order and edges, before the legend is added."""
+
+    boxes: tuple[Box, ...]
+    edges: tuple[tuple[int, int], ...]
+    routes: tuple[tuple[tuple[float, float], ...], ...]
+    width: float
+    height: float
+
+
+def _flatten(m: _Measured, packed: _Packed, breadth: float, level: int,
+             place, out: list, edges: list) -> int:
+    index = len(out)
+    out.append(place(m, breadth, level))
+    for kid_m, kid_p, offset in zip(m.children, packed.children, packed.offsets):
+        child = _flatten(kid_m, kid_p, breadth + offset, level + 1, place, out, edges)
+        edges.append((index, child))
+    return index
+
+
+def _boxes(m: _Measured, breadth_of, gap: float, place) -> tuple[list[Box], list]:
+    packed = _pack(m, breadth_of, gap)
+    low = min(low for low, _ in packed.contour)
     boxes: list[Box] = []
     edges: list[tuple[int, int]] = []
-    depth = [0]
+    _flatten(m, packed, MARGIN - low, 0, place, boxes, edges)
+    edges.sort()
+    return boxes, edges
 
-    def place(m: _Measured, left: float, level: int) -> tuple[int, float]:
-        depth[0] = max(depth[0], level)
-        index = len(boxes)
-        boxes.append(None)  # type: ignore[arg-type]  # filled below, keeps pre-order
-        span = sum(k.extent for k in m.children) + H_GAP * max(0, len(m.children) - 1)
-        cursor = left + (m.extent - span) / 2
-        centres = []
-        for kid in m.children:
-            child_index, centre = place(kid, cursor, level + 1)
-            edges.append((index, child_index))
-            centres.append(centre)
-            cursor += kid.extent + H_GAP
-        x = (centres[0] + centres[-1]) / 2 if centres else left + m.extent / 2
-        x = min(max(x, left + m.width / 2), left + m.extent - m.width / 2)  # stay inside
-        y = MARGIN + BOX_HEIGHT / 2 + level * LEVEL_HEIGHT
-        boxes[index] = Box(x, y, m.width, BOX_HEIGHT, m.shape, m.label, _title(m.node))
-        return index, x
 
+def _top_down(m: _Measured, top: float) -> _Tree:
+    def place(node: _Measured, x: float, level: int) -> Box:
+        y = top + BOX_HEIGHT / 2 + level * LEVEL_HEIGHT
+        return Box(x, y, node.width, BOX_HEIGHT, node.shape, node.label, _title(node.node))
+
+    boxes, edges = _boxes(m, lambda node: node.width, H_GAP, place)
+    routes = []
+    for parent, child in edges:
+        a, b = boxes[parent], boxes[child]
+        middle = (a.bottom + b.top) / 2
+        routes.append(((a.x, a.bottom), (a.x, middle), (b.x, middle), (b.x, b.top)))
+    width = max(b.right for b in boxes) + MARGIN
+    height = max(b.bottom for b in boxes) + MARGIN
+    return _Tree(tuple(boxes), tuple(edges), tuple(routes), width, height)
+
+
+def _column_widths(m: _Measured, level: int, widths: list[float]) -> None:
+    if level == len(widths):
+        widths.append(0.0)
+    widths[level] = max(widths[level], m.width)
+    for kid in m.children:
+        _column_widths(kid, level + 1, widths)
+
+
+def _left_right(m: _Measured, top: float) -> _Tree:
+    widths: list[float] = []
+    _column_widths(m, 0, widths)
+    lefts = [MARGIN]
+    for w in widths[:-1]:
+        lefts.append(lefts[-1] + w + COLUMN_GAP)
+
+    def place(node: _Measured, y: float, level: int) -> Box:
+        return Box(lefts[level] + node.width / 2, top - MARGIN + y, node.width, BOX_HEIGHT,
+                   node.shape, node.label, _title(node.node))
+
+    boxes, edges = _boxes(m, lambda node: BOX_HEIGHT, V_GAP, place)
+    routes = []
+    for parent, child in edges:
+        a, b = boxes[parent], boxes[child]
+        middle = b.left - COLUMN_GAP / 2
+        routes.append(((a.right, a.y), (middle, a.y), (middle, b.y), (b.left, b.y)))
+    width = max(b.right for b in boxes) + MARGIN
+    height = max(b.bottom for b in boxes) + MARGIN
+    return _Tree(tuple(boxes), tuple(edges), tuple(routes), width, height)
+
+
+# --- legend -----------------------------------------------------------------------------
+
+# (what a box is, what the legend says); the sample's label is its symbol or empty
+_LEGEND_SYMBOLS = (
+    ("Sequence", "sequence"), ("Fallback", "fallback"), ("Parallel", "parallel"),
+    ("ReactiveSequence", "reactive sequence"), ("ReactiveFallback", "reactive fallback"),
+    ("SequenceWithMemory", "sequence with memory"),
+)
+_LEGEND_SHAPES = (
+    ("condition", "condition"), ("negation", "negated condition"), ("action", "action"),
+    ("builtin", "built-in leaf"), ("decorator", "decorator"),
+)
+
+
+def _legend_items(tree: Node) -> tuple[tuple[str, str, str], ...]:
+    """(shape, sample label, text) for every symbol and shape the picture uses, fixed order."""
+    kinds = {n.kind for n in tree.walk()}
+    shapes = {b.shape for b in _all_shapes(_measure(tree))}
+    items = [("control", SYMBOLS[kind], text) for kind, text in _LEGEND_SYMBOLS if kind in kinds]
+    items += [(shape, "", text) for shape, text in _LEGEND_SHAPES if shape in shapes]
+    return tuple(items)
+
+
+def _all_shapes(m: _Measured):
+    yield m
+    for kid in m.children:
+        yield from _all_shapes(kid)
+
+
+def _legend(tree: Node, width: float) -> tuple[tuple[LegendEntry, ...], float]:
+    """The legend entries laid out in rows from the top-left, and the band's height."""
+    entries: list[LegendEntry] = []
+    x, row = MARGIN, 0
+    for shape, sample_label, text in _legend_items(tree):
+        span = LEGEND_SAMPLE + 6 + len(text) * CHAR_WIDTH + 18
+        if x > MARGIN and x + span > max(width, LEGEND_MIN_WIDTH) - MARGIN:
+            x, row = MARGIN, row + 1
+        y = MARGIN + BOX_HEIGHT * 0.4 + row * BOX_HEIGHT * 0.9
+        sample = Box(x + LEGEND_SAMPLE / 2, y, LEGEND_SAMPLE, BOX_HEIGHT * 0.7, shape,
+                     sample_label, text)
+        entries.append(LegendEntry(sample, text, x + LEGEND_SAMPLE + 6))
+        x += span
+    height = (row + 1) * BOX_HEIGHT * 0.9 if entries else 0.0
+    return tuple(entries), height
+
+
+def _legend_width(entries: tuple[LegendEntry, ...]) -> float:
+    return max((e.text_x + len(e.text) * CHAR_WIDTH + MARGIN for e in entries), default=0.0)
+
+
+# --- the layout ---------------------------------------------------------------------------
+
+_PLACERS = {TOP_DOWN: _top_down, LEFT_RIGHT: _left_right}
+
+
+def prefers_left_right(width: float, height: float) -> bool:
+    """The `auto` rule, on the size of the top-down picture."""
+    return width > AUTO_MAX_WIDTH and width > AUTO_ASPECT * height
+
+
+def choose_orientation(tree: Node, orientation: str = AUTO) -> str:
+    """`top-down` or `left-right`: `orientation` itself, or for `auto` the rule above."""
+    if orientation not in ORIENTATIONS:
+        raise ValueError(f"orientation must be one of {', '.join(ORIENTATIONS)}, "
+                         f"found {orientation!r}")
+    if orientation != AUTO:
+        return orientation
+    plain = _top_down(_measure(tree), MARGIN)
+    return LEFT_RIGHT if prefers_left_right(plain.width, plain.height) else TOP_DOWN
+
+
+def layout(tree: Node, orientation: str = AUTO, legend: bool = True) -> Layout:
+    """Boxes, edges and their elbow routes, in `orientation` (see the module docstring)."""
+    chosen = choose_orientation(tree, orientation)
     measured = _measure(tree)
-    place(measured, MARGIN, 0)
-    height = 2 * MARGIN + BOX_HEIGHT + depth[0] * LEVEL_HEIGHT
-    return Layout(tuple(boxes), tuple(edges), measured.extent + 2 * MARGIN, height)
+    plain = _PLACERS[chosen](measured, MARGIN)
+    entries, band = _legend(tree, plain.width) if legend else ((), 0.0)
+    drawn = _PLACERS[chosen](measured, MARGIN + band + LEGEND_GAP) if entries else plain
+    width = max(drawn.width, _legend_width(entries))
+    return Layout(drawn.boxes, drawn.edges, width, drawn.height, chosen, drawn.routes, entries)

@@ -49,19 +49,28 @@ def _condition(index: int) -> Compiled:
 
 
 def _action(index: int, slot: int, gen: Generator) -> Compiled:
-    tick, expr = gen.define("_act", [
-        "if c.log is not None:",
-        f"    c.log.append(('running' if {gen.get(slot)} else 'start', {index}))",
-        f"s = c.script({index})",
-        f"if s == {RUNNING}:",
-        f"    m[{slot}] = 1",
-        "else:",
-        f"    {gen.clear(slot)}",
-        "return s"])
-    halt, _ = gen.define("_halt", [gen.clear(slot),
-                                   "if c.log is not None:",
-                                   f"    c.log.append(('halt', {index}))"])
-    return Compiled(tick, halt, slot, expr=expr)
+    dense = gen.dense  # the memory layout: a list, or a dict that holds no 0
+
+    def tick(m, c: _Context) -> int:
+        if c.log is not None:
+            c.log.append(("running" if (m[slot] if dense else slot in m) else "start", index))
+        status = c.script(index)
+        if status == RUNNING:
+            m[slot] = 1
+        elif dense:
+            m[slot] = 0
+        else:
+            m.pop(slot, None)
+        return status
+
+    def halt(m, c: _Context) -> None:
+        if dense:
+            m[slot] = 0
+        else:
+            m.pop(slot, None)
+        if c.log is not None:
+            c.log.append(("halt", index))
+    return Compiled(tick, halt, slot)
 
 
 @dataclass(frozen=True)

@@ -135,14 +135,13 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
                    gen: Generator) -> Compiled:
     """An action of duration d: its slot is (progress << 1) | 1 while RUNNING, where
     progress counts the ticks it returned RUNNING; it completes on the tick after d of
-    them (d = 0: on the tick that starts it). Generated: the start and the progress are
-    memory work; completing (checking the preconditions again, drawing an outcome,
-    applying its effects) is a closure the generated code calls."""
+    them (d = 0: on the tick that starts it). `dense`: the memory layout (reads, resets)."""
     pre_pos, pre_neg, duration = skill.pre_pos, skill.pre_neg, skill.duration
     pre_mask = pre_pos | pre_neg
     n_outcomes = len(outcomes)
     single = outcomes[0]
     written = tuple(add | delete for _, add, delete, _ in outcomes)
+    dense = gen.dense
 
     def complete(c: _Context) -> int:
         world = c.world
@@ -159,34 +158,40 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
             c.log.append(("complete", index, k))
         return status
 
-    done = gen.name(complete, "_complete")
-    unmet = " or ".join(([f"w & {pre_pos} != {pre_pos}"] if pre_pos else []) +
-                        ([f"w & {pre_neg}"] if pre_neg else [])) or "False"
-    body = [f"v = {gen.get(slot)}",
-            "if not v:",
-            "    w = c.world"]
-    body += [f"    c.reads |= {pre_mask}"] if pre_mask else []
-    body += [f"    if {unmet}:",
-             "        if c.log is not None:",
-             f"            c.log.append(('fail_start', {index}))",
-             f"        return {FAILURE}",
-             "    if c.log is not None:",
-             f"        c.log.append(('start', {index}))"]
-    if duration <= 0:
-        body += [f"    return {done}(c)"]
-    else:
-        body += [f"    m[{slot}] = 3  # progress 1, RUNNING", f"    return {RUNNING}",
-                 f"if v >> 1 < {duration}:",
-                 f"    m[{slot}] = v + 2  # one more tick of progress, still RUNNING",
-                 "    if c.log is not None:",
-                 f"        c.log.append(('running', {index}))",
-                 f"    return {RUNNING}"]
-    body += [gen.clear(slot), f"return {done}(c)"]
-    tick, expr = gen.define("_act", body)
-    halt, _ = gen.define("_halt", [gen.clear(slot),
-                                   "if c.log is not None:",
-                                   f"    c.log.append(('halt', {index}))"])
-    return Compiled(tick, halt, slot, expr=expr)
+    def tick(m, c: _Context) -> int:
+        v = m[slot] if dense else m.get(slot, 0)
+        if not v:
+            world = c.world
+            c.reads |= pre_mask
+            if world & pre_pos != pre_pos or world & pre_neg:
+                if c.log is not None:
+                    c.log.append(("fail_start", index))
+                return FAILURE
+            if c.log is not None:
+                c.log.append(("start", index))
+            if duration <= 0:
+                return complete(c)
+            m[slot] = 3  # progress 1, RUNNING
+            return RUNNING
+        if v >> 1 < duration:
+            m[slot] = v + 2  # one more tick of progress, still RUNNING
+            if c.log is not None:
+                c.log.append(("running", index))
+            return RUNNING
+        if dense:
+            m[slot] = 0
+        else:
+            m.pop(slot, None)
+        return complete(c)
+
+    def halt(m, c: _Context) -> None:
+        if dense:
+            m[slot] = 0
+        else:
+            m.pop(slot, None)
+        if c.log is not None:
+            c.log.append(("halt", index))
+    return Compiled(tick, halt, slot)
 
 
 @dataclass(frozen=True)
