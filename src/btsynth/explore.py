@@ -185,8 +185,8 @@ class _Explorer:
         self.dist_target, self.dist_label = array("i"), array("i")
         self.label_ids: dict[tuple[int, ...], int] = {(): 0}
         self.labels: list[tuple[int, ...]] = [()]
+        # terminal (status, world) -> its id; the keys, in id order, are the terminals
         self.terminal_ids: dict[tuple[int, int], int] = {}
-        self.terminals: list[Terminal] = []
         self.terminal_parent, self.terminal_label = array("i"), array("i")
         self.node_parent, self.node_label = array("i"), array("i")
         self.node_depth = array("i")
@@ -241,15 +241,6 @@ class _Explorer:
             self.labels.append(choices)
         return label
 
-    def terminal(self, status: int, w: int, node: int, label: int) -> int:
-        key = (status, w)
-        t = self.terminal_ids.get(key)
-        if t is None:
-            t = self.terminal_ids[key] = len(self.terminals)
-            self.terminals.append(Terminal(_STATUS[status], w))
-            self.terminal_parent.append(node)
-            self.terminal_label.append(label)
-        return t
 
     def entry(self, choices: tuple[int, ...], status: int, w: int, w2: int, m2) -> tuple:
         """One outcome as the search stores it: (label, status, flip, memory id)."""
@@ -311,7 +302,8 @@ class _Explorer:
         tick_target, tick_label = self.tick_target, self.tick_label
         dist_target, dist_label = self.dist_target, self.dist_label
         moves, memo_order = self.disturbance_moves, self.memo_order
-        terminal_ids, terminal = self.terminal_ids, self.terminal
+        terminal_ids = self.terminal_ids
+        terminal_parent, terminal_label = self.terminal_parent, self.terminal_label
         add_config = self.add_config
         while queue:
             node = queue.popleft()
@@ -336,9 +328,13 @@ class _Explorer:
                     w2 = w ^ flip
                     tick_label.append(label)
                     if status != RUNNING:
-                        t = terminal_ids.get((status, w2))
-                        tick_target.append(-1 - (terminal(status, w2, node, label)
-                                                 if t is None else t))
+                        key = (status, w2)
+                        t = terminal_ids.get(key)
+                        if t is None:  # a new terminal, first reached from this node
+                            t = terminal_ids[key] = len(terminal_ids)
+                            terminal_parent.append(node)
+                            terminal_label.append(label)
+                        tick_target.append(-1 - t)
                         continue
                     key = mid2 << shift | w2
                     c2 = key_to_config.get(key)
@@ -378,11 +374,15 @@ class _Explorer:
             for column in (dist_first, dist_count):  # no disturbance anywhere
                 column.frombytes(bytes(column.itemsize * len(world)))
 
+    def terminal_records(self) -> tuple[Terminal, ...]:
+        make = tuple.__new__  # what Terminal(status, world) does, without its Python frame
+        return tuple(make(Terminal, (_STATUS[status], w)) for status, w in self.terminal_ids)
+
     def graph(self) -> ConfigGraph:
         return ConfigGraph(self.world, self.memory_id, tuple(self.memories), tuple(self.starts),
                            self.tick_first, self.tick_count, self.tick_target, self.tick_label,
                            self.dist_first, self.dist_count, self.dist_target, self.dist_label,
-                           tuple(self.labels), tuple(self.terminals), self.node_parent,
+                           tuple(self.labels), self.terminal_records(), self.node_parent,
                            self.node_label, self.node_depth, self.terminal_parent,
                            self.terminal_label)
 
