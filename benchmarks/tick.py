@@ -1,6 +1,6 @@
 """Tick speed: our engine vs BehaviorTree.CPP (behaviortreepy) vs py_trees, same random trees.
 
-    python benchmarks/tick.py [--sizes 10,100,500,2000] [--seconds 0.3] [--seed 1]
+    python benchmarks/tick.py [--sizes 10,100,500,2000] [--seconds 0.3] [--seed 1] [--repeat 3]
 
 Columns (ticks per second; higher is better):
   ours/script   our engine, leaves are Python callbacks returning scripted statuses
@@ -10,7 +10,9 @@ Columns (ticks per second; higher is better):
   ours/builtin  our engine, tree whose leaves are only AlwaysSuccess/AlwaysFailure
   btcpp/builtin BehaviorTree.CPP, same built-in-leaf tree (no Python in the tick)
 Ratios: ours/script over btcpp/script and over py_trees; ours/builtin over btcpp/builtin.
-Times are CPU time of this process (robust on a shared machine).
+Times are CPU time of this process (robust on a shared machine); with --repeat N each
+figure is the best of N measurements. Targets: ours/script faster than btcpp/script at
+every size, and at least 10x py_trees.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import random
 import time
 from dataclasses import replace
 
-from btsynth.bt.nodes import BUILTINS, Category, Node, Status, control
+from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.randtree import ACTION_KIND, CONDITION_KIND, random_tree
 from btsynth.bt.scripted import compile_scripted
 from btsynth.bt.tick import compile_tree
@@ -179,21 +181,27 @@ def btcpp_builtin(tree: Node):
     return handle.tick_exactly_once
 
 
-def measure(size: int, seed: int, seconds: float) -> dict[str, float]:
+def best_rate(make_step, seconds: float, repeat: int) -> float:
+    """The best of `repeat` measurements, each of a freshly built step."""
+    return max(rate(make_step(), seconds) for _ in range(repeat))
+
+
+def measure(size: int, seed: int, seconds: float, repeat: int = 1) -> dict[str, float]:
     rng = random.Random(seed * 7919 + size)
     tree = random_tree(rng, size, builtin_leaves=False)
     leaves = compile_scripted(tree).leaves
-    results = {
-        "ours/script": rate(ours_scripted(tree, Script(random.Random(seed), leaves)), seconds),
-        "ours/world": rate(ours_world(world_leaves(tree, random.Random(seed)),
-                                      synthetic_task(random.Random(seed)), random.Random(seed)),
-                           seconds),
-        "btcpp/script": rate(btcpp_tree(tree, Script(random.Random(seed), leaves)), seconds),
-        "py_trees": rate(py_trees_tree(tree, Script(random.Random(seed), leaves)), seconds),
-    }
     plain = builtin_leaves(tree, random.Random(seed))
-    results["ours/builtin"] = rate(ours_scripted(plain, Script(random.Random(seed), ())), seconds)
-    results["btcpp/builtin"] = rate(btcpp_builtin(plain), seconds)
+    steps = {
+        "ours/script": lambda: ours_scripted(tree, Script(random.Random(seed), leaves)),
+        "ours/world": lambda: ours_world(world_leaves(tree, random.Random(seed)),
+                                         synthetic_task(random.Random(seed)),
+                                         random.Random(seed)),
+        "btcpp/script": lambda: btcpp_tree(tree, Script(random.Random(seed), leaves)),
+        "py_trees": lambda: py_trees_tree(tree, Script(random.Random(seed), leaves)),
+        "ours/builtin": lambda: ours_scripted(plain, Script(random.Random(seed), ())),
+        "btcpp/builtin": lambda: btcpp_builtin(plain),
+    }
+    results = {name: best_rate(make, seconds, repeat) for name, make in steps.items()}
     return results
 
 
@@ -202,6 +210,7 @@ def main() -> None:
     parser.add_argument("--sizes", default="10,30,100,300,1000,2000")
     parser.add_argument("--seconds", type=float, default=0.3, help="per measurement")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--repeat", type=int, default=1, help="best of N measurements")
     args = parser.parse_args()
     columns = ("ours/script", "ours/world", "btcpp/script", "py_trees", "ours/builtin",
                "btcpp/builtin")
@@ -210,7 +219,7 @@ def main() -> None:
     print("ticks per second")
     print(header)
     for size in (int(s) for s in args.sizes.split(",")):
-        r = measure(size, args.seed, args.seconds)
+        r = measure(size, args.seed, args.seconds, args.repeat)
         row = f"{size:>6} " + " ".join(f"{r[c]:>13,.0f}" for c in columns)
         row += (f" {r['ours/script'] / r['btcpp/script']:>8.2f}x"
                 f" {r['ours/script'] / r['py_trees']:>10.2f}x"

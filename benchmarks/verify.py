@@ -5,14 +5,18 @@
     python benchmarks/verify.py --repeat 3      # best of 3 runs per row
 
 Trees come from backward chaining (`btsynth generate --method backchain`), the fastest
-generator, so that the table measures the verifier. Times are wall-clock on this machine; the
-verifier is single-threaded. Targets: >= 100,000 configurations/s, and blocksworld with
-6 blocks from all states in under 10 s.
+generator, so that the table measures the verifier (compiling the tree included). `seconds`
+is wall-clock, `cpu s` the CPU time of this process (steadier on a shared machine); the
+verifier is single-threaded. Each run starts after a garbage collection, so that no run
+pays for the garbage of the one before. Targets: >= 100,000 configurations/s on
+blocksworld with 7 blocks from all states, and blocksworld with 6 blocks from all states in
+under 10 s.
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
 import sys
 import tempfile
 import time
@@ -47,6 +51,10 @@ class Row:
     def rate(self) -> float:
         return self.configurations / self.seconds if self.seconds > 0 else float("inf")
 
+    @property
+    def cpu_rate(self) -> float:
+        return self.configurations / self.cpu_seconds if self.cpu_seconds > 0 else float("inf")
+
 
 def measure(name: str, paths: list[str], start: str, repeat: int) -> Row:
     task = ground(load_domain(paths))
@@ -54,6 +62,7 @@ def measure(name: str, paths: list[str], start: str, repeat: int) -> Row:
     regime = regime_for(task.spec, start)
     best = None
     for _ in range(repeat):
+        gc.collect()
         began, cpu = time.perf_counter(), time.process_time()
         result = verify(task, tree, regime)
         seconds, cpu = time.perf_counter() - began, time.process_time() - cpu
@@ -79,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeat", type=int, default=1)
     args = parser.parse_args(argv)
     header = f"{'domain':<28} {'from':<5} {'verdict':<18} {'configs':>9} {'states':>8} " \
-             f"{'seconds':>8} {'cpu s':>7} {'configs/s':>10}"
+             f"{'seconds':>8} {'cpu s':>7} {'configs/s':>10} {'per cpu s':>10}"
     print(header)
     print("-" * len(header))
     total_configs, total_seconds, total_cpu = 0, 0.0, 0.0
@@ -90,10 +99,11 @@ def main(argv: list[str] | None = None) -> int:
             total_cpu += row.cpu_seconds
             print(f"{row.name:<28} {row.start:<5} {row.verdict:<18} {row.configurations:>9} "
                   f"{row.world_states:>8} {row.seconds:>8.3f} {row.cpu_seconds:>7.3f} "
-                  f"{row.rate:>10,.0f}", flush=True)
+                  f"{row.rate:>10,.0f} {row.cpu_rate:>10,.0f}", flush=True)
     print("-" * len(header))
     print(f"{'all rows':<53} {total_configs:>9} {'':>8} {total_seconds:>8.3f} "
-          f"{total_cpu:>7.3f} {total_configs / total_seconds:>10,.0f}")
+          f"{total_cpu:>7.3f} {total_configs / total_seconds:>10,.0f} "
+          f"{total_configs / total_cpu:>10,.0f}")
     return 0
 
 

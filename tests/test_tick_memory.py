@@ -13,8 +13,9 @@ import random
 import pytest
 
 from btsynth.bt.codegen import DENSE_LIMIT
-from btsynth.bt.nodes import Status
-from btsynth.bt.randtree import random_tree
+from btsynth.bt.control import MAX_DEPTH
+from btsynth.bt.nodes import Category, Node, Status, control
+from btsynth.bt.randtree import name_leaves, random_tree
 from btsynth.bt.scripted import compile_scripted
 from btsynth.bt.tick import compile_tree
 from test_explore_memo import random_task, world_leaves
@@ -103,3 +104,26 @@ def test_world_layouts_agree():
                     world = task.initial
             runs.append(trace)
         assert runs[0] == runs[1], f"seed {seed}"
+
+
+def _chain(kind: str, depth: int, **ports) -> Node:
+    node = Node("A", Category.ACTION)
+    for _ in range(depth - 1):
+        node = control(kind, node, **ports)
+    return name_leaves(node)
+
+
+@pytest.mark.parametrize("kind, ports", [
+    ("Sequence", {}), ("ReactiveFallback", {}), ("SequenceWithMemory", {}),
+    ("Parallel", {}), ("RetryUntilSuccessful", {"num_attempts": "2"}),
+    ("KeepRunningUntilFailure", {}), ("Inverter", {}), ("ForceSuccess", {})])
+def test_deepest_trees_tick_and_halt(kind, ports):
+    """A chain as deep as the reader allows ticks (first calls included) and halts."""
+    for dense in (True, False):
+        exe = compile_scripted(_chain(kind, MAX_DEPTH, **ports), dense=dense)
+        memory = exe.initial_memory
+        for _ in range(3):
+            status, memory = exe.tick(memory, lambda i: Status.RUNNING)
+        assert status is Status.RUNNING and memory != exe.initial_memory
+        log: list = []
+        assert exe.halt(memory, log) == exe.initial_memory and log == [("halt", 0)]

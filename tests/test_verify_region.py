@@ -55,3 +55,15 @@ def test_random_trees():
         exe = compile_tree(tree, task, ("none", "declared", "any")[seed % 3])
         bad_starts += assert_searches_agree(exe, task, tuple(range(1 << N_ATOMS)))
     assert bad_starts > 0  # the comparison is not vacuous
+
+
+@pytest.mark.parametrize("paths", ALL_DOMAINS[:3], ids=[domain_id(p) for p in ALL_DOMAINS[:3]])
+def test_bulk_recoverability_agrees_with_one_by_one(paths):
+    task = ground(load_domain([str(p) for p in paths]))
+    space = state_space(task, "declared", False)
+    everything = state_space(task, "declared", True).states  # some lie outside `space`
+    for with_space in (space, None):
+        bulk = Recoverability(task, with_space).of(everything)
+        single = Recoverability(task, with_space)
+        assert bulk == {w: single.recoverable(w) for w in everything}
+    assert any(bulk.values()) and set(everything) - set(space.states)

@@ -16,15 +16,15 @@ the same choices take the same path to the same status and memory, and flip the 
 (see `Executable.tick_reads`). So the outcomes of a tick are stored per memory under
 (read bits, world & read bits), as (label, status, flipped bits, new memory id), and a
 configuration whose memory and world match a stored entry does not tick at all. Per memory
-the distinct read masks are tried most recently used first. On blocksworld with 7 blocks
-from all states, 90,278 configurations need 1,796 ticks and about 4 probes each.
+the distinct read masks are tried most recently used first. On blocksworld from all
+states, 8,565 configurations (6 blocks) need 548 ticks, 90,278 (7 blocks) need 2,684.
 Executables without `tick_reads` (test doubles) are ticked for every configuration.
 
 Storage is compact: memories are interned (one id per distinct memory), a configuration is an
 int key `memory_id << n_atoms | world` mapped to a dense id, and everything per
 configuration or per edge lives in `array('i')` columns. Measured with tracemalloc on
 blocksworld from all states (6 blocks: 8,565 configurations; 7 blocks: 90,278), the graph
-keeps 140-190 bytes per configuration, with a peak of about 350 bytes per configuration
+keeps 160-225 bytes per configuration, with a peak of 325-390 bytes per configuration
 during the search (dictionary growth); the key dictionary and the world ints dominate.
 """
 
@@ -208,12 +208,6 @@ class _Explorer:
             self.memories.append(mem)
         return mid
 
-    def config(self, w: int, mem) -> int:
-        """The id of configuration (w, mem), added (not yet discovered) if new."""
-        key = self.intern(mem) << self.shift | w
-        c = self.key_to_config.get(key)
-        return self.add_config(key, w, key >> self.shift) if c is None else c
-
     def add_config(self, key: int, w: int, mid: int) -> int:
         """Add configuration (w, memory mid), whose key is not known yet.
 
@@ -240,7 +234,6 @@ class _Explorer:
             label = self.label_ids[choices] = len(self.labels)
             self.labels.append(choices)
         return label
-
 
     def entry(self, choices: tuple[int, ...], status: int, w: int, w2: int, m2) -> tuple:
         """One outcome as the search stores it: (label, status, flip, memory id)."""
@@ -293,14 +286,16 @@ class _Explorer:
         return deque(range(0, 2 * n, 2))
 
     def run(self, start_worlds: Iterable[int]) -> None:
+        """The search. Expanding the ticks of a configuration is inline (it happens once
+        per configuration): look its tick up in the memo (or tick), then add each outcome's
+        edge, and its target configuration or terminal if new."""
         queue = self.add_starts(start_worlds)
         node_parent, node_label, node_depth = self.node_parent, self.node_label, self.node_depth
         key_to_config, shift = self.key_to_config, self.shift
-        world, memory_id, memories = self.world, self.memory_id, self.memories
+        world, memory_id = self.world, self.memory_id
         tick_first, tick_count = self.tick_first, self.tick_count
         dist_first, dist_count = self.dist_first, self.dist_count
         tick_target, tick_label = self.tick_target, self.tick_label
-        dist_target, dist_label = self.dist_target, self.dist_label
         moves, memo_order = self.disturbance_moves, self.memo_order
         terminal_ids = self.terminal_ids
         terminal_parent, terminal_label = self.terminal_parent, self.terminal_label
@@ -347,32 +342,36 @@ class _Explorer:
                         node_depth[reached] = depth
                         queue.append(reached)
             if node & 1 and moves and dist_first[c] < 0:  # a disturbance may fire now
-                dist_first[c] = len(dist_target)
-                w, mid, n = world[c], memory_id[c], 0
-                for index, (pre_pos, pre_neg, add, delete) in enumerate(moves):
-                    if w & pre_pos == pre_pos and not w & pre_neg:
-                        w2 = (w & ~delete) | add
-                        key = mid << shift | w2
-                        c2 = key_to_config.get(key)
-                        if c2 is None:
-                            c2 = add_config(key, w2, mid)
-                        dist_target.append(c2)
-                        dist_label.append(index)
-                        n += 1
-                        reached = 2 * c2
-                        if node_parent[reached] == UNSEEN:
-                            node_parent[reached], node_label[reached] = node, index
-                            node_depth[reached] = depth
-                            queue.append(reached)
-                dist_count[c] = n
-        if moves:
-            for column in (dist_first, dist_count):
+                self.expand_disturbances(node, c, depth, queue)
+        for column in (dist_first, dist_count):
+            if moves:  # never expanded (reached by disturbances only): no edges
                 for c, value in enumerate(column):
                     if value < 0:
                         column[c] = 0
-        else:
-            for column in (dist_first, dist_count):  # no disturbance anywhere
+            else:
                 column.frombytes(bytes(column.itemsize * len(world)))
+
+    def expand_disturbances(self, node: int, c: int, depth: int, queue: deque[int]) -> None:
+        """The disturbance edges of c, from its tick-reached node `node`."""
+        dist_target, dist_label = self.dist_target, self.dist_label
+        node_parent, key_to_config, shift = self.node_parent, self.key_to_config, self.shift
+        self.dist_first[c] = len(dist_target)
+        w, mid, n = self.world[c], self.memory_id[c], 0
+        for index, (pre_pos, pre_neg, add, delete) in enumerate(self.disturbance_moves):
+            if w & pre_pos == pre_pos and not w & pre_neg:
+                w2 = (w & ~delete) | add
+                key = mid << shift | w2
+                c2 = key_to_config.get(key)
+                if c2 is None:
+                    c2 = self.add_config(key, w2, mid)
+                dist_target.append(c2)
+                dist_label.append(index)
+                n += 1
+                if node_parent[2 * c2] == UNSEEN:
+                    node_parent[2 * c2], self.node_label[2 * c2] = node, index
+                    self.node_depth[2 * c2] = depth
+                    queue.append(2 * c2)
+        self.dist_count[c] = n
 
     def terminal_records(self) -> tuple[Terminal, ...]:
         make = tuple.__new__  # what Terminal(status, world) does, without its Python frame

@@ -202,6 +202,18 @@ class Recoverability:
             return False
         return self._search(state)
 
+    def of(self, states: Iterable[int]) -> dict[int, bool]:
+        """`recoverable` for each distinct state of `states` (those of the space are
+        looked up in one pass; only the others are searched)."""
+        distinct = set(states)
+        if self.space is None:
+            return {state: self.recoverable(state) for state in distinct}
+        good = self.space.recoverable
+        inside = distinct & self.space_states
+        known = {state: state in good for state in inside}
+        known.update((state, self.recoverable(state)) for state in distinct - inside)
+        return known
+
     def _distance(self, state: int) -> int:
         task = self.task
         return bin((task.goal_pos & ~state) | (task.goal_neg & state)).count("1")

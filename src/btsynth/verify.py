@@ -10,9 +10,15 @@ configurations (`explore.py`), and decides:
 
 The tree converges when there is none of them. Each violation comes with the shortest run
 from a start configuration that shows it (re-enacted tick by tick with the recorded choices,
-so every step says which action was ticked and with which outcome). Speed and memory: see
-`explore.py` (140-190 bytes per configuration kept, about 350 at the peak; the tick engine
-takes about half of the time).
+so every step says which action was ticked and with which outcome).
+
+Speed (blocksworld with 7 blocks from all states: 90,278 configurations in about 0.7 s of
+CPU, some 125,000 configurations a second): the state space (`statespace.py`) takes about a
+third, the search about two fifths, the analysis below the rest. The search ticks the tree
+for only 2-3% of the configurations: the other ones reuse a memoised tick (`explore.py`).
+The analysis works on plain lists (cheaper to index than the graph's compact arrays), and
+the garbage collector is paused while the graph is built (it would find nothing to free).
+Memory: 160-225 bytes per configuration kept, 325-390 at the peak (`explore.py`).
 """
 
 from __future__ import annotations
@@ -215,8 +221,7 @@ def _backward(seeds, offsets: list, preds: list, n: int) -> bytearray:
 
 def _recoverable_worlds(rec: Recoverability, worlds) -> dict[int, bool]:
     """Recoverability of each distinct world of `worlds`, asked once per world."""
-    ask = rec.recoverable
-    return {w: ask(w) for w in set(worlds)}
+    return rec.of(worlds)
 
 
 def _classify_terminals(task: GroundTask, graph: ConfigGraph,

@@ -40,10 +40,11 @@ from dataclasses import dataclass
 from typing import Callable, Protocol
 
 from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
-from btsynth.bt.nodes import BUILTINS, Category, Node
+from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.errors import InputError
 
 RUNNING, SUCCESS, FAILURE = 1, 2, 3
+_STATUSES = tuple(Status)  # int status -> Status
 
 TickFn = Callable[[object, object], int]  # (mutable memory, context) -> status
 HaltFn = Callable[[object, object], None]
@@ -72,7 +73,8 @@ class Compiled:
     """A compiled subtree: `tick(memory, context) -> status`; `halt` only if it can run.
 
     `expr`, when set, is a Python expression with the same effect as `tick(m, c)`, written
-    over the names of the tree's namespace, so that a generated parent can inline it;
+    over the names of the tree's namespace, so that a generated parent can inline it (and
+    `lines`, statements to the same effect);
     `any_of`, when set, says the subtree is a pure world test that holds iff one of these
     tests holds (a parent inlines it as a condition)."""
 
@@ -82,6 +84,9 @@ class Compiled:
     test: Test | None = None  # set when the subtree is a side-effect-free world test
     expr: str | None = None
     any_of: tuple[Test, ...] | None = None
+    lines: tuple[str, ...] | None = None  # statements that tick it, leaving its status in
+    # `s` (a leaf inlined into its generated parent; they may only use m, c, s and `_a*`
+    # locals)
 
 
 def test_node(test: Test) -> Compiled:
@@ -165,7 +170,9 @@ def _group_tests(kids: tuple[Compiled, ...], conjunctive: bool) -> tuple[Compile
 
 class LeafBinding(Protocol):
     def leaf(self, node: Node, allocate: Callable[[], int], gen: Generator) -> Compiled:
-        """Compile a domain Condition or Action leaf (generating its code in `gen`)."""
+        """Compile a domain Condition or Action leaf; `gen.dense` is the memory layout
+        (an action reads its slot with `m[slot]` or `m.get(slot, 0)`, resets it with
+        `m[slot] = 0` or `m.pop(slot, None)`)."""
 
 
 def _haltable(kid: Compiled) -> bool:
@@ -266,8 +273,8 @@ def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator) ->
                      pad + f"    {gen.clear(slot)}",
                      pad + f"    return {stop}"]
             continue
-        body += [pad + f"s = {gen.call(kid)}",
-                 pad + f"if s != {go_on}:",
+        body += gen.tick_lines(kid, pad)
+        body += [pad + f"if s != {go_on}:",
                  pad + f"    if s == {RUNNING}:",
                  pad + f"        m[{slot}] = {(k << 1) | 1}",
                  pad + f"        return {RUNNING}",
@@ -297,9 +304,8 @@ def _sequence_with_memory(node: Node, kids: tuple[Compiled, ...], slot: int,
         pad = "    " if k < n - 1 else ""
         if pad:
             body.append(f"if i <= {k}:")
-        body += [pad + f"r = {_was_running(kid, gen)}",
-                 pad + f"s = {gen.call(kid)}",
-                 pad + f"if s == {RUNNING}:",
+        body += [pad + f"r = {_was_running(kid, gen)}"] + gen.tick_lines(kid, pad)
+        body += [pad + f"if s == {RUNNING}:",
                  pad + f"    m[{slot}] = {(k << 1) | 1}",
                  pad + f"    return {RUNNING}",
                  pad + f"if s == {FAILURE}:",
@@ -342,7 +348,7 @@ def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator)
             body += [f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"]
             body += halt_right + [f"    {gen.clear(slot)}", f"    return {stop}"]
             continue
-        body += [f"s = {gen.call(kid)}", f"if s != {go_on}:"] + halt_right
+        body += gen.tick_lines(kid) + [f"if s != {go_on}:"] + halt_right
         body += [f"    if s == {RUNNING}:", f"        m[{slot}] = {(k << 1) | 1}",
                  "    else:", f"        {gen.clear(slot)}", "    return s"]
     body += [gen.clear(slot), f"return {go_on}"]
@@ -371,7 +377,9 @@ def _threshold(node: Node, key: str, n: int) -> int:
 
 def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
     """The slot holds 1 | succeeded << 1 | failed << (n + 1), bit sets of the children
-    that finished (they are not ticked again until the node completes)."""
+    that finished (they are not ticked again until the node completes). The thresholds
+    are checked after every completed child; a RUNNING child changes no count, so it can
+    meet a threshold only when that threshold is 0 (`degenerate`)."""
     n = len(kids)
     need_success = _threshold(node, "success_count", n)
     need_failure = _threshold(node, "failure_count", n)
@@ -379,11 +387,11 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
     degenerate = need_success == 0 or need_failure == 0  # completes after the first child
     unfinished = gen.name(_halt_unfinished(kids, gen), "_punf")
     halt_unfinished = f"{unfinished}(m, c, {full} & ~(succeeded | failed))"
-    done = [f"if ns >= {need_success}:",
-            f"    {gen.clear(slot)}",
-            f"    {halt_unfinished}",
-            f"    return {SUCCESS}",
-            f"if {n} - nf < {need_success} or nf == {need_failure}:",
+    succeed = [f"if ns >= {need_success}:",
+               f"    {gen.clear(slot)}",
+               f"    {halt_unfinished}",
+               f"    return {SUCCESS}"]
+    fail = [f"if {n} - nf < {need_success} or nf == {need_failure}:",
             f"    {gen.clear(slot)}",
             f"    {halt_unfinished}",
             f"    return {FAILURE}"]
@@ -391,18 +399,19 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
             "ns = succeeded.bit_count()", "nf = failed.bit_count()"]
     for k, kid in enumerate(kids):
         bit = 1 << k
-        body += [f"if not (succeeded | failed) & {bit}:",
-                 f"    s = {gen.call(kid)}",
-                 f"    if s == {SUCCESS}:",
+        body += [f"if not (succeeded | failed) & {bit}:"] + gen.tick_lines(kid, "    ")
+        body += [f"    if s == {SUCCESS}:",
                  f"        succeeded |= {bit}",
-                 "        ns += 1",
-                 f"    elif s == {FAILURE}:",
+                 "        ns += 1"]
+        if not degenerate:  # only a success can meet the success threshold, and only a
+            body += ["        " + line for line in succeed]  # failure the failure one
+        body += [f"    elif s == {FAILURE}:",
                  f"        failed |= {bit}",
                  "        nf += 1"]
-        if degenerate:
-            body += ["    " + line for line in done]
-        else:  # RUNNING changes no count: the thresholds cannot be met then
-            body += [f"    if s != {RUNNING}:"] + ["        " + line for line in done]
+        if degenerate:  # a threshold of 0 is met after any child, RUNNING or not
+            body += ["    " + line for line in succeed + fail]
+        else:
+            body += ["        " + line for line in fail]
     body += [f"m[{slot}] = 1 | (succeeded << 1) | (failed << {n + 1})", f"return {RUNNING}"]
     tick, expr = gen.define("_par", body)
     unfinished_of = gen.namespace[unfinished]
@@ -428,9 +437,8 @@ def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: st
     running = "1" if forever else "(count << 1) | 1"
     body = [] if forever else [f"count = {gen.get(slot)} >> 1"]
     body += ["while True:" if forever else f"while count < {limit}:",
-             f"    r = {_was_running(kid, gen)}",
-             f"    s = {gen.call(kid)}",
-             f"    if s == {RUNNING}:",
+             f"    r = {_was_running(kid, gen)}"] + gen.tick_lines(kid, "    ")
+    body += [f"    if s == {RUNNING}:",
              f"        m[{slot}] = {running}",
              f"        return {RUNNING}",
              f"    if s == {stop_on}:",
@@ -458,12 +466,11 @@ def _repeat(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -
 
 def _keep_running_until_failure(node: Node, kids: tuple[Compiled, ...], slot: int,
                                 gen: Generator) -> Compiled:
-    tick, expr = gen.define("_kruf", [f"s = {gen.call(kids[0])}",
-                                      f"if s == {FAILURE}:",
-                                      f"    {gen.clear(slot)}",
-                                      f"    return {FAILURE}",
-                                      f"m[{slot}] = 1",
-                                      f"return {RUNNING}"])
+    tick, expr = gen.define("_kruf", gen.tick_lines(kids[0]) + [f"if s == {FAILURE}:",
+                                                               f"    {gen.clear(slot)}",
+                                                               f"    return {FAILURE}",
+                                                               f"m[{slot}] = 1",
+                                                               f"return {RUNNING}"])
     return Compiled(tick, _halt_all(kids, slot, gen), slot, expr=expr)
 
 
@@ -509,8 +516,17 @@ def _mapping_decorator(table_name: str, test_map: str):
 
         def tick(m, c) -> int:
             return table[child(m, c)]
-        return Compiled(tick, kid.halt, kid.slot, expr=f"{table_name}[{gen.call(kid)}]")
+        if kid.lines is not None:  # an inlined leaf: map its status after it
+            return Compiled(tick, kid.halt, kid.slot,
+                            lines=kid.lines + (f"s = {table_name}[s]",))
+        expr = f"{table_name}[{gen.call(kid)}]"
+        if expr.count("[") > _MAX_INLINE_NESTING:  # Python's parser limits nesting
+            expr = gen.define("_map", [f"return {expr}"])[1]
+        return Compiled(tick, kid.halt, kid.slot, expr=expr)
     return build
+
+
+_MAX_INLINE_NESTING = 32  # decorators inlined into one expression
 
 
 def _constant(status: int):
@@ -553,6 +569,7 @@ class Program:
     source: str = ""  # the generated functions (for reading and debugging)
     layout: MemoryLayout | None = None
     entry: Callable | None = None  # (memory, context) -> (status, memory'): one whole tick
+    status_entry: Callable | None = None  # the same, with the status as a `Status`
 
     @property
     def initial_memory(self):
@@ -589,6 +606,7 @@ def _expected_slots(tree: Node) -> int:
 
 
 MAX_DEPTH = 400  # ticking recurses once per level; Python's default limit is 1000 frames
+LAZY_DEPTH = 200  # deeper trees are compiled at once: a first call takes two frames a level
 
 
 def _deeper_than(tree: Node, limit: int) -> bool:
@@ -609,7 +627,7 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None)
         raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
     allocate = _SlotCounter()
     dense = is_dense(_expected_slots(tree)) if dense is None else dense
-    gen = Generator(dense, _STATUS_MAPS)
+    gen = Generator(dense, _STATUS_MAPS, lazy=not _deeper_than(tree, LAZY_DEPTH))
 
     def build(node: Node) -> Compiled:
         if node.kind not in BUILTINS:
@@ -625,7 +643,8 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None)
 
     root = build(tree)
     layout = MemoryLayout(allocate.count, gen.dense)
-    return Program(root, allocate.count, gen.source, layout, gen.entry(gen.call(root)))
+    return Program(root, allocate.count, gen.source, layout, gen.entry(root),
+                   gen.entry(root, _STATUSES))
 
 
 def supported_kinds() -> tuple[str, ...]:

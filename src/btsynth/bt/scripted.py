@@ -14,7 +14,6 @@ from typing import Callable
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
 from btsynth.bt.control import RUNNING, Compiled, compile_program
 from btsynth.bt.nodes import Category, Node, Status
-from btsynth.bt.tick import STATUS
 
 Script = Callable[[int], int]  # leaf index -> RUNNING / SUCCESS / FAILURE (Status or int)
 
@@ -45,7 +44,9 @@ def _condition(index: int) -> Compiled:
         if c.log is not None:
             c.log.append(("tick", index))
         return c.script(index)
-    return Compiled(tick)
+    return Compiled(tick, lines=("if c.log is not None:",
+                                 f"    c.log.append(('tick', {index}))",
+                                 f"s = c.script({index})"))
 
 
 def _action(index: int, slot: int, gen: Generator) -> Compiled:
@@ -70,7 +71,14 @@ def _action(index: int, slot: int, gen: Generator) -> Compiled:
             m.pop(slot, None)
         if c.log is not None:
             c.log.append(("halt", index))
-    return Compiled(tick, halt, slot)
+    lines = ("if c.log is not None:",  # `tick`, inlined into the parent's generated code
+             f"    c.log.append(('running' if {gen.get(slot)} else 'start', {index}))",
+             f"s = c.script({index})",
+             f"if s == {RUNNING}:",
+             f"    m[{slot}] = 1",
+             "else:",
+             f"    {gen.clear(slot)}")
+    return Compiled(tick, halt, slot, lines=lines)
 
 
 @dataclass(frozen=True)
@@ -80,12 +88,11 @@ class ScriptedExecutable:
     initial_memory: Memory
     root: Compiled
     layout: MemoryLayout | None = None
-    entry: Callable | None = None  # generated: (memory, context) -> (status, memory')
+    entry: Callable | None = None  # generated: (memory, context) -> (Status, memory')
 
     def tick(self, memory: Memory, script: Script, log: list | None = None
              ) -> tuple[Status, Memory]:
-        status, memory = self.entry(memory, _Context(script, log))
-        return STATUS[status], memory
+        return self.entry(memory, _Context(script, log))
 
     def halt(self, memory: Memory, log: list | None = None) -> Memory:
         """Halt the whole tree (BehaviorTree.CPP's haltTree)."""
@@ -107,4 +114,4 @@ def compile_scripted(tree: Node, dense: bool | None = None) -> ScriptedExecutabl
     binding = _ScriptedBinding()
     program = compile_program(tree, binding, dense)
     return ScriptedExecutable(tree, tuple(binding.leaves), program.initial_memory,
-                              program.root, program.layout, program.entry)
+                              program.root, program.layout, program.status_entry)

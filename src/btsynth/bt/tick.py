@@ -211,12 +211,13 @@ class Executable:
     slots: int = 0  # memory slots of the tree
     layout: MemoryLayout | None = None
     entry: Callable | None = None  # generated: (memory, context) -> (status, memory')
+    status_entry: Callable | None = None  # the same, with the status as a `Status`
 
     def tick(self, world: int, memory: Memory, choose: Choose,
              log: list | None = None) -> tuple[Status, int, Memory]:
         c = _Context(world, choose, log)
-        status, memory = self.entry(memory, c)
-        return STATUS[status], c.world, memory
+        status, memory = self.status_entry(memory, c)
+        return status, c.world, memory
 
     def tick_raw(self, world: int, memory: Memory, choose: Choose,
                  log: list | None = None) -> tuple[int, int, Memory]:
@@ -279,4 +280,5 @@ def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
             raise InputError(error.message, source) from None
         raise
     return Executable(tree, task, failures, tuple(binding.actions), program.initial_memory,
-                      program.root, program.slots, program.layout, program.entry)
+                      program.root, program.slots, program.layout, program.entry,
+                      program.status_entry)
