@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth_cli.arguments import positive_float
 
 
 def register(sub) -> None:
@@ -23,6 +24,8 @@ def register(sub) -> None:
     p.add_argument("--json", metavar="FILE", default=None, help="also write the result as JSON")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,
                    help="stop (exit 1, no verdict) after exploring N configurations")
+    p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
+                   help="stop (exit 1, no verdict) after S seconds")
     p.set_defaults(run=run)
 
 
@@ -82,7 +85,8 @@ def run(args) -> int:
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
-    result = verify(task, tree, regime, max_configurations=limit, source=tree_path)
+    result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
+                    timeout=args.timeout)
     if args.json:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))

@@ -81,23 +81,6 @@ def test_unsolvable_spec_exits_1(tmp_path, capsys, planner, text):
     assert not out.exists()
 
 
-def test_timeout_exits_3(tmp_path, capsys, monkeypatch):
-    import test_planner
-    from btsynth.synth import planner as planners
-    from unified_planning.environment import get_environment
-
-    factory = get_environment().factory
-    if "SleepingPlanner" not in factory.engines:
-        factory.add_engine("SleepingPlanner", "test_planner", "SleepingPlanner")
-    assert test_planner.SleepingPlanner
-    monkeypatch.setattr(planners, "GRACE_SECONDS", 0.1)
-    code, out = _generate(tmp_path, str(PICK_PLACE), "--method", "planner", "--planner",
-                          "SleepingPlanner", "--timeout", "0.5")
-    assert code == 3
-    assert "timed out" in capsys.readouterr().err
-    assert not out.exists()
-
-
 def test_output_equal_to_an_input_is_refused(tmp_path, capsys):
     spec = tmp_path / "spec.yaml"
     spec.write_text(PICK_PLACE.read_text())

@@ -137,3 +137,51 @@ def test_verifier_memory_per_configuration_stays_small():
         tracemalloc.stop()
     assert result.configurations > 5000
     assert peak / result.configurations < 2000, (peak, result.configurations)
+
+
+SWITCHES = """\
+domain: switches
+types: [switch]
+objects:
+  switch: [{switches}]
+predicates:
+  lit: {{s: switch}}
+skills:
+  TurnOn: {{parameters: {{s: switch}}, preconditions: [not lit(s)], effects: [lit(s)]}}
+  TurnOff: {{parameters: {{s: switch}}, preconditions: [lit(s)], effects: [not lit(s)]}}
+initial: []
+goal: [lit(s1)]
+"""
+
+
+@pytest.fixture
+def many_states(tmp_path):
+    """22 independent switches: 4 million world states, a tree of 6 nodes."""
+    spec = tmp_path / "switches.yaml"
+    spec.write_text(SWITCHES.format(switches=", ".join(f"s{i}" for i in range(1, 23))))
+    tree = tmp_path / "tree.xml"
+    assert main(["generate", str(spec), "-o", str(tree)]) == 0
+    return spec, tree
+
+
+def test_verify_from_all_is_bounded_by_the_configuration_limit(many_states, capsys):
+    spec, tree = many_states
+    code, err = run_cli(capsys, "verify", spec, tree, "--from", "all",
+                        "--max-configurations", "1000")
+    assert code == EXIT_NEGATIVE, err
+    assert "limit reached: more than 1,000 reachable world states" in err, err
+
+
+def test_verify_timeout_is_limit_reached_with_figures(many_states, capsys):
+    spec, tree = many_states
+    code, err = run_cli(capsys, "verify", spec, tree, "--from", "all", "--timeout", "0.2")
+    assert code == EXIT_NEGATIVE, err
+    assert re.search(r"limit reached: --timeout ran out after enumerating [\d,]+ world states",
+                     err), err
+
+
+@pytest.mark.parametrize("value", ["0", "-3", "soon"])
+def test_verify_refuses_a_timeout_that_is_not_positive(capsys, value):
+    code, err = run_cli(capsys, "verify", HOSPITAL, REPO / "generated" / "hospital.backchain.xml",
+                        "--timeout", value)
+    assert code == 2 and "--timeout" in err, err

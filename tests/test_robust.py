@@ -287,10 +287,14 @@ def test_backchain_extension_steps_are_unique_and_nearest_to_goal_first():
     assert again.added == 0  # nothing left to cover: no chain is added twice
 
 
+# The planner's universal plans for these take 20-90 s each (one planner call per uncovered
+# state); benchmarks/robust_table.py measures them, the test suite keeps to the others.
+PLANNER_FROM_ALL_BENCHMARK_ONLY = {"warehouse", "blocksworld/two_towers", "logistics/two_cities",
+                                   "gripper/four_balls"}
 FROM_ALL = [pytest.param(paths, "backchain", id=f"{domain_id(paths)}-backchain")
             for paths in ALL_DOMAINS] + \
     [pytest.param(paths, "planner", id=f"{domain_id(paths)}-planner", marks=pytest.mark.slow)
-     for paths in ALL_DOMAINS]
+     for paths in ALL_DOMAINS if domain_id(paths) not in PLANNER_FROM_ALL_BENCHMARK_ONLY]
 
 
 @pytest.mark.parametrize("paths, method", FROM_ALL)

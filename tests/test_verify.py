@@ -118,6 +118,10 @@ def test_dead_end_from_all_states(conflict):
 
 def test_limit_reached_is_not_a_verdict(two_rooms):
     with pytest.raises(LimitReached, match="search limit reached: 3 configurations"):
+        verify(two_rooms, tree_of("two_rooms_rldc"), Regime("init", "declared", "declared"),
+               max_configurations=3)
+    # from all, every start state needs a configuration: the world states are bounded too
+    with pytest.raises(LimitReached, match="more than 3 reachable world states"):
         verify(two_rooms, tree_of("two_rooms_rldc"), Regime("all", "declared", "declared"),
                max_configurations=3)
 

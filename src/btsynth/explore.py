@@ -30,6 +30,7 @@ during the search (dictionary growth); the key dictionary and the world ints dom
 
 from __future__ import annotations
 
+import time
 from array import array
 from collections import deque
 from dataclasses import dataclass
@@ -165,7 +166,9 @@ class _Explorer:
     millions of times): the columns and dictionaries are local variables, and a new
     configuration is added inline."""
 
-    def __init__(self, exe, task, with_disturbances: bool, max_configurations: int):
+    def __init__(self, exe, task, with_disturbances: bool, max_configurations: int,
+                 deadline: float | None = None):
+        self.deadline = deadline  # time.monotonic() at which the search gives up
         self.tick = exe.tick
         self.tick_reads = getattr(exe, "tick_reads", None)
         self.replay = _Replay()
@@ -218,6 +221,9 @@ class _Explorer:
         c = self.key_to_config[key] = len(self.world)
         if c >= self.limit:
             raise self._limit_reached()
+        if not c & 0xFFF and self.deadline is not None and time.monotonic() > self.deadline:
+            raise LimitReached(f"limit reached: --timeout ran out after {c:,} configurations "
+                               "explored, without a verdict")
         self.world.append(w)
         self.memory_id.append(mid)
         if self.disturbance_moves:
@@ -392,10 +398,11 @@ _NO_LABEL_PAIR = (-1, -1)
 
 
 def explore(exe, task, start_worlds: Iterable[int], with_disturbances: bool,
-            max_configurations: int) -> ConfigGraph:
+            max_configurations: int, deadline: float | None = None) -> ConfigGraph:
     """Breadth-first search of R from the start worlds (each with fresh memory).
 
-    LimitReached as soon as more than `max_configurations` configurations are found."""
-    explorer = _Explorer(exe, task, with_disturbances, max_configurations)
+    LimitReached as soon as more than `max_configurations` configurations are found, or
+    when `deadline` (time.monotonic()) has passed."""
+    explorer = _Explorer(exe, task, with_disturbances, max_configurations, deadline)
     explorer.run(start_worlds)
     return explorer.graph()

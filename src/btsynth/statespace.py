@@ -10,9 +10,11 @@ and the states from which the goal can still be reached with the domain's skills
 from __future__ import annotations
 
 import heapq
+import time
 from dataclasses import dataclass
 from typing import Iterable
 
+from btsynth.errors import LimitReached
 from btsynth.ground import GroundTask
 
 Move = tuple[int, int, int, int]  # (pre_pos, pre_neg, add, delete)
@@ -112,11 +114,14 @@ class StateSpace:
 
 
 def state_space(task: GroundTask, failures: str = "none", disturbances: bool = False,
-                seeds: Iterable[int] | None = None) -> StateSpace:
+                seeds: Iterable[int] | None = None, max_states: int | None = None,
+                deadline: float | None = None) -> StateSpace:
     """States reachable from `seeds` (default: the initial state) and which are recoverable.
 
     States get dense ids in discovery order; skill predecessors are kept per id, and the
-    recoverable states are those marked by a backward search from the goal states."""
+    recoverable states are those marked by a backward search from the goal states.
+    LimitReached when more than `max_states` states are found, or at `deadline`
+    (time.monotonic()), before the enumeration can exhaust memory."""
     by_skill = Successors(skill_moves(task))
     by_other = Successors(other_moves(task, failures, disturbances))
     index: dict[int, int] = {}
@@ -129,6 +134,8 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
     has_other = bool(by_other)
     i = 0
     while i < len(states):
+        if not i & 0xFFF:
+            _check_bounds(len(states), max_states, deadline)
         state = states[i]
         for nxt in by_skill(state):
             j = index.get(nxt)
@@ -143,6 +150,7 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
                 states.append(nxt)
                 preds.append([])
         i += 1
+    _check_bounds(len(states), max_states, deadline)
     good = bytearray(len(states))
     stack = [j for j, state in enumerate(states) if task.goal_holds(state)]
     for j in stack:
@@ -155,6 +163,15 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
     recoverable_states = frozenset(state for state, g in zip(states, good) if g)
     states.sort()
     return StateSpace(tuple(states), recoverable_states)
+
+
+def _check_bounds(found: int, max_states: int | None, deadline: float | None) -> None:
+    if max_states is not None and found > max_states:
+        raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
+                           "(raise --max-configurations, or verify --from init)")
+    if deadline is not None and time.monotonic() > deadline:
+        raise LimitReached(f"limit reached: --timeout ran out after enumerating {found:,} "
+                           "world states")
 
 
 def reachable_states(task: GroundTask, failures: str = "none",
@@ -180,9 +197,11 @@ class Recoverability:
     where enumerating the whole state space would not be.
     """
 
-    def __init__(self, task: GroundTask, space: StateSpace | None = None):
+    def __init__(self, task: GroundTask, space: StateSpace | None = None,
+                 max_states: int | None = None):
         self.task = task
         self.space = space
+        self.max_states = max_states  # per search; LimitReached beyond it
         self.space_states = frozenset(space.states) if space is not None else frozenset()
         self.successors = Successors(skill_moves(task))
         self.good: set[int] = set()
@@ -237,5 +256,9 @@ class Recoverability:
                     parent[nxt] = current
                     heapq.heappush(heap, (self._distance(nxt), pushed, nxt))
                     pushed += 1
+            if self.max_states is not None and pushed > self.max_states:
+                raise LimitReached(
+                    f"limit reached: deciding whether ({task.describe(state)}) is "
+                    f"recoverable took more than {self.max_states:,} world states")
         bad.update(parent)
         return False

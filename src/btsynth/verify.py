@@ -127,36 +127,46 @@ def start_worlds(task: GroundTask, regime: Regime) -> tuple[int, ...]:
     return reachable_states(task, regime.failures, regime.with_disturbances)
 
 
-def regime_space(task: GroundTask, regime: Regime) -> StateSpace:
+def regime_space(task: GroundTask, regime: Regime, max_states: int | None = None,
+                 deadline: float | None = None) -> StateSpace:
     """Every world state the closed loop can see under `regime`, and which are recoverable."""
-    return state_space(task, regime.failures, regime.with_disturbances)
+    return state_space(task, regime.failures, regime.with_disturbances, None, max_states,
+                       deadline)
 
 
 def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
            max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
-           source: str | None = None) -> Verification:
+           source: str | None = None, timeout: float | None = None) -> Verification:
     """Prove that `tree` converges in `task` under `regime`, or find the shortest violation.
 
     `source` names the tree file in error messages. LimitReached when R has more than
-    `max_configurations` configurations (no verdict is claimed then).
+    `max_configurations` configurations, or after `timeout` seconds (no verdict is claimed).
     """
     began = time.perf_counter()
     exe = compile_tree(tree, task, regime.failures, source)
-    return verify_executable(exe, task, regime, max_configurations, began)
+    return verify_executable(exe, task, regime, max_configurations, began, timeout)
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
                       max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
-                      began: float | None = None) -> Verification:
-    """`verify` for an already compiled tree (anything with the `compile_tree` interface)."""
+                      began: float | None = None,
+                      timeout: float | None = None) -> Verification:
+    """`verify` for an already compiled tree (anything with the `compile_tree` interface).
+
+    Every start world state needs a configuration of its own, so `max_configurations` also
+    bounds the world states `--from all` enumerates, and each recoverability search."""
     began = time.perf_counter() if began is None else began
+    deadline = None if timeout is None else time.monotonic() + timeout
     with _collector_paused():
         if regime.start == "all":
-            space = regime_space(task, regime)
-            starts, recoverability = space.states, Recoverability(task, space)
+            space = regime_space(task, regime, max_configurations, deadline)
+            starts = space.states
+            recoverability = Recoverability(task, space, max_configurations)
         else:
-            starts, recoverability = (task.initial,), Recoverability(task)
-        graph = explore(exe, task, starts, regime.with_disturbances, max_configurations)
+            starts, recoverability = (task.initial,), Recoverability(task, None,
+                                                                     max_configurations)
+        graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
+                        deadline)
         result = _analyse(exe, task, regime, graph, recoverability)
     seconds = time.perf_counter() - began
     return Verification(seconds=seconds, **result)
