@@ -15,6 +15,7 @@ an unsolvable problem raises `NoTreeError` (exit 1).
 from __future__ import annotations
 
 import dataclasses
+import faulthandler
 import multiprocessing
 import os
 import signal
@@ -133,6 +134,7 @@ def _solve_here(problem, engine: str, timeout: float | None):
 
 def _child(conn, problem, engine: str, timeout: float | None) -> None:
     os.setpgrp()
+    faulthandler.disable()  # an engine that crashes is reported by the parent, in one line
     try:
         # fast-downward writes its intermediate `output.sas` into the working directory:
         # a private one keeps concurrent runs from reading each other's files
