@@ -22,6 +22,7 @@ import random
 import time
 from dataclasses import replace
 
+from btsynth.bt import randtree
 from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.randtree import ACTION_KIND, CONDITION_KIND, random_tree
 from btsynth.bt.scripted import compile_scripted
@@ -66,14 +67,7 @@ def synthetic_task(rng: random.Random) -> GroundTask:
 
 
 def world_leaves(tree: Node, rng: random.Random) -> Node:
-    def fill(node: Node) -> Node:
-        if node.kind == CONDITION_KIND:
-            test = Node(f"F{rng.randrange(N_FLUENTS)}", Category.CONDITION)
-            return control("Inverter", test) if rng.random() < 0.3 else test
-        if node.kind == ACTION_KIND:
-            return Node(f"A{rng.randrange(N_FLUENTS)}", Category.ACTION)
-        return replace(node, children=tuple(fill(c) for c in node.children))
-    return fill(tree)
+    return randtree.world_leaves(tree, rng, N_FLUENTS)
 
 
 def builtin_leaves(tree: Node, rng: random.Random) -> Node:

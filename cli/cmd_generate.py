@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from btsynth.errors import EXIT_OK
-from btsynth.synth.result import DEFAULT_MAX_NODES
+from btsynth.errors import EXIT_OK, InputError
+from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis
 from btsynth_cli.arguments import positive_float, positive_int
 
 
@@ -51,8 +51,6 @@ ROBUST_ONLY = (("--from", "start"), ("--failures", "failures"),
 
 
 def _check_robust_flags(args) -> None:
-    from btsynth.errors import InputError
-
     if args.robust:
         return
     for flag, dest in ROBUST_ONLY:
@@ -61,7 +59,7 @@ def _check_robust_flags(args) -> None:
                              "--robust)")
 
 
-def _run_robust(task, request) -> object:
+def _run_robust(task, request) -> Synthesis:
     import sys
 
     from btsynth.synth.robust import describe_result, describe_round, synthesize_robust

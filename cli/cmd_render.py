@@ -7,6 +7,7 @@ import sys
 from btsynth.bt.layout import AUTO, AUTO_ASPECT, AUTO_MAX_WIDTH, ORIENTATIONS
 from btsynth.bt.render import render
 from btsynth.bt.xml import read_xml
+from btsynth.errors import EXIT_OK
 
 
 def register(sub) -> None:
@@ -29,4 +30,4 @@ def run(args) -> int:
     tree = read_xml(args.tree)
     for note in render(tree, args.output, inputs=(args.tree,), orientation=args.layout):
         print(f"btsynth: {note}", file=sys.stderr)
-    return 0
+    return EXIT_OK

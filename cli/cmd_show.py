@@ -6,6 +6,7 @@ import sys
 
 from btsynth.bt.show import show_text
 from btsynth.bt.xml import read_xml
+from btsynth.errors import EXIT_OK
 
 
 def register(sub) -> None:
@@ -22,4 +23,4 @@ def register(sub) -> None:
 def run(args) -> int:
     tree = read_xml(args.tree)
     sys.stdout.write(show_text(tree, with_meta=args.meta))
-    return 0
+    return EXIT_OK

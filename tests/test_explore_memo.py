@@ -10,12 +10,12 @@ domains and on random trees with every node kind, failures and disturbances.
 from __future__ import annotations
 
 import random
-from dataclasses import replace
 
 import pytest
 
-from btsynth.bt.nodes import Category, Node, control
-from btsynth.bt.randtree import ACTION_KIND, CONDITION_KIND, random_tree
+from btsynth.bt import randtree
+from btsynth.bt.nodes import Node
+from btsynth.bt.randtree import random_tree
 from btsynth.bt.tick import compile_tree
 from btsynth.explore import explore
 from btsynth.ground import (GroundDisturbance, GroundOutcome, GroundSkill, GroundTask,
@@ -90,14 +90,7 @@ def random_task(rng: random.Random) -> GroundTask:
 
 
 def world_leaves(tree: Node, rng: random.Random) -> Node:
-    def fill(node: Node) -> Node:
-        if node.kind == CONDITION_KIND:
-            test = Node(f"F{rng.randrange(N_ATOMS)}", Category.CONDITION)
-            return control("Inverter", test) if rng.random() < 0.3 else test
-        if node.kind == ACTION_KIND:
-            return Node(f"A{rng.randrange(N_ATOMS)}", Category.ACTION)
-        return replace(node, children=tuple(fill(c) for c in node.children))
-    return fill(tree)
+    return randtree.world_leaves(tree, rng, N_ATOMS)
 
 
 @pytest.mark.parametrize("block", range(4))

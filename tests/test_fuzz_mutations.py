@@ -5,7 +5,8 @@ random edits (delete, duplicate or swap lines, flip a character, truncate, inser
 from `tokens`, change a line's indentation, give a `key: value` line another value).
 `random_bytes()` draws arbitrary bytes, with a bias towards almost-text.
 `check_input_error(error, files)` asserts the `file:line: message` contract of DESIGN §8
-against the texts of the files involved.
+against the texts of the files involved; `read_or_refuse(read, files, reader)` asserts that a
+reader either reads the files or refuses them that way, with no other exception escaping.
 
 The number of examples per fuzz test is `FUZZ_EXAMPLES` (env BTSYNTH_FUZZ_EXAMPLES, default
 60); the default run is derandomized so that CI sees the same inputs every time.
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import os
 import re
+from typing import Callable
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -127,6 +129,21 @@ def check_input_error(error: InputError, files: dict[str, str | bytes],
         if allow_no_line and re.fullmatch(re.escape(path) + r": (.+)", text, re.DOTALL):
             return
     raise AssertionError(f"not 'file:line: message' for any of {sorted(files)}: {text!r}")
+
+
+def read_or_refuse(read: Callable[[], object], files: dict[str, str | bytes],
+                   reader: str) -> None:
+    """Call `read` (which reads `files`, path -> content): it returns, or raises an
+    InputError that `check_input_error` accepts; any other exception fails the test and
+    shows the input."""
+    try:
+        read()
+    except InputError as error:
+        check_input_error(error, files)
+    except Exception as error:  # noqa: BLE001 - the point of the test: report the input
+        shown = "".join(f"\n--- {path} ---\n{content!r}" for path, content in sorted(files.items()))
+        raise AssertionError(f"{type(error).__name__} escaped the {reader}: {error}{shown}") \
+            from error
 
 
 # -- tests of the mutators themselves ------------------------------------------------------

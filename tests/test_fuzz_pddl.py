@@ -11,8 +11,8 @@ from btsynth.errors import InputError
 from btsynth.ground import ground
 from btsynth.spec.load import load_domain
 from catalogue import PDDL_PAIRS
-from test_fuzz_mutations import (FUZZ_SETTINGS, PDDL_TOKENS, check_input_error, mutated_text,
-                                 random_bytes)
+from test_fuzz_mutations import (FUZZ_SETTINGS, PDDL_TOKENS, mutated_text, random_bytes,
+                                 read_or_refuse)
 
 PAIRS = [(d.read_text(encoding="utf-8"), p.read_text(encoding="utf-8")) for d, p in PDDL_PAIRS]
 
@@ -32,14 +32,7 @@ def load_or_refuse(directory, domain: str | bytes, problem: str | bytes) -> None
         else:
             path.write_text(content, encoding="utf-8")
         files[str(path)] = content
-    try:
-        ground(load_domain(sorted(files)))
-    except InputError as error:
-        check_input_error(error, files)
-    except Exception as error:  # noqa: BLE001 - the point of the test: report the input
-        raise AssertionError(f"{type(error).__name__} escaped the PDDL reader: {error}\n"
-                             f"--- domain ---\n{domain!r}\n--- problem ---\n{problem!r}") \
-            from error
+    read_or_refuse(lambda: ground(load_domain(sorted(files))), files, "PDDL reader")
 
 
 @FUZZ_SETTINGS

@@ -12,11 +12,10 @@ from hypothesis import event, given
 from hypothesis import strategies as st
 
 from btsynth.bt.xml import read_xml
-from btsynth.errors import InputError
 from btsynth_cli.main import main
 from catalogue import REPO, spec_path
-from test_fuzz_mutations import (FUZZ_SETTINGS, XML_TOKENS, check_input_error, mutated_text,
-                                 random_bytes)
+from test_fuzz_mutations import (FUZZ_SETTINGS, XML_TOKENS, mutated_text, random_bytes,
+                                 read_or_refuse)
 
 TREES = REPO / "tests" / "trees"
 GENERATED = REPO / "generated"
@@ -65,14 +64,8 @@ def fuzz_dir(tmp_path_factory):
     return tmp_path_factory.mktemp("fuzz_xml")
 
 
-def read_or_refuse(path, content) -> None:
-    try:
-        read_xml(path)
-    except InputError as error:
-        check_input_error(error, {str(path): content})
-    except Exception as error:  # noqa: BLE001 - the point of the test: report the input
-        raise AssertionError(f"{type(error).__name__} escaped the XML reader: {error}\n"
-                             f"--- input ---\n{content!r}") from error
+def read_or_refuse_tree(path, content) -> None:
+    read_or_refuse(lambda: read_xml(path), {str(path): content}, "XML reader")
 
 
 @FUZZ_SETTINGS
@@ -82,7 +75,7 @@ def test_mutated_trees_are_read_or_refused_with_a_line(fuzz_dir, data):
     text = data.draw(mutated_text(base, XML_TOKENS), label="text")
     path = fuzz_dir / name
     path.write_text(text, encoding="utf-8")
-    read_or_refuse(path, text)
+    read_or_refuse_tree(path, text)
 
 
 @FUZZ_SETTINGS
@@ -90,7 +83,7 @@ def test_mutated_trees_are_read_or_refused_with_a_line(fuzz_dir, data):
 def test_random_bytes_as_a_tree_are_refused_with_a_line(fuzz_dir, data):
     path = fuzz_dir / "random.xml"
     path.write_bytes(data)
-    read_or_refuse(path, data)
+    read_or_refuse_tree(path, data)
 
 
 @FUZZ_SETTINGS
@@ -127,4 +120,4 @@ def test_verify_on_a_mutated_tree_exits_0_1_or_2(fuzz_dir, data):
 def test_hostile_xml_corner_cases(fuzz_dir, text):
     path = fuzz_dir / "corner.xml"
     path.write_bytes(text.encode("utf-8"))
-    read_or_refuse(path, text.encode("utf-8"))
+    read_or_refuse_tree(path, text.encode("utf-8"))

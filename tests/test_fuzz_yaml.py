@@ -14,7 +14,7 @@ from btsynth.ground import ground
 from btsynth.spec.load import load_domain
 from catalogue import EXAMPLE_SPECS, PDDL_DIR, SHIPPED_YAML, spec_path
 from test_fuzz_mutations import (FUZZ_SETTINGS, YAML_TOKENS, check_input_error, mutated_text,
-                                 random_bytes)
+                                 random_bytes, read_or_refuse)
 
 BASES = sorted({p.name: p.read_text(encoding="utf-8") for p in
                 list(SHIPPED_YAML) + [spec_path(n) for n in EXAMPLE_SPECS]}.items())
@@ -31,13 +31,7 @@ def fuzz_dir(tmp_path_factory):
 
 def load_or_refuse(path, content) -> None:
     """Load and ground `path`; an InputError must name a line of the file."""
-    try:
-        ground(load_domain([str(path)]))
-    except InputError as error:
-        check_input_error(error, {str(path): content})
-    except Exception as error:  # noqa: BLE001 - the point of the test: report the input
-        raise AssertionError(f"{type(error).__name__} escaped the YAML reader: {error}\n"
-                             f"--- input ---\n{content!r}") from error
+    read_or_refuse(lambda: ground(load_domain([str(path)])), {str(path): content}, "YAML reader")
 
 
 @FUZZ_SETTINGS

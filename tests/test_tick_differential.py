@@ -62,8 +62,10 @@ def reference_run(tree, scripts: Scripts, ticks: int):
     return trace
 
 
-def our_run(tree, scripts: Scripts, ticks: int):
-    exe = compile_scripted(tree)
+def our_run(tree, scripts: Scripts, ticks: int, dense: bool | None = None):
+    """(trace of our engine, whether halting reset the memory or only a
+    SequenceWithMemory could keep it); `dense`: the memory layout, default by tree size."""
+    exe = compile_scripted(tree, dense=dense)
     memory = exe.initial_memory
     trace = []
     for _ in range(ticks):

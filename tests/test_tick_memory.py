@@ -19,7 +19,7 @@ from btsynth.bt.randtree import name_leaves, random_tree
 from btsynth.bt.scripted import compile_scripted
 from btsynth.bt.tick import compile_tree
 from test_explore_memo import random_task, world_leaves
-from test_tick_differential import Scripts, reference_run
+from test_tick_differential import Scripts, our_run, reference_run
 
 pytest.importorskip("behaviortreepy")
 
@@ -27,16 +27,7 @@ TICKS = 8
 
 
 def scripted_run(tree, scripts: Scripts, ticks: int, dense: bool):
-    exe = compile_scripted(tree, dense=dense)
-    memory = exe.initial_memory
-    trace = []
-    for _ in range(ticks):
-        log: list = []
-        status, memory = exe.tick(memory, scripts, log)
-        trace.append((status, tuple(log)))
-    log = []
-    exe.halt(memory, log)
-    trace.append(("halt", tuple(log)))
+    trace, _ = our_run(tree, scripts, ticks, dense)
     return trace
 
 

@@ -271,7 +271,7 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
     reports = tuple(_read_report(reader, n)
                     for n in reader.sequence(items["reports"], "reports")) \
         if "reports" in items else ()
-    _refuse_duplicates(reader, items, trees, reports)
+    _refuse_duplicates(reader, trees, reports)
     if domains_root is not None:
         root_dir = Path(domains_root)
     elif "domains" in items:
@@ -283,7 +283,7 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
     return Manifest(directory, file, root_dir, trees, reports)
 
 
-def _refuse_duplicates(reader: _Reader, items, trees, reports) -> None:
+def _refuse_duplicates(reader: _Reader, trees, reports) -> None:
     seen: dict[str, int] = {}
     outputs = [(t.tree, t.line) for t in trees] + [(t.picture, t.line) for t in trees if t.picture]
     outputs += [(r.report, r.line) for r in reports]

@@ -181,7 +181,7 @@ def ground(spec: Spec) -> GroundTask:
     may_be_true, may_be_false = reached.may_be_true, reached.may_be_false
     fluent = may_be_true & may_be_false
     static_true = may_be_true & ~may_be_false
-    atoms = tuple(sorted(table.atoms[i] for i in _bits(fluent)))
+    atoms = tuple(sorted(table.atoms[i] for i in set_bits(fluent)))
     final = {atom: 1 << i for i, atom in enumerate(atoms)}
     remap = _Remap(table, final)
     kept_skills = tuple(_ground_skill(spec, inst, remap)
@@ -190,12 +190,12 @@ def ground(spec: Spec) -> GroundTask:
                               for inst in disturbances if id(inst) in reached.instances)
     task = GroundTask(
         spec=spec, atoms=atoms,
-        static_true=frozenset(table.atoms[i] for i in _bits(static_true)),
+        static_true=frozenset(table.atoms[i] for i in set_bits(static_true)),
         initial=remap.mask(table.initial & fluent), goal_pos=0, goal_neg=0,
         skills=kept_skills, disturbances=kept_disturbances,
         stats=(("candidate_atoms", len(table.atoms)), ("instantiated_skills", len(skills)),
                ("instantiated_disturbances", len(disturbances)),
-               ("static_true_atoms", len(_bits(static_true)))))
+               ("static_true_atoms", len(set_bits(static_true)))))
     goal = task.literals_mask(spec.goal)
     contingencies = _ground_contingencies(task)
     if goal is None:
@@ -219,7 +219,7 @@ def _check_lifted_effects(spec: Spec) -> None:
                                  skill.where.line if skill.where else None)
 
 
-def _bits(mask: int) -> list[int]:
+def set_bits(mask: int) -> list[int]:
     """Indices of the set bits of `mask`, ascending."""
     result = []
     while mask:
@@ -296,7 +296,7 @@ class _Remap:
 
     def mask(self, provisional: int) -> int:
         result = 0
-        for i in _bits(provisional):
+        for i in set_bits(provisional):
             result |= self.bit_of[i]
         return result
 

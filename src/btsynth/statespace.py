@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from btsynth.errors import LimitReached
-from btsynth.ground import GroundTask
+from btsynth.ground import GroundTask, set_bits
 
 Move = tuple[int, int, int, int]  # (pre_pos, pre_neg, add, delete)
 
@@ -75,12 +75,12 @@ def _bucket_moves(moves: tuple[Move, ...]) -> tuple[list[Move], dict[int, list[t
     """(moves without a positive precondition, {chunk: [(key bit in chunk, move)]})."""
     uses: dict[int, int] = {}
     for pre_pos, _, _, _ in moves:
-        for bit in _bits(pre_pos):
+        for bit in set_bits(pre_pos):
             uses[bit] = uses.get(bit, 0) + 1
     always: list[Move] = []
     keyed: dict[int, list[tuple]] = {}
     for move in moves:
-        bits = _bits(move[0])
+        bits = set_bits(move[0])
         if not bits:
             always.append(move)
             continue
@@ -95,22 +95,10 @@ def _byte_table(bucket: list[tuple]) -> tuple[tuple, ...]:
                  for byte in range(256))
 
 
-def _bits(mask: int) -> list[int]:
-    out = []
-    while mask:
-        low = mask & -mask
-        out.append(low.bit_length() - 1)
-        mask ^= low
-    return out
-
-
 @dataclass(frozen=True)
 class StateSpace:
     states: tuple[int, ...]  # sorted: every state reachable from the seeds
     recoverable: frozenset[int]  # those from which skill successes can reach the goal
-
-    def is_recoverable(self, state: int) -> bool:
-        return state in self.recoverable
 
 
 def state_space(task: GroundTask, failures: str = "none", disturbances: bool = False,

@@ -645,7 +645,3 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None)
     layout = MemoryLayout(allocate.count, gen.dense)
     return Program(root, allocate.count, gen.source, layout, gen.entry(root),
                    gen.entry(root, _STATUSES))
-
-
-def supported_kinds() -> tuple[str, ...]:
-    return tuple(sorted(set(_STATEFUL) | set(_STATELESS)))

@@ -89,3 +89,16 @@ def random_tree(rng: random.Random, size: int, builtin_leaves: bool = True,
                 actions: bool = True) -> Node:
     """A random tree of about `size` nodes (exactly `size`, counting SubTree nodes)."""
     return name_leaves(_Generator(rng, builtin_leaves, actions).tree(max(1, size)))
+
+
+def world_leaves(tree: Node, rng: random.Random, n_atoms: int) -> Node:
+    """The tree with its `C`/`A` placeholders replaced, in pre-order, by random world leaves:
+    a condition `F<i>` (inverted 30% of the time) or an action `A<i>`, for i < `n_atoms`."""
+    def fill(node: Node) -> Node:
+        if node.kind == CONDITION_KIND:
+            test = Node(f"F{rng.randrange(n_atoms)}", Category.CONDITION)
+            return control("Inverter", test) if rng.random() < 0.3 else test
+        if node.kind == ACTION_KIND:
+            return Node(f"A{rng.randrange(n_atoms)}", Category.ACTION)
+        return replace(node, children=tuple(fill(c) for c in node.children))
+    return fill(tree)

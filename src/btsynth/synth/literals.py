@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from btsynth.bt import build
 from btsynth.bt.nodes import Node, control
-from btsynth.ground import GroundSkill, GroundTask
+from btsynth.ground import GroundSkill, GroundTask, set_bits
 from btsynth.spec.model import EQUALITY, Atom, Literal
 
 GLit = tuple[int, bool]  # (atom index in task.atoms, value the literal asks for)
@@ -18,12 +18,7 @@ FAILURE_REGIMES = ("none", "declared", "any")
 
 def bits(mask: int) -> tuple[int, ...]:
     """The set bit positions of `mask`, lowest first."""
-    out = []
-    while mask:
-        low = mask & -mask
-        out.append(low.bit_length() - 1)
-        mask ^= low
-    return tuple(out)
+    return tuple(set_bits(mask))
 
 
 def lit_holds(lit: GLit, state: int) -> bool:

@@ -149,7 +149,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
         done.add(c)
         order.append(c)
         if start is not None and c.holds(start):
-            return _chain(task, goal, c, parent, best_g, len(order))
+            return _chain(goal, c, parent, best_g, len(order))
         relevant = sorted(set(k for i in bits(c.pos) for k in adders[i])
                           | set(k for i in bits(c.neg) for k in deleters[i]))
         for k in relevant:
@@ -175,7 +175,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
     return Regression(goal, steps, False, len(order), True)
 
 
-def _chain(task: GroundTask, goal: Condition, last: Condition,
+def _chain(goal: Condition, last: Condition,
            parent: dict[Condition, tuple[Condition, int]], best_g: dict[Condition, float],
            expanded: int) -> Regression:
     steps: list[Step] = []
