@@ -175,6 +175,19 @@ class LeafBinding(Protocol):
         `m[slot] = 0` or `m.pop(slot, None)`)."""
 
 
+def leaf_halt(slot: int, index: int, dense: bool) -> HaltFn:
+    """The halt of a stateful leaf (scripted or world action): its slot back to fresh, and a
+    ("halt", index) event in the log."""
+    def halt(m, c) -> None:
+        if dense:
+            m[slot] = 0
+        else:
+            m.pop(slot, None)
+        if c.log is not None:
+            c.log.append(("halt", index))
+    return halt
+
+
 def _haltable(kid: Compiled) -> bool:
     return kid.slot is not None and kid.halt is not None
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
-from btsynth.bt.control import RUNNING, Compiled, compile_program
+from btsynth.bt.control import RUNNING, Compiled, compile_program, leaf_halt
 from btsynth.bt.nodes import Category, Node, Status
 
 Script = Callable[[int], int]  # leaf index -> RUNNING / SUCCESS / FAILURE (Status or int)
@@ -64,13 +64,7 @@ def _action(index: int, slot: int, gen: Generator) -> Compiled:
             m.pop(slot, None)
         return status
 
-    def halt(m, c: _Context) -> None:
-        if dense:
-            m[slot] = 0
-        else:
-            m.pop(slot, None)
-        if c.log is not None:
-            c.log.append(("halt", index))
+    halt = leaf_halt(slot, index, dense)
     lines = ("if c.log is not None:",  # `tick`, inlined into the parent's generated code
              f"    c.log.append(('running' if {gen.get(slot)} else 'start', {index}))",
              f"s = c.script({index})",

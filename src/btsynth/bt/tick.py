@@ -15,7 +15,7 @@ from typing import Callable
 
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
 from btsynth.bt.control import (FAILURE, NEVER_TEST, RUNNING, SUCCESS, Compiled,
-                                compile_program, test_node)
+                                compile_program, leaf_halt, test_node)
 from btsynth.bt.nodes import Category, Node, Status
 from btsynth.errors import InputError
 from btsynth.ground import GroundSkill, GroundTask
@@ -184,13 +184,7 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
             m.pop(slot, None)
         return complete(c)
 
-    def halt(m, c: _Context) -> None:
-        if dense:
-            m[slot] = 0
-        else:
-            m.pop(slot, None)
-        if c.log is not None:
-            c.log.append(("halt", index))
+    halt = leaf_halt(slot, index, dense)
     return Compiled(tick, halt, slot)
 
 
