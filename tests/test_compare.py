@@ -20,6 +20,7 @@ REQUESTS = {
     "backchain": Request(method="backchain"),
     "planner": Request(method="planner", shape="rldc"),
     "planner_robust": Request(method="planner", shape="rldc", robust=True),
+    "backchain_robust_all": Request(method="backchain", robust=True, start="all"),
     "sequence": Request(method="planner", shape="sequence"),
 }
 REGIMES = {"nominal": ("none", "none"), "failures": ("declared", "none"),
@@ -48,7 +49,8 @@ def test_json_has_every_method_and_key(two_rooms_json):
     assert report["domain"] == "two_rooms"
     assert (report["mission_start"], report["region_start"]) == ("init", "all")
     assert (report["runs"], report["seed"]) == (RUNS, SEED)
-    assert list(report["methods"]) == ["backchain", "planner", "planner_robust", "sequence"]
+    assert list(report["methods"]) == ["backchain", "planner", "planner_robust",
+                                       "backchain_robust_all", "sequence"]
     keys = {"synthesis_seconds", "nodes", "depth", "conditions", "actions", "verdicts",
             "region_of_attraction", "states_considered", "worst_case_ticks", "mean_ticks",
             "success_rate"}

@@ -38,10 +38,12 @@ class Recipe:
     shape: str | None = None
     complete: bool = False
     robust: bool = False  # `--robust`: counterexample-guided, under the domain's verify: regime
+    start: str | None = None  # `--robust --from all`: converge from every recoverable state
 
     def describe(self) -> str:
         parts = (self.method, self.planner, self.shape, "complete" if self.complete else None,
-                 "robust" if self.robust else None)
+                 "robust" if self.robust else None,
+                 f"from {self.start}" if self.start else None)
         return "/".join(p for p in parts if p)
 
 
@@ -75,6 +77,8 @@ COMPARED: tuple[CompareMethod, ...] = (
     CompareMethod("planner", "planner RLDC", Recipe("planner", shape="rldc")),
     CompareMethod("planner_robust", "planner RLDC, robust",
                   Recipe("planner", shape="rldc", robust=True)),
+    CompareMethod("backchain_robust_all", "backward chaining, robust from all",
+                  Recipe("backchain", robust=True, start="all")),
     CompareMethod("sequence", "good-weather sequence", Recipe("planner", shape="sequence")),
 )
 
@@ -150,7 +154,8 @@ class CompareReport:
 def synthesize(task: GroundTask, recipe: Recipe) -> Synthesis:
     """The tree `btsynth generate` makes with this recipe (same library call, same bytes)."""
     return generate(task, Request(method=recipe.method, engine=recipe.planner, shape=recipe.shape,
-                                  complete=recipe.complete, robust=recipe.robust))
+                                  complete=recipe.complete, robust=recipe.robust,
+                                  start=recipe.start))
 
 
 def tree_figures(tree: Node) -> TreeFigures:
