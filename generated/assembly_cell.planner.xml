@@ -3,11 +3,7 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency refill_base_feeder" _contingency="refill_base_feeder">
-        <Inverter name="refill_base_feeder not triggered">
-          <Inverter name="not stocked(base)">
-            <Stocked p="base" name="stocked(base)"/>
-          </Inverter>
-        </Inverter>
+        <Stocked p="base" name="stocked(base)"/>
         <ReactiveFallback>
           <Stocked p="base" name="stocked(base)"/>
           <KeepRunningUntilFailure>
@@ -25,11 +21,7 @@
         </ReactiveFallback>
       </ReactiveFallback>
       <ReactiveFallback name="contingency refill_cover_feeder" _contingency="refill_cover_feeder">
-        <Inverter name="refill_cover_feeder not triggered">
-          <Inverter name="not stocked(cover)">
-            <Stocked p="cover" name="stocked(cover)"/>
-          </Inverter>
-        </Inverter>
+        <Stocked p="cover" name="stocked(cover)"/>
         <ReactiveFallback>
           <Stocked p="cover" name="stocked(cover)"/>
           <KeepRunningUntilFailure>

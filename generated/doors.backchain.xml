@@ -3,11 +3,7 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency relocalize" _contingency="relocalize">
-        <Inverter name="relocalize not triggered">
-          <Inverter name="not localized">
-            <Localized name="localized"/>
-          </Inverter>
-        </Inverter>
+        <Localized name="localized"/>
         <ReactiveFallback name="reach localized" _method="regression">
           <Localized name="localized"/>
           <KeepRunningUntilFailure name="keep stepping until the relocalize goal">

@@ -3,11 +3,7 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency relocalize" _contingency="relocalize">
-        <Inverter name="relocalize not triggered">
-          <Inverter name="not localized">
-            <Localized name="localized"/>
-          </Inverter>
-        </Inverter>
+        <Localized name="localized"/>
         <ReactiveFallback name="reach localized" _method="regression">
           <Localized name="localized"/>
           <KeepRunningUntilFailure name="keep stepping until the relocalize goal">
@@ -29,11 +25,7 @@
         </ReactiveFallback>
       </ReactiveFallback>
       <ReactiveFallback name="contingency swap_battery" _contingency="swap_battery">
-        <Inverter name="swap_battery not triggered">
-          <Inverter name="not battery_ok">
-            <BatteryOk name="battery_ok"/>
-          </Inverter>
-        </Inverter>
+        <BatteryOk name="battery_ok"/>
         <ReactiveFallback name="reach battery_ok" _method="regression">
           <BatteryOk name="battery_ok"/>
           <KeepRunningUntilFailure name="keep stepping until the swap_battery goal">

@@ -3,11 +3,7 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency relocalize" _contingency="relocalize">
-        <Inverter name="relocalize not triggered">
-          <Inverter name="not localized">
-            <Localized name="localized"/>
-          </Inverter>
-        </Inverter>
+        <Localized name="localized"/>
         <ReactiveFallback>
           <Localized name="localized"/>
           <KeepRunningUntilFailure>
@@ -25,11 +21,7 @@
         </ReactiveFallback>
       </ReactiveFallback>
       <ReactiveFallback name="contingency swap_battery" _contingency="swap_battery">
-        <Inverter name="swap_battery not triggered">
-          <Inverter name="not battery_ok">
-            <BatteryOk name="battery_ok"/>
-          </Inverter>
-        </Inverter>
+        <BatteryOk name="battery_ok"/>
         <ReactiveFallback>
           <BatteryOk name="battery_ok"/>
           <KeepRunningUntilFailure>

@@ -3,11 +3,7 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency disinfect" _contingency="disinfect">
-        <Inverter name="disinfect not triggered">
-          <Inverter name="not disinfected">
-            <Disinfected name="disinfected"/>
-          </Inverter>
-        </Inverter>
+        <Disinfected name="disinfected"/>
         <ReactiveFallback>
           <Disinfected name="disinfected"/>
           <KeepRunningUntilFailure>

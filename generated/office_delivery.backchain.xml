@@ -3,11 +3,7 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
-        <Inverter name="recharge not triggered">
-          <Inverter name="not charged">
-            <Charged name="charged"/>
-          </Inverter>
-        </Inverter>
+        <Charged name="charged"/>
         <ReactiveFallback name="reach charged" _method="regression">
           <Charged name="charged"/>
           <KeepRunningUntilFailure name="keep stepping until the recharge goal">

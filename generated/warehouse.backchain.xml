@@ -3,11 +3,7 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
-        <Inverter name="recharge not triggered">
-          <Inverter name="not battery_ok">
-            <BatteryOk name="battery_ok"/>
-          </Inverter>
-        </Inverter>
+        <BatteryOk name="battery_ok"/>
         <ReactiveFallback name="reach battery_ok" _method="regression">
           <BatteryOk name="battery_ok"/>
           <KeepRunningUntilFailure name="keep stepping until the recharge goal">

@@ -43,9 +43,9 @@ def test_contingencies_go_left_of_the_mission_in_spec_order():
     branch = tree.children[0]
     assert branch.kind == "ReactiveFallback" and branch.meta_value("_contingency") == "recharge"
     trigger, recovery = branch.children
-    assert trigger.kind == "Inverter"  # SUCCESS (mission may go on) unless the trigger holds
-    assert trigger.children[0].kind == "Inverter"  # the trigger is `not battery_ok`
-    assert trigger.children[0].children[0].kind == "BatteryOk"
+    # SUCCESS (mission may go on) unless the trigger `not battery_ok` holds: one literal is
+    # checked as its opposite, not as Inverter(Inverter(BatteryOk))
+    assert trigger.kind == "BatteryOk" and trigger.name == "battery_ok"
     assert recovery.name == "recover battery_ok"
 
 

@@ -4,6 +4,7 @@
 
     ReactiveSequence(
         ReactiveFallback(Inverter(when_1), recovery_1),   # SUCCESS unless contingency 1 is on
+                                                          # (one literal: its opposite)
         ...,
         mission)
 
@@ -35,6 +36,11 @@ Policy = Callable[[int], Tick]
 
 
 def _trigger_node(spec: Spec, when: Sequence[Literal], name: str) -> Node:
+    """SUCCESS while the trigger does not hold. A one-literal trigger is checked as the
+    opposite literal (`not battery_ok` -> `battery_ok`), not as a double negation."""
+    if len(when) == 1:
+        lit = when[0]
+        return build.literal(spec, Literal(lit.atom, not lit.positive, lit.where))
     trigger = build.all_of([build.literal(spec, lit) for lit in when])
     return control("Inverter", trigger, name=f"{name} not triggered")
 
