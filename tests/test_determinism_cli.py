@@ -78,3 +78,20 @@ def test_json_timing_keys_are_the_only_ones_dropped():
             "counterexample": [{"seconds": 2, "world": ["a"]}]}
     assert without_timings(data) == {"verdict": "converges",
                                      "counterexample": [{"world": ["a"]}]}
+
+
+def test_pddl_constants_do_not_follow_the_hash_seed(tmp_path):
+    """unified-planning's writer keeps a domain's constants in a set; assembly_cell has two
+    constants of one type, whose order would change with PYTHONHASHSEED."""
+    spec = DOMAINS_DIR / "assembly_cell.yaml"
+    texts = set()
+    for seed in ("1", "2", "3", "4"):
+        out = tmp_path / seed
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        result = subprocess.run([sys.executable, "-m", "btsynth_cli", "export-pddl", str(spec),
+                                 "-o", str(out)], env=env, capture_output=True, text=True,
+                                timeout=120)
+        assert result.returncode == 0, result.stderr
+        texts.add((out / "domain.pddl").read_text())
+    assert len(texts) == 1
+    assert "gripper screwdriver - tool" in texts.pop()

@@ -24,6 +24,7 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
         domain_text, problem_text = writer.get_domain(), writer.get_problem()
+    domain_text = _sorted_constants(domain_text)
     written = re.search(r"\(domain (\S+)-domain\)", domain_text).group(1)
     domain_name = spec.domain.lower()
     problem_name = (spec.problem or spec.domain).lower()
@@ -33,6 +34,21 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
     problem_text = problem_text.replace(f"(:domain {written}-domain)",
                                         f"(:domain {domain_name})", 1)
     return domain_text, problem_text
+
+
+_CONSTANTS_BLOCK = re.compile(r"\(:constants\n(.*?)\n \)\n", re.S)
+
+
+def _sorted_constants(domain_text: str) -> str:
+    """The writer keeps a domain's constants in sets, so their order on each `names - type`
+    line follows the string hash (it changes with PYTHONHASHSEED): sort each line's names."""
+    def sort_lines(block: re.Match) -> str:
+        lines = []
+        for line in block.group(1).split("\n"):
+            names, dash, type_name = line.strip().rpartition(" - ")
+            lines.append(f"   {' '.join(sorted(names.split()))} - {type_name}" if dash else line)
+        return "(:constants\n" + "\n".join(lines) + "\n )\n"
+    return _CONSTANTS_BLOCK.sub(sort_lines, domain_text, count=1)
 
 
 def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tuple[str, str]:
