@@ -4,35 +4,29 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency refill_base_feeder" _contingency="refill_base_feeder">
         <Stocked p="base" name="stocked(base)"/>
-        <ReactiveFallback name="reach stocked(base)" _method="regression">
-          <Stocked p="base" name="stocked(base)"/>
-          <KeepRunningUntilFailure name="keep stepping until the refill_base_feeder goal">
-            <ReactiveFallback name="a step towards the refill_base_feeder goal">
-              <ReactiveSequence name="WaitForRefill(base) when not stocked(base)" _leads_to="stocked(base)">
-                <Inverter name="not stocked(base)">
-                  <Stocked p="base" name="stocked(base)"/>
-                </Inverter>
-                <WaitForRefill p="base" name="WaitForRefill(base)" _skill="WaitForRefill"/>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the refill_base_feeder goal">
+          <ReactiveFallback name="a step towards the refill_base_feeder goal">
+            <ReactiveSequence name="WaitForRefill(base) when not stocked(base)" _leads_to="stocked(base)">
+              <Inverter name="not stocked(base)">
+                <Stocked p="base" name="stocked(base)"/>
+              </Inverter>
+              <WaitForRefill p="base" name="WaitForRefill(base)" _skill="WaitForRefill"/>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback name="contingency refill_cover_feeder" _contingency="refill_cover_feeder">
         <Stocked p="cover" name="stocked(cover)"/>
-        <ReactiveFallback name="reach stocked(cover)" _method="regression">
-          <Stocked p="cover" name="stocked(cover)"/>
-          <KeepRunningUntilFailure name="keep stepping until the refill_cover_feeder goal">
-            <ReactiveFallback name="a step towards the refill_cover_feeder goal">
-              <ReactiveSequence name="WaitForRefill(cover) when not stocked(cover)" _leads_to="stocked(cover)">
-                <Inverter name="not stocked(cover)">
-                  <Stocked p="cover" name="stocked(cover)"/>
-                </Inverter>
-                <WaitForRefill p="cover" name="WaitForRefill(cover)" _skill="WaitForRefill"/>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the refill_cover_feeder goal">
+          <ReactiveFallback name="a step towards the refill_cover_feeder goal">
+            <ReactiveSequence name="WaitForRefill(cover) when not stocked(cover)" _leads_to="stocked(cover)">
+              <Inverter name="not stocked(cover)">
+                <Stocked p="cover" name="stocked(cover)"/>
+              </Inverter>
+              <WaitForRefill p="cover" name="WaitForRefill(cover)" _skill="WaitForRefill"/>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveSequence name="goal" _goal="fastened(cover, base), mounted(gripper)">
         <ReactiveFallback name="achieve fastened(cover, base)" _achieves="fastened(cover, base)">

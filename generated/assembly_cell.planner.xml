@@ -4,39 +4,33 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency refill_base_feeder" _contingency="refill_base_feeder">
         <Stocked p="base" name="stocked(base)"/>
-        <ReactiveFallback>
-          <Stocked p="base" name="stocked(base)"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not stocked(base)">
-                  <Stocked p="base" name="stocked(base)"/>
-                </Inverter>
-                <ForceSuccess>
-                  <WaitForRefill p="base" name="WaitForRefill(base)" _skill="WaitForRefill" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not stocked(base)">
+                <Stocked p="base" name="stocked(base)"/>
+              </Inverter>
+              <ForceSuccess>
+                <WaitForRefill p="base" name="WaitForRefill(base)" _skill="WaitForRefill" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback name="contingency refill_cover_feeder" _contingency="refill_cover_feeder">
         <Stocked p="cover" name="stocked(cover)"/>
-        <ReactiveFallback>
-          <Stocked p="cover" name="stocked(cover)"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not stocked(cover)">
-                  <Stocked p="cover" name="stocked(cover)"/>
-                </Inverter>
-                <ForceSuccess>
-                  <WaitForRefill p="cover" name="WaitForRefill(cover)" _skill="WaitForRefill" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not stocked(cover)">
+                <Stocked p="cover" name="stocked(cover)"/>
+              </Inverter>
+              <ForceSuccess>
+                <WaitForRefill p="cover" name="WaitForRefill(cover)" _skill="WaitForRefill" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback>
         <ReactiveSequence>

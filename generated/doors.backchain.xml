@@ -4,19 +4,16 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency relocalize" _contingency="relocalize">
         <Localized name="localized"/>
-        <ReactiveFallback name="reach localized" _method="regression">
-          <Localized name="localized"/>
-          <KeepRunningUntilFailure name="keep stepping until the relocalize goal">
-            <ReactiveFallback name="a step towards the relocalize goal">
-              <ReactiveSequence name="Relocalize when not localized" _leads_to="localized">
-                <Inverter name="not localized">
-                  <Localized name="localized"/>
-                </Inverter>
-                <Relocalize name="Relocalize" _skill="Relocalize"/>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the relocalize goal">
+          <ReactiveFallback name="a step towards the relocalize goal">
+            <ReactiveSequence name="Relocalize when not localized" _leads_to="localized">
+              <Inverter name="not localized">
+                <Localized name="localized"/>
+              </Inverter>
+              <Relocalize name="Relocalize" _skill="Relocalize"/>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback name="achieve robot_at(lab)" _achieves="robot_at(lab)">
         <RobotAt r="lab" name="robot_at(lab)"/>

@@ -4,21 +4,18 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency relocalize" _contingency="relocalize">
         <Localized name="localized"/>
-        <ReactiveFallback>
-          <Localized name="localized"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not localized">
-                  <Localized name="localized"/>
-                </Inverter>
-                <ForceSuccess>
-                  <Relocalize name="Relocalize" _skill="Relocalize" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not localized">
+                <Localized name="localized"/>
+              </Inverter>
+              <ForceSuccess>
+                <Relocalize name="Relocalize" _skill="Relocalize" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback>
         <RobotAt r="lab" name="robot_at(lab)"/>

@@ -4,129 +4,123 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency relocalize" _contingency="relocalize">
         <Localized name="localized"/>
-        <ReactiveFallback name="reach localized" _method="regression">
-          <Localized name="localized"/>
-          <KeepRunningUntilFailure name="keep stepping until the relocalize goal">
-            <ReactiveFallback name="a step towards the relocalize goal">
-              <ReactiveSequence name="Relocalize when not localized" _leads_to="localized">
-                <Inverter name="not localized">
-                  <Localized name="localized"/>
-                </Inverter>
-                <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
-                  <KeepRunningUntilFailure name="retry Relocalize while it fails">
-                    <Inverter name="Relocalize did not succeed">
-                      <Relocalize name="Relocalize" _skill="Relocalize"/>
-                    </Inverter>
-                  </KeepRunningUntilFailure>
-                </Inverter>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the relocalize goal">
+          <ReactiveFallback name="a step towards the relocalize goal">
+            <ReactiveSequence name="Relocalize when not localized" _leads_to="localized">
+              <Inverter name="not localized">
+                <Localized name="localized"/>
+              </Inverter>
+              <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
+                <KeepRunningUntilFailure name="retry Relocalize while it fails">
+                  <Inverter name="Relocalize did not succeed">
+                    <Relocalize name="Relocalize" _skill="Relocalize"/>
+                  </Inverter>
+                </KeepRunningUntilFailure>
+              </Inverter>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback name="contingency swap_battery" _contingency="swap_battery">
         <BatteryOk name="battery_ok"/>
-        <ReactiveFallback name="reach battery_ok" _method="regression">
-          <BatteryOk name="battery_ok"/>
-          <KeepRunningUntilFailure name="keep stepping until the swap_battery goal">
-            <ReactiveFallback name="a step towards the swap_battery goal">
-              <ReactiveSequence name="SwapBattery(base) when not battery_ok, drone_at(base), landed" _leads_to="battery_ok">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="base" name="drone_at(base)"/>
-                <Landed name="landed"/>
-                <SwapBattery s="base" name="SwapBattery(base)" _skill="SwapBattery"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="Land(base) when not battery_ok, drone_at(base), flying" _leads_to="not battery_ok, drone_at(base), landed">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="base" name="drone_at(base)"/>
-                <Flying name="flying"/>
-                <Land s="base" name="Land(base)" _skill="Land"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="FlyTo(turbine_1, base) when not battery_ok, drone_at(turbine_1), flying, localized" _leads_to="not battery_ok, drone_at(base), flying">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_1" name="drone_at(turbine_1)"/>
-                <Flying name="flying"/>
+        <KeepRunningUntilFailure name="keep stepping until the swap_battery goal">
+          <ReactiveFallback name="a step towards the swap_battery goal">
+            <ReactiveSequence name="SwapBattery(base) when not battery_ok, drone_at(base), landed" _leads_to="battery_ok">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="base" name="drone_at(base)"/>
+              <Landed name="landed"/>
+              <SwapBattery s="base" name="SwapBattery(base)" _skill="SwapBattery"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="Land(base) when not battery_ok, drone_at(base), flying" _leads_to="not battery_ok, drone_at(base), landed">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="base" name="drone_at(base)"/>
+              <Flying name="flying"/>
+              <Land s="base" name="Land(base)" _skill="Land"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="FlyTo(turbine_1, base) when not battery_ok, drone_at(turbine_1), flying, localized" _leads_to="not battery_ok, drone_at(base), flying">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_1" name="drone_at(turbine_1)"/>
+              <Flying name="flying"/>
+              <Localized name="localized"/>
+              <FlyTo from="turbine_1" to="base" name="FlyTo(turbine_1, base)" _skill="FlyTo"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="FlyTo(turbine_3, base) when not battery_ok, drone_at(turbine_3), flying, localized" _leads_to="not battery_ok, drone_at(base), flying">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_3" name="drone_at(turbine_3)"/>
+              <Flying name="flying"/>
+              <Localized name="localized"/>
+              <FlyTo from="turbine_3" to="base" name="FlyTo(turbine_3, base)" _skill="FlyTo"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="Relocalize when not battery_ok, drone_at(turbine_1), flying, not localized" _leads_to="not battery_ok, drone_at(turbine_1), flying, localized">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_1" name="drone_at(turbine_1)"/>
+              <Flying name="flying"/>
+              <Inverter name="not localized">
                 <Localized name="localized"/>
-                <FlyTo from="turbine_1" to="base" name="FlyTo(turbine_1, base)" _skill="FlyTo"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="FlyTo(turbine_3, base) when not battery_ok, drone_at(turbine_3), flying, localized" _leads_to="not battery_ok, drone_at(base), flying">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_3" name="drone_at(turbine_3)"/>
-                <Flying name="flying"/>
+              </Inverter>
+              <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
+                <KeepRunningUntilFailure name="retry Relocalize while it fails">
+                  <Inverter name="Relocalize did not succeed">
+                    <Relocalize name="Relocalize" _skill="Relocalize"/>
+                  </Inverter>
+                </KeepRunningUntilFailure>
+              </Inverter>
+            </ReactiveSequence>
+            <ReactiveSequence name="Relocalize when not battery_ok, drone_at(turbine_3), flying, not localized" _leads_to="not battery_ok, drone_at(turbine_3), flying, localized">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_3" name="drone_at(turbine_3)"/>
+              <Flying name="flying"/>
+              <Inverter name="not localized">
                 <Localized name="localized"/>
-                <FlyTo from="turbine_3" to="base" name="FlyTo(turbine_3, base)" _skill="FlyTo"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="Relocalize when not battery_ok, drone_at(turbine_1), flying, not localized" _leads_to="not battery_ok, drone_at(turbine_1), flying, localized">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_1" name="drone_at(turbine_1)"/>
-                <Flying name="flying"/>
-                <Inverter name="not localized">
-                  <Localized name="localized"/>
-                </Inverter>
-                <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
-                  <KeepRunningUntilFailure name="retry Relocalize while it fails">
-                    <Inverter name="Relocalize did not succeed">
-                      <Relocalize name="Relocalize" _skill="Relocalize"/>
-                    </Inverter>
-                  </KeepRunningUntilFailure>
-                </Inverter>
-              </ReactiveSequence>
-              <ReactiveSequence name="Relocalize when not battery_ok, drone_at(turbine_3), flying, not localized" _leads_to="not battery_ok, drone_at(turbine_3), flying, localized">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_3" name="drone_at(turbine_3)"/>
-                <Flying name="flying"/>
-                <Inverter name="not localized">
-                  <Localized name="localized"/>
-                </Inverter>
-                <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
-                  <KeepRunningUntilFailure name="retry Relocalize while it fails">
-                    <Inverter name="Relocalize did not succeed">
-                      <Relocalize name="Relocalize" _skill="Relocalize"/>
-                    </Inverter>
-                  </KeepRunningUntilFailure>
-                </Inverter>
-              </ReactiveSequence>
-              <ReactiveSequence name="FlyTo(turbine_2, turbine_1) when not battery_ok, drone_at(turbine_2), flying, localized" _leads_to="not battery_ok, drone_at(turbine_1), flying, localized">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_2" name="drone_at(turbine_2)"/>
-                <Flying name="flying"/>
+              </Inverter>
+              <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
+                <KeepRunningUntilFailure name="retry Relocalize while it fails">
+                  <Inverter name="Relocalize did not succeed">
+                    <Relocalize name="Relocalize" _skill="Relocalize"/>
+                  </Inverter>
+                </KeepRunningUntilFailure>
+              </Inverter>
+            </ReactiveSequence>
+            <ReactiveSequence name="FlyTo(turbine_2, turbine_1) when not battery_ok, drone_at(turbine_2), flying, localized" _leads_to="not battery_ok, drone_at(turbine_1), flying, localized">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_2" name="drone_at(turbine_2)"/>
+              <Flying name="flying"/>
+              <Localized name="localized"/>
+              <FlyTo from="turbine_2" to="turbine_1" name="FlyTo(turbine_2, turbine_1)" _skill="FlyTo"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="Relocalize when not battery_ok, drone_at(turbine_2), flying, not localized" _leads_to="not battery_ok, drone_at(turbine_2), flying, localized">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_2" name="drone_at(turbine_2)"/>
+              <Flying name="flying"/>
+              <Inverter name="not localized">
                 <Localized name="localized"/>
-                <FlyTo from="turbine_2" to="turbine_1" name="FlyTo(turbine_2, turbine_1)" _skill="FlyTo"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="Relocalize when not battery_ok, drone_at(turbine_2), flying, not localized" _leads_to="not battery_ok, drone_at(turbine_2), flying, localized">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_2" name="drone_at(turbine_2)"/>
-                <Flying name="flying"/>
-                <Inverter name="not localized">
-                  <Localized name="localized"/>
-                </Inverter>
-                <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
-                  <KeepRunningUntilFailure name="retry Relocalize while it fails">
-                    <Inverter name="Relocalize did not succeed">
-                      <Relocalize name="Relocalize" _skill="Relocalize"/>
-                    </Inverter>
-                  </KeepRunningUntilFailure>
-                </Inverter>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+              </Inverter>
+              <Inverter name="Relocalize, retried on failure" _retry="Relocalize">
+                <KeepRunningUntilFailure name="retry Relocalize while it fails">
+                  <Inverter name="Relocalize did not succeed">
+                    <Relocalize name="Relocalize" _skill="Relocalize"/>
+                  </Inverter>
+                </KeepRunningUntilFailure>
+              </Inverter>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveSequence name="goal" _goal="inspected(turbine_1), inspected(turbine_2), inspected(turbine_3), drone_at(base), landed">
         <ReactiveFallback name="achieve inspected(turbine_1)" _achieves="inspected(turbine_1)">

@@ -4,84 +4,78 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency relocalize" _contingency="relocalize">
         <Localized name="localized"/>
-        <ReactiveFallback>
-          <Localized name="localized"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not localized">
-                  <Localized name="localized"/>
-                </Inverter>
-                <ForceSuccess>
-                  <Relocalize name="Relocalize" _skill="Relocalize" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not localized">
+                <Localized name="localized"/>
+              </Inverter>
+              <ForceSuccess>
+                <Relocalize name="Relocalize" _skill="Relocalize" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback name="contingency swap_battery" _contingency="swap_battery">
         <BatteryOk name="battery_ok"/>
-        <ReactiveFallback>
-          <BatteryOk name="battery_ok"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="base" name="drone_at(base)"/>
-                <Landed name="landed"/>
-                <ForceSuccess>
-                  <SwapBattery s="base" name="SwapBattery(base)" _skill="SwapBattery" _step="2"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="base" name="drone_at(base)"/>
-                <Flying name="flying"/>
-                <ForceSuccess>
-                  <Land s="base" name="Land(base)" _skill="Land" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_1" name="drone_at(turbine_1)"/>
-                <Flying name="flying"/>
-                <Localized name="localized"/>
-                <ForceSuccess>
-                  <FlyTo from="turbine_1" to="base" name="FlyTo(turbine_1, base)" _skill="FlyTo" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_3" name="drone_at(turbine_3)"/>
-                <Flying name="flying"/>
-                <Localized name="localized"/>
-                <ForceSuccess>
-                  <FlyTo from="turbine_3" to="base" name="FlyTo(turbine_3, base)" _skill="FlyTo" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <DroneAt s="turbine_2" name="drone_at(turbine_2)"/>
-                <Flying name="flying"/>
-                <Localized name="localized"/>
-                <ForceSuccess>
-                  <FlyTo from="turbine_2" to="turbine_1" name="FlyTo(turbine_2, turbine_1)" _skill="FlyTo" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="base" name="drone_at(base)"/>
+              <Landed name="landed"/>
+              <ForceSuccess>
+                <SwapBattery s="base" name="SwapBattery(base)" _skill="SwapBattery" _step="2"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="base" name="drone_at(base)"/>
+              <Flying name="flying"/>
+              <ForceSuccess>
+                <Land s="base" name="Land(base)" _skill="Land" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_1" name="drone_at(turbine_1)"/>
+              <Flying name="flying"/>
+              <Localized name="localized"/>
+              <ForceSuccess>
+                <FlyTo from="turbine_1" to="base" name="FlyTo(turbine_1, base)" _skill="FlyTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_3" name="drone_at(turbine_3)"/>
+              <Flying name="flying"/>
+              <Localized name="localized"/>
+              <ForceSuccess>
+                <FlyTo from="turbine_3" to="base" name="FlyTo(turbine_3, base)" _skill="FlyTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <DroneAt s="turbine_2" name="drone_at(turbine_2)"/>
+              <Flying name="flying"/>
+              <Localized name="localized"/>
+              <ForceSuccess>
+                <FlyTo from="turbine_2" to="turbine_1" name="FlyTo(turbine_2, turbine_1)" _skill="FlyTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback>
         <ReactiveSequence>

@@ -4,19 +4,16 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency disinfect" _contingency="disinfect">
         <Disinfected name="disinfected"/>
-        <ReactiveFallback name="reach disinfected" _method="regression">
-          <Disinfected name="disinfected"/>
-          <KeepRunningUntilFailure name="keep stepping until the disinfect goal">
-            <ReactiveFallback name="a step towards the disinfect goal">
-              <ReactiveSequence name="Disinfect when not disinfected" _leads_to="disinfected">
-                <Inverter name="not disinfected">
-                  <Disinfected name="disinfected"/>
-                </Inverter>
-                <Disinfect name="Disinfect" _skill="Disinfect"/>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the disinfect goal">
+          <ReactiveFallback name="a step towards the disinfect goal">
+            <ReactiveSequence name="Disinfect when not disinfected" _leads_to="disinfected">
+              <Inverter name="not disinfected">
+                <Disinfected name="disinfected"/>
+              </Inverter>
+              <Disinfect name="Disinfect" _skill="Disinfect"/>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveSequence name="goal" _goal="delivered(insulin), delivered(antibiotics)">
         <ReactiveFallback name="achieve delivered(insulin)" _achieves="delivered(insulin)">

@@ -4,21 +4,18 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency disinfect" _contingency="disinfect">
         <Disinfected name="disinfected"/>
-        <ReactiveFallback>
-          <Disinfected name="disinfected"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not disinfected">
-                  <Disinfected name="disinfected"/>
-                </Inverter>
-                <ForceSuccess>
-                  <Disinfect name="Disinfect" _skill="Disinfect" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not disinfected">
+                <Disinfected name="disinfected"/>
+              </Inverter>
+              <ForceSuccess>
+                <Disinfect name="Disinfect" _skill="Disinfect" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback>
         <ReactiveSequence>

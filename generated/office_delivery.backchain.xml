@@ -4,41 +4,38 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
         <Charged name="charged"/>
-        <ReactiveFallback name="reach charged" _method="regression">
-          <Charged name="charged"/>
-          <KeepRunningUntilFailure name="keep stepping until the recharge goal">
-            <ReactiveFallback name="a step towards the recharge goal">
-              <ReactiveSequence name="recharge(charger) when not charged, robot-at(charger)" _leads_to="charged">
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="charger" name="robot-at(charger)"/>
-                <Recharge r="charger" name="recharge(charger)" _skill="recharge"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="drive(mailroom, charger) when not charged, robot-at(mailroom)" _leads_to="not charged, robot-at(charger)">
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="mailroom" name="robot-at(mailroom)"/>
-                <Drive from="mailroom" to="charger" name="drive(mailroom, charger)" _skill="drive"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="drive(office-a, charger) when not charged, robot-at(office-a)" _leads_to="not charged, robot-at(charger)">
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="office-a" name="robot-at(office-a)"/>
-                <Drive from="office-a" to="charger" name="drive(office-a, charger)" _skill="drive"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="drive(office-b, mailroom) when not charged, robot-at(office-b)" _leads_to="not charged, robot-at(mailroom)">
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="office-b" name="robot-at(office-b)"/>
-                <Drive from="office-b" to="mailroom" name="drive(office-b, mailroom)" _skill="drive"/>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the recharge goal">
+          <ReactiveFallback name="a step towards the recharge goal">
+            <ReactiveSequence name="recharge(charger) when not charged, robot-at(charger)" _leads_to="charged">
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="charger" name="robot-at(charger)"/>
+              <Recharge r="charger" name="recharge(charger)" _skill="recharge"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="drive(mailroom, charger) when not charged, robot-at(mailroom)" _leads_to="not charged, robot-at(charger)">
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="mailroom" name="robot-at(mailroom)"/>
+              <Drive from="mailroom" to="charger" name="drive(mailroom, charger)" _skill="drive"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="drive(office-a, charger) when not charged, robot-at(office-a)" _leads_to="not charged, robot-at(charger)">
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="office-a" name="robot-at(office-a)"/>
+              <Drive from="office-a" to="charger" name="drive(office-a, charger)" _skill="drive"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="drive(office-b, mailroom) when not charged, robot-at(office-b)" _leads_to="not charged, robot-at(mailroom)">
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="office-b" name="robot-at(office-b)"/>
+              <Drive from="office-b" to="mailroom" name="drive(office-b, mailroom)" _skill="drive"/>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveSequence name="goal" _goal="pkg-at(letter, office-a), pkg-at(parcel, office-b)">
         <ReactiveFallback name="achieve pkg-at(letter, office-a)" _achieves="pkg-at(letter, office-a)">

@@ -4,49 +4,46 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
         <Charged name="charged"/>
-        <ReactiveFallback>
-          <Charged name="charged"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="charger" name="robot-at(charger)"/>
-                <ForceSuccess>
-                  <Recharge r="charger" name="recharge(charger)" _skill="recharge" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="mailroom" name="robot-at(mailroom)"/>
-                <ForceSuccess>
-                  <Drive from="mailroom" to="charger" name="drive(mailroom, charger)" _skill="drive" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="office-a" name="robot-at(office-a)"/>
-                <ForceSuccess>
-                  <Drive from="office-a" to="charger" name="drive(office-a, charger)" _skill="drive" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not charged">
-                  <Charged name="charged"/>
-                </Inverter>
-                <RobotAt r="office-b" name="robot-at(office-b)"/>
-                <ForceSuccess>
-                  <Drive from="office-b" to="mailroom" name="drive(office-b, mailroom)" _skill="drive" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="charger" name="robot-at(charger)"/>
+              <ForceSuccess>
+                <Recharge r="charger" name="recharge(charger)" _skill="recharge" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="mailroom" name="robot-at(mailroom)"/>
+              <ForceSuccess>
+                <Drive from="mailroom" to="charger" name="drive(mailroom, charger)" _skill="drive" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="office-a" name="robot-at(office-a)"/>
+              <ForceSuccess>
+                <Drive from="office-a" to="charger" name="drive(office-a, charger)" _skill="drive" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not charged">
+                <Charged name="charged"/>
+              </Inverter>
+              <RobotAt r="office-b" name="robot-at(office-b)"/>
+              <ForceSuccess>
+                <Drive from="office-b" to="mailroom" name="drive(office-b, mailroom)" _skill="drive" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback>
         <ReactiveSequence>

@@ -4,41 +4,38 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
         <BatteryOk name="battery_ok"/>
-        <ReactiveFallback name="reach battery_ok" _method="regression">
-          <BatteryOk name="battery_ok"/>
-          <KeepRunningUntilFailure name="keep stepping until the recharge goal">
-            <ReactiveFallback name="a step towards the recharge goal">
-              <ReactiveSequence name="Charge when not battery_ok, robot_at(charger)" _leads_to="battery_ok">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="charger" name="robot_at(charger)"/>
-                <Charge name="Charge" _skill="Charge"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="MoveTo(goal, charger) when not battery_ok, robot_at(goal)" _leads_to="not battery_ok, robot_at(charger)">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="goal" name="robot_at(goal)"/>
-                <MoveTo from="goal" to="charger" name="MoveTo(goal, charger)" _skill="MoveTo"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="MoveTo(origin, charger) when not battery_ok, robot_at(origin)" _leads_to="not battery_ok, robot_at(charger)">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="origin" name="robot_at(origin)"/>
-                <MoveTo from="origin" to="charger" name="MoveTo(origin, charger)" _skill="MoveTo"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="MoveTo(shelf, charger) when not battery_ok, robot_at(shelf)" _leads_to="not battery_ok, robot_at(charger)">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="shelf" name="robot_at(shelf)"/>
-                <MoveTo from="shelf" to="charger" name="MoveTo(shelf, charger)" _skill="MoveTo"/>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the recharge goal">
+          <ReactiveFallback name="a step towards the recharge goal">
+            <ReactiveSequence name="Charge when not battery_ok, robot_at(charger)" _leads_to="battery_ok">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="charger" name="robot_at(charger)"/>
+              <Charge name="Charge" _skill="Charge"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="MoveTo(goal, charger) when not battery_ok, robot_at(goal)" _leads_to="not battery_ok, robot_at(charger)">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="goal" name="robot_at(goal)"/>
+              <MoveTo from="goal" to="charger" name="MoveTo(goal, charger)" _skill="MoveTo"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="MoveTo(origin, charger) when not battery_ok, robot_at(origin)" _leads_to="not battery_ok, robot_at(charger)">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="origin" name="robot_at(origin)"/>
+              <MoveTo from="origin" to="charger" name="MoveTo(origin, charger)" _skill="MoveTo"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="MoveTo(shelf, charger) when not battery_ok, robot_at(shelf)" _leads_to="not battery_ok, robot_at(charger)">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="shelf" name="robot_at(shelf)"/>
+              <MoveTo from="shelf" to="charger" name="MoveTo(shelf, charger)" _skill="MoveTo"/>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback name="achieve object_at(box, goal)" _achieves="object_at(box, goal)">
         <ObjectAt o="box" l="goal" name="object_at(box, goal)"/>

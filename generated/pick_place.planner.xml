@@ -4,49 +4,46 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
         <BatteryOk name="battery_ok"/>
-        <ReactiveFallback>
-          <BatteryOk name="battery_ok"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="charger" name="robot_at(charger)"/>
-                <ForceSuccess>
-                  <Charge name="Charge" _skill="Charge" _step="2"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="goal" name="robot_at(goal)"/>
-                <ForceSuccess>
-                  <MoveTo from="goal" to="charger" name="MoveTo(goal, charger)" _skill="MoveTo" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="origin" name="robot_at(origin)"/>
-                <ForceSuccess>
-                  <MoveTo from="origin" to="charger" name="MoveTo(origin, charger)" _skill="MoveTo" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="shelf" name="robot_at(shelf)"/>
-                <ForceSuccess>
-                  <MoveTo from="shelf" to="charger" name="MoveTo(shelf, charger)" _skill="MoveTo" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="charger" name="robot_at(charger)"/>
+              <ForceSuccess>
+                <Charge name="Charge" _skill="Charge" _step="2"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="goal" name="robot_at(goal)"/>
+              <ForceSuccess>
+                <MoveTo from="goal" to="charger" name="MoveTo(goal, charger)" _skill="MoveTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="origin" name="robot_at(origin)"/>
+              <ForceSuccess>
+                <MoveTo from="origin" to="charger" name="MoveTo(origin, charger)" _skill="MoveTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="shelf" name="robot_at(shelf)"/>
+              <ForceSuccess>
+                <MoveTo from="shelf" to="charger" name="MoveTo(shelf, charger)" _skill="MoveTo" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback>
         <ObjectAt o="box" l="goal" name="object_at(box, goal)"/>

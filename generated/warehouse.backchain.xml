@@ -4,41 +4,38 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
         <BatteryOk name="battery_ok"/>
-        <ReactiveFallback name="reach battery_ok" _method="regression">
-          <BatteryOk name="battery_ok"/>
-          <KeepRunningUntilFailure name="keep stepping until the recharge goal">
-            <ReactiveFallback name="a step towards the recharge goal">
-              <ReactiveSequence name="Recharge when not battery_ok, robot_at(dock)" _leads_to="battery_ok">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="dock" name="robot_at(dock)"/>
-                <Recharge name="Recharge" _skill="Recharge"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="Drive(packing, dock) when not battery_ok, robot_at(packing)" _leads_to="not battery_ok, robot_at(dock)">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="packing" name="robot_at(packing)"/>
-                <Drive from="packing" to="dock" name="Drive(packing, dock)" _skill="Drive"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="Drive(shelf_a, dock) when not battery_ok, robot_at(shelf_a)" _leads_to="not battery_ok, robot_at(dock)">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="shelf_a" name="robot_at(shelf_a)"/>
-                <Drive from="shelf_a" to="dock" name="Drive(shelf_a, dock)" _skill="Drive"/>
-              </ReactiveSequence>
-              <ReactiveSequence name="Drive(shelf_b, packing) when not battery_ok, robot_at(shelf_b)" _leads_to="not battery_ok, robot_at(packing)">
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="shelf_b" name="robot_at(shelf_b)"/>
-                <Drive from="shelf_b" to="packing" name="Drive(shelf_b, packing)" _skill="Drive"/>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure name="keep stepping until the recharge goal">
+          <ReactiveFallback name="a step towards the recharge goal">
+            <ReactiveSequence name="Recharge when not battery_ok, robot_at(dock)" _leads_to="battery_ok">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="dock" name="robot_at(dock)"/>
+              <Recharge name="Recharge" _skill="Recharge"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="Drive(packing, dock) when not battery_ok, robot_at(packing)" _leads_to="not battery_ok, robot_at(dock)">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="packing" name="robot_at(packing)"/>
+              <Drive from="packing" to="dock" name="Drive(packing, dock)" _skill="Drive"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="Drive(shelf_a, dock) when not battery_ok, robot_at(shelf_a)" _leads_to="not battery_ok, robot_at(dock)">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="shelf_a" name="robot_at(shelf_a)"/>
+              <Drive from="shelf_a" to="dock" name="Drive(shelf_a, dock)" _skill="Drive"/>
+            </ReactiveSequence>
+            <ReactiveSequence name="Drive(shelf_b, packing) when not battery_ok, robot_at(shelf_b)" _leads_to="not battery_ok, robot_at(packing)">
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="shelf_b" name="robot_at(shelf_b)"/>
+              <Drive from="shelf_b" to="packing" name="Drive(shelf_b, packing)" _skill="Drive"/>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveSequence name="goal" _goal="packed(gear), packed(motor), packed(sensor)">
         <ReactiveFallback name="achieve packed(gear)" _achieves="packed(gear)">

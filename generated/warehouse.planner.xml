@@ -4,49 +4,46 @@
     <ReactiveSequence name="mission with contingencies">
       <ReactiveFallback name="contingency recharge" _contingency="recharge">
         <BatteryOk name="battery_ok"/>
-        <ReactiveFallback>
-          <BatteryOk name="battery_ok"/>
-          <KeepRunningUntilFailure>
-            <ReactiveFallback>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="dock" name="robot_at(dock)"/>
-                <ForceSuccess>
-                  <Recharge name="Recharge" _skill="Recharge" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="packing" name="robot_at(packing)"/>
-                <ForceSuccess>
-                  <Drive from="packing" to="dock" name="Drive(packing, dock)" _skill="Drive" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="shelf_a" name="robot_at(shelf_a)"/>
-                <ForceSuccess>
-                  <Drive from="shelf_a" to="dock" name="Drive(shelf_a, dock)" _skill="Drive" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-              <ReactiveSequence>
-                <Inverter name="not battery_ok">
-                  <BatteryOk name="battery_ok"/>
-                </Inverter>
-                <RobotAt l="shelf_b" name="robot_at(shelf_b)"/>
-                <ForceSuccess>
-                  <Drive from="shelf_b" to="packing" name="Drive(shelf_b, packing)" _skill="Drive" _step="1"/>
-                </ForceSuccess>
-              </ReactiveSequence>
-            </ReactiveFallback>
-          </KeepRunningUntilFailure>
-        </ReactiveFallback>
+        <KeepRunningUntilFailure>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="dock" name="robot_at(dock)"/>
+              <ForceSuccess>
+                <Recharge name="Recharge" _skill="Recharge" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="packing" name="robot_at(packing)"/>
+              <ForceSuccess>
+                <Drive from="packing" to="dock" name="Drive(packing, dock)" _skill="Drive" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="shelf_a" name="robot_at(shelf_a)"/>
+              <ForceSuccess>
+                <Drive from="shelf_a" to="dock" name="Drive(shelf_a, dock)" _skill="Drive" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+            <ReactiveSequence>
+              <Inverter name="not battery_ok">
+                <BatteryOk name="battery_ok"/>
+              </Inverter>
+              <RobotAt l="shelf_b" name="robot_at(shelf_b)"/>
+              <ForceSuccess>
+                <Drive from="shelf_b" to="packing" name="Drive(shelf_b, packing)" _skill="Drive" _step="1"/>
+              </ForceSuccess>
+            </ReactiveSequence>
+          </ReactiveFallback>
+        </KeepRunningUntilFailure>
       </ReactiveFallback>
       <ReactiveFallback>
         <ReactiveSequence>

@@ -58,9 +58,19 @@ def with_contingencies(task: GroundTask, spec: Spec, mission: Node, recover: Rec
             branches.append(build.with_meta(recovery, meta))
             continue
         guard = _trigger_node(spec, contingency.when, contingency.name)
-        branches.append(build.reactive_fallback([guard, recovery],
+        branches.append(build.reactive_fallback(_guarded(guard, recovery),
                                                 name=f"contingency {contingency.name}", meta=meta))
     return build.reactive_sequence(branches + [mission], name="mission with contingencies")
+
+
+def _guarded(guard: Node, recovery: Node) -> list[Node]:
+    """The children of `ReactiveFallback(guard, recovery)`. A recovery that starts by checking
+    the guard itself (trigger `not battery_ok`, recovery `ReactiveFallback(battery_ok, ...)`)
+    gives its other children directly: the same condition is not checked twice in a row."""
+    if recovery.kind == "ReactiveFallback" and recovery.children and \
+            recovery.children[0] == guard:
+        return [guard, *recovery.children[1:]]
+    return [guard, recovery]
 
 
 @dataclass(frozen=True)
