@@ -67,6 +67,15 @@ def test_generate_tree_size_limit_is_limit_reached_and_writes_nothing(tmp_path, 
     assert list(tmp_path.iterdir()) == []
 
 
+def test_robust_generate_checks_the_size_of_a_tree_that_needs_no_round(tmp_path, capsys):
+    # backward chaining's hospital tree converges at once (0 rounds): still bounded
+    code, err = run_cli(capsys, "generate", HOSPITAL, "--method", "backchain", "--robust",
+                        "--max-nodes", "100", "-o", tmp_path / "tree.xml")
+    assert code == EXIT_NEGATIVE, err
+    assert "more than --max-nodes 100" in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_robust_generate_stops_at_the_tree_size_limit(tmp_path, capsys):
     code, err = run_cli(capsys, "generate", HOSPITAL, "--method", "planner", "--robust",
                         "--max-nodes", "130", "-o", tmp_path / "tree.xml")

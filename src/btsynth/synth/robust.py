@@ -186,7 +186,7 @@ def _with_growth(r: Round, situations: Situations, growth: Growth, nodes_after: 
 def _run(loop: _Loop, state) -> tuple[object, Node, tuple[Round, ...], Verification]:
     task, method = loop.task, loop.method
     rounds: list[Round] = []
-    current = method.tree(task, state)
+    current = within_size(method.tree(task, state), loop.max_nodes, "synthesis")
     for number in range(loop.max_rounds + 1):
         began = time.perf_counter()
         r, result = _round(loop, number, current, began)
