@@ -16,11 +16,11 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from btsynth.domain.load import load_domain
 from btsynth.errors import BtsynthError
-from btsynth.ground import ground
-from btsynth.spec.load import load_domain
 from btsynth.synth.generate import Request
-from btsynth.synth.robust import synthesize_robust
+from btsynth.synth.robust.loop import synthesize_robust
+from btsynth.task.ground import ground
 
 METHODS = ("backchain", "planner")
 

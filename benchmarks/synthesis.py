@@ -21,12 +21,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from families import BALLS_RANGE, BLOCKS_RANGE, FAMILIES, PACKAGES_RANGE, write_pair  # noqa: E402
-
+from btsynth.domain.load import load_domain  # noqa: E402
 from btsynth.errors import BtsynthError  # noqa: E402
-from btsynth.ground import ground  # noqa: E402
-from btsynth.spec.load import load_domain  # noqa: E402
-from btsynth.synth.backchain import synthesize  # noqa: E402
+from btsynth.synth.backchain.expander import synthesize  # noqa: E402
+from btsynth.task.ground import ground  # noqa: E402
+from tests.support.families import BALLS_RANGE, BLOCKS_RANGE, FAMILIES, PACKAGES_RANGE, write_pair  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 SIZES = {"blocksworld": BLOCKS_RANGE, "gripper": BALLS_RANGE, "logistics": PACKAGES_RANGE}

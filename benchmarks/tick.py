@@ -26,9 +26,9 @@ from btsynth.bt import randtree
 from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.randtree import ACTION_KIND, CONDITION_KIND, random_tree
 from btsynth.bt.scripted import compile_scripted
-from btsynth.bt.tick import compile_tree
-from btsynth.ground import GroundSkill, GroundTask
-from btsynth.spec.model import Atom, ObjectDecl, Predicate, Skill, Spec
+from btsynth.domain.model import Atom, ObjectDecl, Predicate, Skill, Spec
+from btsynth.sim.tick import compile_tree
+from btsynth.task.ground import GroundSkill, GroundTask
 
 N_FLUENTS = 24
 PERIOD = 5
@@ -113,7 +113,7 @@ def ours_world(tree: Node, task: GroundTask, rng: random.Random):
 
 
 def btcpp_tree(tree: Node, script: Script):
-    from btsynth.bt.reference import ReferenceTree
+    from btsynth.sim.reference import ReferenceTree
     reference = ReferenceTree(tree, script, script, script, lambda i: None)
     return reference.tick
 
@@ -169,6 +169,7 @@ def py_trees_tree(tree: Node, script: Script):
 
 def btcpp_builtin(tree: Node):
     import behaviortreepy
+
     from btsynth.bt.xml import write_xml
     factory = behaviortreepy.BehaviorTreeFactory()
     handle = factory.create_tree_from_text(write_xml(tree))

@@ -27,14 +27,13 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from catalogue import ALL_DOMAINS, domain_id  # noqa: E402
-from families import blocksworld, write_pair  # noqa: E402
-
-from btsynth.ground import ground  # noqa: E402
-from btsynth.regime import regime_for  # noqa: E402
-from btsynth.spec.load import load_domain  # noqa: E402
+from btsynth.domain.load import load_domain  # noqa: E402
 from btsynth.synth.generate import Request, generate  # noqa: E402
-from btsynth.verify import verify  # noqa: E402
+from btsynth.task.ground import ground  # noqa: E402
+from btsynth.task.regime import regime_for  # noqa: E402
+from btsynth.verify.verifier import verify  # noqa: E402
+from tests.support.catalogue import ALL_DOMAINS, domain_id  # noqa: E402
+from tests.support.families import blocksworld, write_pair  # noqa: E402
 
 
 @dataclass(frozen=True)

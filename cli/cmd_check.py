@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from btsynth import check as gate
+from btsynth.app import check as gate
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
 
 MANIFEST_HELP = """\

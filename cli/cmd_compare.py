@@ -5,11 +5,11 @@ from __future__ import annotations
 import json
 import sys
 
-from btsynth import compare as comparison
+from btsynth.app import compare as comparison
+from btsynth.domain.load import load_domain
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth.ground import ground
 from btsynth.io import write_atomic
-from btsynth.spec.load import load_domain
+from btsynth.task.ground import ground
 
 
 def register(sub) -> None:

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+from btsynth.domain.load import load_domain
+from btsynth.domain.pddl_export import export_pddl
 from btsynth.errors import EXIT_OK
-from btsynth.spec.load import load_domain
-from btsynth.spec.pddl_export import export_pddl
 
 
 def register(sub) -> None:

@@ -62,7 +62,7 @@ def _check_robust_flags(args) -> None:
 def _run_robust(task, request) -> Synthesis:
     import sys
 
-    from btsynth.synth.robust import describe_result, describe_round, synthesize_robust
+    from btsynth.synth.robust.loop import describe_result, describe_round, synthesize_robust
 
     def report(r) -> None:
         print(describe_round(task, r), file=sys.stderr, flush=True)
@@ -74,10 +74,10 @@ def _run_robust(task, request) -> Synthesis:
 
 def run(args) -> int:
     from btsynth.bt.xml import write_xml
-    from btsynth.ground import ground
+    from btsynth.domain.load import load_domain
     from btsynth.io import refuse_input_as_output, write_atomic
-    from btsynth.spec.load import load_domain
     from btsynth.synth.generate import Request, generate, summary
+    from btsynth.task.ground import ground
 
     _check_robust_flags(args)
     refuse_input_as_output(args.output, tuple(args.domain))

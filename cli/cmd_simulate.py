@@ -7,8 +7,11 @@ from btsynth_cli.cmd_verify import split_paths
 
 
 def register(sub) -> None:
-    from btsynth.sim import (DEFAULT_DISTURBANCE_PROBABILITY, DEFAULT_FAILURE_PROBABILITY,
-                             DEFAULT_MAX_TICKS)
+    from btsynth.sim.montecarlo import (
+        DEFAULT_DISTURBANCE_PROBABILITY,
+        DEFAULT_FAILURE_PROBABILITY,
+        DEFAULT_MAX_TICKS,
+    )
 
     p = sub.add_parser("simulate", help="Monte-Carlo runs of a tree in the symbolic world",
                        description="Tick the tree in the symbolic world with seeded random "
@@ -58,10 +61,10 @@ def format_run(run) -> str:
 
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
-    from btsynth.ground import ground
-    from btsynth.regime import regime_for
-    from btsynth.sim import ProgressBar, Probabilities, make_engine, simulate
-    from btsynth.spec.load import load_domain
+    from btsynth.domain.load import load_domain
+    from btsynth.sim.montecarlo import Probabilities, ProgressBar, make_engine, simulate
+    from btsynth.task.ground import ground
+    from btsynth.task.regime import regime_for
 
     domain, tree_path = split_paths(args.paths)
     if args.runs < 1:

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
+from btsynth.domain.load import load_domain
 from btsynth.errors import EXIT_OK
-from btsynth.ground import ground
-from btsynth.spec.load import load_domain
-from btsynth.spec.summary import summary
+from btsynth.task.ground import ground
+from btsynth.task.summary import summary
 
 
 def register(sub) -> None:

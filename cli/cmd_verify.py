@@ -70,11 +70,11 @@ def format_verification(result) -> str:
 
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
-    from btsynth.ground import ground
+    from btsynth.domain.load import load_domain
     from btsynth.io import write_atomic
-    from btsynth.regime import regime_for
-    from btsynth.spec.load import load_domain
-    from btsynth.verify import DEFAULT_MAX_CONFIGURATIONS, verify
+    from btsynth.task.ground import ground
+    from btsynth.task.regime import regime_for
+    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
 
     domain, tree_path = split_paths(args.paths)
     limit = args.max_configurations if args.max_configurations is not None \

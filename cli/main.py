@@ -11,8 +11,17 @@ import os
 import sys
 
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
-from btsynth_cli import (cmd_check, cmd_compare, cmd_export_pddl, cmd_generate, cmd_render,
-                         cmd_show, cmd_simulate, cmd_validate, cmd_verify)
+from btsynth_cli import (
+    cmd_check,
+    cmd_compare,
+    cmd_export_pddl,
+    cmd_generate,
+    cmd_render,
+    cmd_show,
+    cmd_simulate,
+    cmd_validate,
+    cmd_verify,
+)
 
 COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, cmd_render,
             cmd_show, cmd_export_pddl, cmd_check)

@@ -23,8 +23,8 @@ Only reading a slot and resetting it to 0 differ between the two (`Generator.get
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 DENSE_LIMIT = 64  # measured: below this many slots, a dense tuple is copied faster
 

@@ -36,8 +36,9 @@ see a tree's code).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Protocol
+from typing import Protocol
 
 from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status

@@ -139,7 +139,7 @@ class _Measured:
     label: str
     shape: str
     width: float  # own box width
-    children: tuple["_Measured", ...]
+    children: tuple[_Measured, ...]
 
 
 def _measure(node: Node) -> _Measured:
@@ -158,7 +158,7 @@ class _Packed:
     """A subtree packed around its root at breadth 0: children's offsets and its contour."""
 
     offsets: tuple[float, ...]  # each child's root, relative to this root
-    children: tuple["_Packed", ...]
+    children: tuple[_Packed, ...]
     contour: Contour
 
 

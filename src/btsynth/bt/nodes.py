@@ -54,7 +54,7 @@ BUILTINS: dict[str, tuple[Category, tuple[tuple[str, str], ...]]] = {
 class Node:
     kind: str
     category: Category
-    children: tuple["Node", ...] = ()
+    children: tuple[Node, ...] = ()
     ports: tuple[tuple[str, str], ...] = ()
     name: str | None = None
     meta: tuple[tuple[str, str], ...] = ()

@@ -8,8 +8,8 @@ ticked while idle / while RUNNING, and ("halt", i) when a RUNNING action is halt
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
 from btsynth.bt.control import RUNNING, Compiled, compile_program, leaf_halt

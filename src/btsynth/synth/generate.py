@@ -19,17 +19,17 @@ The planner method (DESIGN §0 step 3, planner variant, and step 4):
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from btsynth.bt.nodes import Node, depth, size
+from btsynth.domain.model import Literal
 from btsynth.errors import InputError, LimitReached, NoTreeError, ToolError
-from btsynth.ground import GroundTask
-from btsynth.spec.model import Literal
-from btsynth.statespace import reachable_states, recoverable
-from btsynth.synth import planner as planners
-from btsynth.synth import rldc
+from btsynth.synth.planner import rldc
+from btsynth.synth.planner import up_planner as planners
 from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis, within_size
+from btsynth.task.ground import GroundTask
+from btsynth.task.statespace import reachable_states, recoverable
 
 SHAPES = ("rldc", "sequence", "parallel")
 MAX_STATES = 100_000  # reachable world states enumerated for covering plans
@@ -50,7 +50,7 @@ class Deadline:
     end: float | None
 
     @staticmethod
-    def after(seconds: float | None) -> "Deadline":
+    def after(seconds: float | None) -> Deadline:
         return Deadline(None if seconds is None else time.monotonic() + seconds)
 
     def left(self, engine: str) -> float | None:
@@ -209,7 +209,7 @@ def _recovery_tree(task: GroundTask, achieve: tuple[Literal, ...], covering: Cov
 
 
 def _with_contingencies(task: GroundTask, mission: Node, recoveries) -> Node:
-    from btsynth.synth.contingency import with_contingencies
+    from btsynth.synth.backchain.contingency import with_contingencies
 
     by_achieve = {tuple(c.achieve): recoveries[c.name][0] for c in task.spec.contingencies}
 
@@ -219,7 +219,7 @@ def _with_contingencies(task: GroundTask, mission: Node, recoveries) -> Node:
     return with_contingencies(task, task.spec, mission, recover)
 
 
-# -- the planner method's parts, for robust synthesis (`btsynth.synth.robust_planner`) -----
+# -- the planner method's parts, for robust synthesis (`btsynth.synth.robust.planner`) -----
 
 def contingency_recoveries(task: GroundTask, options: PlannerOptions, deadline: Deadline,
                            states) -> dict[str, tuple[Covering, tuple[int, ...]]]:
@@ -252,7 +252,7 @@ class Request:
     shape: str | None = None
     timeout: float | None = None
     complete: bool = False
-    # robust synthesis (`btsynth.synth.robust`): verify, cover what does not converge, repeat
+    # robust synthesis (`btsynth.synth.robust.loop`): verify, cover what does not converge, repeat
     robust: bool = False
     start: str | None = None  # regime flags; None: the spec's `verify:` block, else defaults
     failures: str | None = None
@@ -262,7 +262,7 @@ class Request:
 
 
 def _run_backchain(task: GroundTask, request: Request) -> Synthesis:
-    from btsynth.synth.backchain import synthesize
+    from btsynth.synth.backchain.expander import synthesize
 
     for flag, value in (("--planner", request.engine), ("--shape", request.shape)):
         if value is not None:
@@ -290,7 +290,7 @@ def generate(task: GroundTask, request: Request = Request()) -> Synthesis:
         raise InputError(f"--method must be one of {', '.join(METHODS)}, found "
                          f"'{request.method}'")
     if request.robust:
-        from btsynth.synth.robust import synthesize_robust
+        from btsynth.synth.robust.loop import synthesize_robust
 
         return synthesize_robust(task, request).synthesis
     result = method(task, request)

@@ -1,0 +1,1 @@
+"""Whole jobs built on the stages: comparing methods, the repository gate."""

@@ -1,0 +1,446 @@
+"""`btsynth compare`: backward chaining, the planner's RLDC and the good-weather sequence, side by side.
+
+For one domain, each method's tree is synthesized, measured (nodes, depth, conditions,
+actions), verified under four regimes (nominal, declared failures, declared disturbances,
+both) and simulated Monte-Carlo (seeded, under both). `compare(...)` returns a frozen
+`CompareReport`; `as_json`, `as_text`, `as_markdown` and `plot_png` turn it into output.
+A method that cannot produce a tree (no tree exists, the planner is missing or fails, a
+search limit) is reported as unavailable with the reason, not raised.
+"""
+
+from __future__ import annotations
+
+import io
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from btsynth.bt.nodes import BUILTINS, Category, Node, depth, size
+from btsynth.errors import BtsynthError, InputError, LimitReached, NoTreeError, ToolError
+from btsynth.sim.montecarlo import OurEngine, simulate
+from btsynth.synth.generate import Request, generate
+from btsynth.synth.result import Synthesis
+from btsynth.task.ground import GroundTask
+from btsynth.task.regime import Regime, regime_for
+from btsynth.verify.verifier import CONVERGES, DOES_NOT_CONVERGE, verify
+
+Progress = Callable[[str], None]
+
+LIMIT = "limit_reached"
+
+
+@dataclass(frozen=True)
+class Recipe:
+    """How a tree is made: `btsynth generate --method M [--planner P] [--shape S]`."""
+
+    method: str  # backchain | planner
+    planner: str | None = None
+    shape: str | None = None
+    complete: bool = False
+    robust: bool = False  # `--robust`: counterexample-guided, under the domain's verify: regime
+    start: str | None = None  # `--robust --from all`: converge from every recoverable state
+
+    def describe(self) -> str:
+        parts = (self.method, self.planner, self.shape, "complete" if self.complete else None,
+                 "robust" if self.robust else None,
+                 f"from {self.start}" if self.start else None)
+        return "/".join(p for p in parts if p)
+
+
+@dataclass(frozen=True)
+class RegimeSpec:
+    name: str
+    failures: str
+    disturbances: str
+
+
+# The regimes every method is verified under, in report order.
+REGIMES: tuple[RegimeSpec, ...] = (
+    RegimeSpec("nominal", "none", "none"),
+    RegimeSpec("failures", "declared", "none"),
+    RegimeSpec("disturbances", "none", "declared"),
+    RegimeSpec("both", "declared", "declared"),
+)
+SIMULATION_REGIME = REGIMES[-1]
+
+
+@dataclass(frozen=True)
+class CompareMethod:
+    key: str  # the JSON key
+    title: str
+    recipe: Recipe
+
+
+# The compared methods, in report order.
+COMPARED: tuple[CompareMethod, ...] = (
+    CompareMethod("backchain", "backward chaining", Recipe("backchain")),
+    CompareMethod("planner", "planner RLDC", Recipe("planner", shape="rldc")),
+    CompareMethod("planner_robust", "planner RLDC, robust",
+                  Recipe("planner", shape="rldc", robust=True)),
+    CompareMethod("backchain_robust_all", "backward chaining, robust from all",
+                  Recipe("backchain", robust=True, start="all")),
+    CompareMethod("sequence", "good-weather sequence", Recipe("planner", shape="sequence")),
+)
+
+
+@dataclass(frozen=True)
+class RegimeResult:
+    """One tree under one regime: the mission's verdict and the region of attraction."""
+
+    regime: str
+    verdict: str  # from the mission start: converges | does_not_converge | limit_reached
+    worst_case_ticks: int | None  # from the mission start; None: unbounded (fair), or no figure
+    region_of_attraction: int | None  # start states of the region start that converge
+    states_considered: int | None  # start states of the region start
+    region_verdict: str  # from the region start
+
+
+@dataclass(frozen=True)
+class TreeFigures:
+    nodes: int
+    depth: int
+    conditions: int
+    actions: int
+
+
+@dataclass(frozen=True)
+class MethodReport:
+    key: str
+    title: str
+    reason: str  # why there is no tree; "" when there is one
+    synthesis_seconds: float | None = None
+    figures: TreeFigures | None = None
+    regimes: tuple[RegimeResult, ...] = ()
+    success_rate: float | None = None
+    mean_ticks: float | None = None  # over the Monte-Carlo runs that reached the goal
+    details: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def available(self) -> bool:
+        return self.figures is not None
+
+    def regime(self, name: str) -> RegimeResult | None:
+        for result in self.regimes:
+            if result.regime == name:
+                return result
+        return None
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Where runs start, and the seeded Monte-Carlo runs.
+
+    The mission start (the domain's `verify:` block, default init) gives the verdicts, the
+    worst-case ticks and the Monte-Carlo runs; the region start (default all: every reachable
+    world state) gives the region of attraction, so that it says more than 0/1 or 1/1.
+    """
+
+    mission_start: str = "init"
+    region_start: str = "all"
+    runs: int = 200
+    seed: int = 1
+
+
+@dataclass(frozen=True)
+class CompareReport:
+    domain: str
+    source: str
+    settings: Settings
+    methods: tuple[MethodReport, ...]
+
+
+# --------------------------------------------------------------------------- the stages
+
+def synthesize(task: GroundTask, recipe: Recipe) -> Synthesis:
+    """The tree `btsynth generate` makes with this recipe (same library call, same bytes)."""
+    return generate(task, Request(method=recipe.method, engine=recipe.planner, shape=recipe.shape,
+                                  complete=recipe.complete, robust=recipe.robust,
+                                  start=recipe.start))
+
+
+def tree_figures(tree: Node) -> TreeFigures:
+    """Nodes, depth, domain condition nodes and domain action nodes of a tree."""
+    nodes = tuple(tree.walk())
+    conditions = sum(1 for n in nodes if n.category is Category.CONDITION)
+    actions = sum(1 for n in nodes if n.category is Category.ACTION and n.kind not in BUILTINS)
+    return TreeFigures(size(tree), depth(tree), conditions, actions)
+
+
+def verify_under(task: GroundTask, tree: Node, start: str, regime: RegimeSpec):
+    """The verifier's `Verification` of `tree` under one regime, or None at a search limit."""
+    try:
+        return verify(task, tree, Regime(start=start, failures=regime.failures,
+                                         disturbances=regime.disturbances))
+    except LimitReached:
+        return None
+
+
+def regime_result(task: GroundTask, tree: Node, settings: Settings,
+                  regime: RegimeSpec) -> RegimeResult:
+    mission = verify_under(task, tree, settings.mission_start, regime)
+    region = mission if settings.region_start == settings.mission_start \
+        else verify_under(task, tree, settings.region_start, regime)
+    return RegimeResult(
+        regime.name,
+        verdict=mission.verdict if mission else LIMIT,
+        worst_case_ticks=mission.worst_case_ticks if mission else None,
+        region_of_attraction=region.region_of_attraction if region else None,
+        states_considered=region.states_considered if region else None,
+        region_verdict=region.verdict if region else LIMIT)
+
+
+def monte_carlo(task: GroundTask, tree: Node, start: str, runs: int, seed: int,
+                regime: RegimeSpec) -> tuple[float, float | None]:
+    """(success rate, mean ticks of the successful runs) over `runs` seeded runs."""
+    ticking = Regime(start=start, failures=regime.failures, disturbances=regime.disturbances)
+    report = simulate(OurEngine(tree, task, ticking), task, ticking, runs=runs, seed=seed)
+    return report.success_rate, report.mean_ticks()
+
+
+def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
+                  progress: Progress) -> MethodReport:
+    progress(f"{method.key}: synthesizing ({method.recipe.describe()})")
+    began = time.perf_counter()
+    try:
+        synthesis = synthesize(task, method.recipe)
+    except (NoTreeError, ToolError, LimitReached) as error:
+        progress(f"{method.key}: no tree: {error}")
+        return MethodReport(method.key, method.title, reason=_reason(error))
+    seconds = synthesis.seconds if synthesis.seconds else time.perf_counter() - began
+    results = []
+    for regime in REGIMES:
+        progress(f"{method.key}: verifying ({regime.name})")
+        results.append(regime_result(task, synthesis.tree, settings, regime))
+    progress(f"{method.key}: simulating {settings.runs} runs (seed {settings.seed})")
+    rate, mean = monte_carlo(task, synthesis.tree, settings.mission_start, settings.runs,
+                             settings.seed, SIMULATION_REGIME)
+    return MethodReport(method.key, method.title, "", seconds, tree_figures(synthesis.tree),
+                        tuple(results), rate, mean, tuple(synthesis.details))
+
+
+def _reason(error: BtsynthError) -> str:
+    kinds = {NoTreeError: "no tree", ToolError: "tool failed", LimitReached: "limit reached"}
+    return f"{kinds.get(type(error), 'failed')}: {error}"
+
+
+def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all",
+            progress: Progress = lambda message: None) -> CompareReport:
+    """Every method of `COMPARED` on one ground task.
+
+    Verdicts, worst-case ticks and the Monte-Carlo runs start where the domain's `verify:`
+    block says (default the initial state); the region of attraction is measured from
+    `start` (default every reachable world state).
+    """
+    if runs < 1:
+        raise InputError(f"--runs: expected at least 1 run, found {runs}")
+    settings = Settings(regime_for(task.spec).start, Regime(start=start).start, runs, seed)
+    methods = tuple(method_report(task, m, settings, progress) for m in COMPARED)
+    return CompareReport(task.spec.domain, task.spec.source, settings, methods)
+
+
+# --------------------------------------------------------------------------- JSON
+
+def as_json(report: CompareReport) -> dict:
+    """{"domain": ..., "methods": {"backchain": {...}, "planner": {...}, "sequence": {...}}}."""
+    return {
+        "domain": report.domain,
+        "source": report.source,
+        "mission_start": report.settings.mission_start,
+        "region_start": report.settings.region_start,
+        "runs": report.settings.runs,
+        "seed": report.settings.seed,
+        "regimes": {r.name: {"failures": r.failures, "disturbances": r.disturbances}
+                    for r in REGIMES},
+        "simulation_regime": SIMULATION_REGIME.name,
+        "methods": {m.key: _method_json(m) for m in report.methods},
+    }
+
+
+def _per_regime(method: MethodReport, field: str) -> dict | None:
+    if not method.available:
+        return None
+    return {r.regime: getattr(r, field) for r in method.regimes}
+
+
+def _method_json(method: MethodReport) -> dict:
+    figures = method.figures
+    return {
+        "title": method.title,
+        "available": method.available,
+        "reason": method.reason or None,
+        "synthesis_seconds": method.synthesis_seconds,
+        "nodes": figures.nodes if figures else None,
+        "depth": figures.depth if figures else None,
+        "conditions": figures.conditions if figures else None,
+        "actions": figures.actions if figures else None,
+        "verdicts": _per_regime(method, "verdict"),
+        "region_of_attraction": _per_regime(method, "region_of_attraction"),
+        "states_considered": _per_regime(method, "states_considered"),
+        "worst_case_ticks": _per_regime(method, "worst_case_ticks"),
+        "region_verdicts": _per_regime(method, "region_verdict"),
+        "mean_ticks": method.mean_ticks,
+        "success_rate": method.success_rate,
+        "details": dict(method.details),
+    }
+
+
+# --------------------------------------------------------------------------- tables
+
+def _verdict_cell(result: RegimeResult | None) -> str:
+    if result is None:
+        return "-"
+    marks = {CONVERGES: "converges", DOES_NOT_CONVERGE: "NO", LIMIT: "limit"}
+    return marks.get(result.verdict, result.verdict)
+
+
+def _roa_cell(result: RegimeResult | None) -> str:
+    if result is None or result.region_of_attraction is None:
+        return "-"
+    return f"{result.region_of_attraction}/{result.states_considered}"
+
+
+def _ticks_cell(result: RegimeResult | None) -> str:
+    if result is None or result.verdict == LIMIT:
+        return "-"
+    if result.verdict != CONVERGES:
+        return "n/a"
+    return str(result.worst_case_ticks) if result.worst_case_ticks is not None \
+        else "unbounded (fair)"
+
+
+def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
+    """The comparison as rows of cells: a header row, then one row per figure."""
+    methods = report.methods
+    rows = [["", *(m.title for m in methods)]]
+
+    def row(label: str, cell: Callable[[MethodReport], str]) -> None:
+        rows.append([label, *(cell(m) if m.available else "-" for m in methods)])
+
+    if any(not m.available for m in methods):
+        rows.append(["tree", *("yes" if m.available else m.reason for m in methods)])
+    if timings:
+        row("synthesis seconds", lambda m: f"{m.synthesis_seconds:.3f}")
+    row("nodes", lambda m: str(m.figures.nodes))
+    row("depth", lambda m: str(m.figures.depth))
+    row("conditions", lambda m: str(m.figures.conditions))
+    row("actions", lambda m: str(m.figures.actions))
+    mission, region = report.settings.mission_start, report.settings.region_start
+    for regime in REGIMES:
+        row(f"verdict ({regime.name}, from {mission})",
+            lambda m, r=regime.name: _verdict_cell(m.regime(r)))
+    for regime in REGIMES:
+        row(f"region of attraction ({regime.name}, from {region})",
+            lambda m, r=regime.name: _roa_cell(m.regime(r)))
+    for regime in REGIMES:
+        row(f"worst-case ticks ({regime.name}, from {mission})",
+            lambda m, r=regime.name: _ticks_cell(m.regime(r)))
+    sim = SIMULATION_REGIME.name
+    row(f"mean ticks to goal ({sim}, Monte-Carlo from {mission})",
+        lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success")
+    row(f"success rate ({sim}, Monte-Carlo from {mission})",
+        lambda m: f"{100 * m.success_rate:.1f}%")
+    return rows
+
+
+def _heading(report: CompareReport) -> str:
+    settings = report.settings
+    starts = {"all": "every reachable world state", "init": "the initial state"}
+    return (f"{report.domain}: verdicts, worst-case ticks and {settings.runs} Monte-Carlo runs "
+            f"(seed {settings.seed}; under {SIMULATION_REGIME.name}) from "
+            f"{starts[settings.mission_start]}; region of attraction out of "
+            f"{starts[settings.region_start]}")
+
+
+def as_text(report: CompareReport) -> str:
+    """A plain, aligned terminal table."""
+    rows = table_rows(report)
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    lines = [_heading(report), ""]
+    for index, cells in enumerate(rows):
+        lines.append("  ".join(c.ljust(w) if i == 0 else c.rjust(w)
+                               for i, (c, w) in enumerate(zip(cells, widths))).rstrip())
+        if index == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    return "\n".join(lines) + "\n"
+
+
+def as_markdown(report: CompareReport) -> str:
+    """The comparison as a Markdown document (it holds synthesis timings)."""
+    rows = table_rows(report)
+
+    def line(cells: Sequence[str]) -> str:
+        return "| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |"
+
+    out = [f"# Comparison: {report.domain}", "", _heading(report) + ".", "",
+           line(rows[0]), "|" + "---|" + "---:|" * (len(rows[0]) - 1)]
+    out += [line(r) for r in rows[1:]]
+    out += ["", "Regimes: " + "; ".join(
+        f"**{r.name}** = failures {r.failures}, disturbances {r.disturbances}" for r in REGIMES)
+        + ".", "",
+        "Region of attraction: world states from which the tree converges, out of the "
+        "states considered. Worst-case ticks: longest run to the goal when the closed loop "
+        "is acyclic, else unbounded (every run still ends, under fairness).", ""]
+    return "\n".join(out)
+
+
+# --------------------------------------------------------------------------- the picture
+
+def plot_png(report: CompareReport) -> bytes:
+    """A grouped bar chart: region of attraction per regime, success rate, and tree size."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib import pyplot
+
+    methods = report.methods
+    width = 0.8 / len(methods)
+    figure, (roa_axes, size_axes) = pyplot.subplots(1, 2, figsize=(12, 4.5),
+                                                    gridspec_kw={"width_ratios": [3, 2]})
+    try:
+        groups = [r.name for r in REGIMES] + ["Monte-Carlo\nsuccess"]
+        for index, method in enumerate(methods):
+            offsets = [g + (index - (len(methods) - 1) / 2) * width for g in range(len(groups))]
+            values = _roa_percentages(method) + [_percent(method.success_rate)]
+            bars = roa_axes.bar(offsets, [v or 0 for v in values], width, label=method.title)
+            for bar, value in zip(bars, values):
+                label = "no tree" if not method.available else (
+                    "-" if value is None else f"{value:.0f}")
+                roa_axes.annotate(label,
+                                  (bar.get_x() + bar.get_width() / 2, bar.get_height()),
+                                  ha="center", va="bottom", fontsize=7)
+        roa_axes.set_xticks(range(len(groups)), groups)
+        roa_axes.set_ylim(0, 110)
+        roa_axes.set_ylabel("% of world states considered / of runs")
+        roa_axes.set_title(f"Region of attraction per regime (from {report.settings.region_start}), "
+                           "and Monte-Carlo success")
+
+        measures = ("nodes", "conditions", "actions", "depth")
+        for index, method in enumerate(methods):
+            offsets = [g + (index - (len(methods) - 1) / 2) * width for g in range(len(measures))]
+            values = [getattr(method.figures, m) if method.figures else 0 for m in measures]
+            size_axes.bar(offsets, values, width, label=method.title)
+        size_axes.set_xticks(range(len(measures)), measures)
+        size_axes.set_title("Tree size")
+        figure.suptitle(f"{report.domain}: which tree should I ship?")
+        handles, labels = roa_axes.get_legend_handles_labels()
+        figure.legend(handles, labels, loc="lower center", ncol=len(methods), frameon=False)
+        figure.tight_layout(rect=(0, 0.07, 1, 1))
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format="png", dpi=100, metadata={"Software": None})
+        return buffer.getvalue()
+    finally:
+        pyplot.close(figure)
+
+
+def _percent(fraction: float | None) -> float | None:
+    return None if fraction is None else 100.0 * fraction
+
+
+def _roa_percentages(method: MethodReport) -> list[float | None]:
+    values: list[float | None] = []
+    for regime in REGIMES:
+        result = method.regime(regime.name)
+        if result is None or not result.states_considered:
+            values.append(None)
+        else:
+            values.append(100.0 * (result.region_of_attraction or 0) / result.states_considered)
+    return values

@@ -1,0 +1,101 @@
+"""Reading typed fields out of located YAML nodes; every mismatch names what was expected."""
+
+from __future__ import annotations
+
+from btsynth.domain.model import Parameter, Where
+from btsynth.domain.names import check_name
+from btsynth.domain.yaml_tree import MAPPING, SCALAR, SEQUENCE, YNode
+from btsynth.errors import InputError
+
+
+def fail(node: YNode, message: str) -> InputError:
+    return InputError(message, node.where.file, node.where.line, node.where.column)
+
+
+def expect_mapping(node: YNode, what: str) -> YNode:
+    if node.kind != MAPPING:
+        raise fail(node, f"expected a mapping for {what}, found {node.describe()}")
+    return node
+
+
+def mapping_or_empty(node: YNode | None, what: str) -> tuple[tuple[str, YNode, YNode], ...]:
+    """Entries of a mapping; nothing for an absent or empty value."""
+    if node is None or node.is_null:
+        return ()
+    return expect_mapping(node, what).entries
+
+
+def list_or_empty(node: YNode | None, what: str) -> tuple[YNode, ...]:
+    if node is None or node.is_null:
+        return ()
+    if node.kind != SEQUENCE:
+        raise fail(node, f"expected a list for {what}, found {node.describe()}")
+    return node.items
+
+
+def check_keys(node: YNode, allowed: tuple[str, ...], required: tuple[str, ...],
+               what: str) -> None:
+    for key, key_node, _ in node.entries:
+        if key not in allowed:
+            raise fail(key_node, f"unknown key '{key}' in {what}; allowed keys: "
+                                 f"{', '.join(allowed)}")
+    for key in required:
+        if key not in node.keys():
+            raise fail(node, f"missing required key '{key}' in {what}"
+                             f" (required: {', '.join(required)})")
+
+
+def text(node: YNode, what: str) -> str:
+    if node.kind != SCALAR or node.is_null:
+        raise fail(node, f"expected text for {what}, found {node.describe()}")
+    return node.raw
+
+
+def name(node: YNode, what: str) -> str:
+    return check_name(text(node, what), what, node.where)
+
+
+def names(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...]:
+    """A list of names: flow or block list, one comma-separated string, or one name."""
+    if node is None or node.is_null:
+        return ()
+    if node.kind == SCALAR:
+        parts = [p.strip() for p in node.raw.split(",")]
+        return tuple((check_name(p, what, node.where), node.where) for p in parts)
+    return tuple((name(item, what), item.where) for item in list_or_empty(node, what))
+
+
+def integer(node: YNode, what: str, minimum: int) -> int:
+    value = node.value
+    if node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, int) \
+            or value < minimum:
+        raise fail(node, f"expected an integer >= {minimum} for {what}, found {node.describe()}")
+    return value
+
+
+def number(node: YNode, what: str, minimum: float, maximum: float | None = None) -> float:
+    value = node.value
+    bad = node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
+    if bad or value < minimum or (maximum is not None and value > maximum) or value != value:
+        bound = f"between {minimum:g} and {maximum:g}" if maximum is not None \
+            else f">= {minimum:g}"
+        raise fail(node, f"expected a number {bound} for {what}, found {node.describe()}")
+    return float(value)
+
+
+def choice(node: YNode, what: str, options: tuple[str, ...]) -> str:
+    value = text(node, what)
+    if value not in options:
+        raise fail(node, f"expected one of {', '.join(options)} for {what}, found '{value}'")
+    return value
+
+
+def parameters(node: YNode | None, what: str, type_check) -> tuple[Parameter, ...]:
+    """`{name: type, ...}` in order; `type_check(type, what, where)` validates each type."""
+    result = []
+    for key, key_node, value in mapping_or_empty(node, f"the parameters of {what}"):
+        check_name(key, f"parameter of {what}", key_node.where)
+        type_name = text(value, f"the type of parameter '{key}' of {what}")
+        type_check(type_name, f"parameter '{key}' of {what}", value.where)
+        result.append(Parameter(key, type_name))
+    return tuple(result)

@@ -1,0 +1,152 @@
+"""YAML parsed into a tree of located nodes, with duplicate keys detected.
+
+PyYAML's loaders keep the last of two equal mapping keys without a word; they also forget
+where each value came from. Here the document is composed into PyYAML nodes and turned into
+`YNode`s that keep their file position, and a repeated key is an InputError at its line.
+Scalars keep their source text (`raw`): names such as `on` or `yes` stay names instead of
+becoming YAML 1.1 booleans; `value` is the YAML-typed value, for numbers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import yaml
+
+from btsynth.domain.model import Where
+from btsynth.errors import InputError
+
+SCALAR, SEQUENCE, MAPPING = "scalar", "sequence", "mapping"
+MAX_NESTING = 100  # lists and mappings within each other; a spec needs about 6
+_NULL_TAG = "tag:yaml.org,2002:null"
+
+
+@dataclass(frozen=True)
+class YNode:
+    kind: str  # SCALAR | SEQUENCE | MAPPING
+    where: Where
+    raw: str = ""  # scalar: its text as written (after YAML unquoting)
+    value: object = None  # scalar: the YAML-typed value (str, int, float, bool, None)
+    items: tuple[YNode, ...] = ()  # sequence items
+    entries: tuple[tuple[str, YNode, YNode], ...] = ()  # mapping: (key, key node, value)
+    flow: bool = False  # written in flow style (`[a, b]`, `{a: b}`)
+    end_line: int = 0
+    end_column: int = 0
+    quoted: bool = False
+
+    @property
+    def is_null(self) -> bool:
+        return self.kind == SCALAR and self.value is None and not self.quoted
+
+    def keys(self) -> tuple[str, ...]:
+        return tuple(key for key, _, _ in self.entries)
+
+    def get(self, key: str) -> YNode | None:
+        for k, _, value in self.entries:
+            if k == key:
+                return value
+        return None
+
+    def key_node(self, key: str) -> YNode | None:
+        for k, node, _ in self.entries:
+            if k == key:
+                return node
+        return None
+
+    def describe(self) -> str:
+        """What this node is, for 'expected X, found Y' messages."""
+        if self.kind == MAPPING:
+            return "a mapping"
+        if self.kind == SEQUENCE:
+            return "a list"
+        if self.is_null:
+            return "nothing"
+        return f"'{self.raw}'"
+
+
+def parse_yaml(text: str, file: str) -> YNode | None:
+    """The document's root node; None for a document with no content."""
+    _check_nesting(text, file)
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as error:
+        mark = error.problem_mark or error.context_mark
+        problem = error.problem or "malformed YAML"
+        context = f" ({error.context})" if error.context else ""
+        raise InputError(f"YAML syntax error: {problem}{context}", file,
+                         mark.line + 1 if mark else None) from None
+    except yaml.reader.ReaderError as error:  # a control character YAML does not allow
+        raise InputError(f"expected printable text, found the control character"
+                         f" #x{error.character:04x}", file,
+                         text.count("\n", 0, error.position) + 1) from None
+    except yaml.YAMLError as error:
+        raise InputError(f"YAML error: {error}", file) from None
+    if root is None:
+        return None
+    return _convert(root, file, yaml.SafeLoader(""), ())
+
+
+def _check_nesting(text: str, file: str) -> None:
+    """Refuse lists and mappings nested deeper than MAX_NESTING (PyYAML's composer, and the
+    conversion below, recurse once per level). PyYAML's event parser does not recurse."""
+    depth = 0
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+                depth += 1
+                if depth > MAX_NESTING:
+                    raise InputError(f"expected lists and mappings nested at most {MAX_NESTING}"
+                                     f" deep, found deeper nesting", file,
+                                     event.start_mark.line + 1)
+            elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+                depth -= 1
+    except yaml.YAMLError:
+        return  # a syntax error: `yaml.compose` reports it, with its line, next
+
+
+def _where(node: yaml.Node, file: str) -> Where:
+    return Where(file, node.start_mark.line + 1, node.start_mark.column + 1)
+
+
+def _convert(node: yaml.Node, file: str, constructor: yaml.SafeLoader,
+             open_nodes: tuple[int, ...]) -> YNode:
+    where = _where(node, file)
+    end = (node.end_mark.line + 1, node.end_mark.column + 1)
+    if id(node) in open_nodes:
+        raise InputError("a YAML alias refers to a node that contains it", file, where.line)
+    inner = open_nodes + (id(node),)
+    if isinstance(node, yaml.ScalarNode):
+        return YNode(SCALAR, where, raw=node.value, value=_scalar_value(node, constructor),
+                     end_line=end[0], end_column=end[1], quoted=node.style in ("'", '"'))
+    if isinstance(node, yaml.SequenceNode):
+        items = tuple(_convert(item, file, constructor, inner) for item in node.value)
+        return YNode(SEQUENCE, where, items=items, flow=bool(node.flow_style),
+                     end_line=end[0], end_column=end[1])
+    entries = []
+    seen: dict[str, int] = {}
+    for key_node, value_node in node.value:
+        key = _convert(key_node, file, constructor, inner)
+        if key.kind != SCALAR:
+            raise InputError(f"expected a name as mapping key, found {key.describe()}",
+                             file, key.where.line)
+        if key.raw == "<<" and not key.quoted:
+            raise InputError("YAML merge keys ('<<') are not supported; write the keys out",
+                             file, key.where.line)
+        if key.raw in seen:
+            raise InputError(f"duplicate key '{key.raw}' (first given at line {seen[key.raw]})",
+                             file, key.where.line)
+        seen[key.raw] = key.where.line
+        entries.append((key.raw, key, _convert(value_node, file, constructor, inner)))
+    return YNode(MAPPING, where, entries=tuple(entries), flow=bool(node.flow_style),
+                 end_line=end[0], end_column=end[1])
+
+
+def _scalar_value(node: yaml.ScalarNode, constructor: yaml.SafeLoader) -> object:
+    if node.style in ("'", '"'):
+        return node.value
+    if node.tag == _NULL_TAG:
+        return None
+    try:
+        return constructor.construct_object(node)
+    except yaml.YAMLError:
+        return node.value

@@ -1,0 +1,1 @@
+"""Running trees: the tick engine bound to a world, Monte-Carlo runs, BehaviorTree.CPP."""

@@ -1,0 +1,375 @@
+"""Monte-Carlo simulation of a tree in its world (DESIGN §5), tick by tick.
+
+A run starts from the initial state (or, `--from all`, a reachable state drawn at random),
+ticks the tree until the root returns SUCCESS or FAILURE or `max_ticks` pass, and between two
+ticks lets at most one applicable disturbance fire. Every random number comes from one
+`random.Random(seed)`, drawn in a fixed order: an action that completes with more than one
+possible outcome draws one number; after a RUNNING tick with at least one applicable
+disturbance, one number decides which (if any) fires. Two engines tick the tree — ours
+(`btsynth.sim.tick`) and BehaviorTree.CPP (`btcpp_engine.py`) — and, given the same seed,
+draw the same numbers in the same order, so their traces are identical.
+"""
+
+from __future__ import annotations
+
+import random
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from btsynth.bt.nodes import Node, Status
+from btsynth.errors import InputError
+from btsynth.task.ground import GroundDisturbance, GroundSkill, GroundTask
+from btsynth.task.regime import Regime
+from btsynth.task.statespace import reachable_states
+
+SUCCESS, FAILED, FALSE_SUCCESS, TIMEOUT = "success", "failed", "false_success", "timeout"
+DEFAULT_FAILURE_PROBABILITY = 0.1
+DEFAULT_DISTURBANCE_PROBABILITY = 0.05
+DEFAULT_MAX_TICKS = 1000
+ANY_FAILURE = "failed_no_effect"  # the extra "failed, no effect" outcome of `--failures any`
+
+Draw = Callable[[Sequence[float]], int]
+
+
+@dataclass(frozen=True)
+class Probabilities:
+    """Defaults for outcomes and disturbances that the spec gives no probability."""
+
+    failure: float = DEFAULT_FAILURE_PROBABILITY  # shared by a skill's undeclared failures
+    disturbance: float = DEFAULT_DISTURBANCE_PROBABILITY  # per applicable disturbance, per tick
+
+    def __post_init__(self) -> None:
+        for what, p in (("failure", self.failure), ("disturbance", self.disturbance)):
+            if not 0.0 <= p <= 1.0:
+                raise InputError(f"--{what}-probability must be between 0 and 1; found {p}")
+
+
+@dataclass(frozen=True)
+class TickRecord:
+    tick: int
+    added: tuple[str, ...]  # atoms the tick made true
+    removed: tuple[str, ...]
+    events: tuple[str, ...]  # "Pick(box, origin): grasp_missed", in the order they happened
+    running: tuple[str, ...]  # actions running after the tick, sorted
+    status: str  # root status
+    disturbance: str | None = None  # fired after the tick
+    disturbance_added: tuple[str, ...] = ()
+    disturbance_removed: tuple[str, ...] = ()
+
+    def render(self) -> str:
+        changes = [f"+{a}" for a in self.added] + [f"-{a}" for a in self.removed]
+        parts = [f"tick {self.tick:>4}: {self.status:<7}"]
+        if self.events:
+            parts.append("; ".join(self.events))
+        if changes:
+            parts.append(" ".join(changes))
+        if self.running:
+            parts.append("running: " + ", ".join(self.running))
+        line = " | ".join(parts)
+        if self.disturbance is not None:
+            dchanges = [f"+{a}" for a in self.disturbance_added] + \
+                       [f"-{a}" for a in self.disturbance_removed]
+            shown = " ".join(dchanges) or "no change"
+            line += f"\n           disturbance {self.disturbance}: {shown}"
+        return line
+
+
+@dataclass(frozen=True)
+class RunResult:
+    index: int
+    outcome: str  # success | failed | false_success | timeout
+    ticks: int
+    start: str  # the start state, described
+    final: str
+    trace: tuple[TickRecord, ...] = ()
+    start_world: int = 0  # the same states as bitsets
+    final_world: int = 0
+
+
+@dataclass(frozen=True)
+class SimulationReport:
+    engine: str
+    seed: int
+    max_ticks: int
+    regime: Regime
+    runs: tuple[RunResult, ...]
+
+    def count(self, outcome: str) -> int:
+        return sum(1 for r in self.runs if r.outcome == outcome)
+
+    @property
+    def success_rate(self) -> float:
+        return self.count(SUCCESS) / len(self.runs) if self.runs else 0.0
+
+    def mean_ticks(self, outcome: str = SUCCESS) -> float | None:
+        ticks = [r.ticks for r in self.runs if r.outcome == outcome]
+        return sum(ticks) / len(ticks) if ticks else None
+
+
+class Session(Protocol):
+    """One run's worth of a ticking engine (fresh tree memory)."""
+
+    def tick(self, world: int, draw: Draw) -> tuple[Status, int, tuple[str, ...], tuple[str, ...]]:
+        """(root status, world after, events, running actions after) of one tick."""
+
+    def halt(self) -> None:
+        """Stop a run that timed out (halt whatever is running)."""
+
+
+class Engine(Protocol):
+    name: str
+
+    def session(self) -> Session: ...
+
+
+def outcome_names(skill: GroundSkill | None, failures: str) -> tuple[str, ...]:
+    """The outcomes of a ground skill under a failure regime; 0 is success."""
+    names = ["success"]
+    if skill is not None and failures != "none":
+        names += [f.name for f in skill.failures]
+    if failures == "any":
+        names.append(ANY_FAILURE)
+    return tuple(names)
+
+
+
+def outcome_weights(skill: GroundSkill | None, names: Sequence[str],
+                    probabilities: Probabilities) -> tuple[float, ...]:
+    """Probability of each named outcome: declared ones from the spec, the rest share
+    `probabilities.failure`; success gets what is left."""
+    declared = {f.name: f.probability for f in (skill.failures if skill else ())
+                if f.probability is not None}
+    undeclared = [n for n in names[1:] if n not in declared]
+    share = probabilities.failure / len(undeclared) if undeclared else 0.0
+    failures = [declared.get(n, share) for n in names[1:]]
+    success = 1.0 - sum(failures)
+    if success < -1e-9:
+        what = skill.name if skill else "an action"
+        raise InputError(f"failure probabilities of {what} add up to {sum(failures):.3f}; "
+                         f"expected at most 1")
+    return (max(success, 0.0), *failures)
+
+
+def draw_index(rng: random.Random, weights: Sequence[float]) -> int:
+    """One random number, mapped to an index by the cumulative weights."""
+    r = rng.random() * sum(weights) if sum(weights) > 1.0 else rng.random()
+    total = 0.0
+    for i, w in enumerate(weights):
+        total += w
+        if r < total:
+            return i
+    return len(weights) - 1
+
+
+def _diff(task: GroundTask, before: int, after: int) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    added = tuple(str(a) for a in task.true_atoms(after & ~before))
+    removed = tuple(str(a) for a in task.true_atoms(before & ~after))
+    return added, removed
+
+
+def _disturbance_weights(task: GroundTask, probabilities: Probabilities) -> tuple[float, ...]:
+    return tuple(d.probability if d.probability is not None else probabilities.disturbance
+                 for d in task.disturbances)
+
+
+def _draw_disturbance(task: GroundTask, rng: random.Random, weights: Sequence[float],
+                      world: int) -> GroundDisturbance | None:
+    """At most one applicable disturbance; one random number when any is applicable."""
+    applicable = [i for i, d in enumerate(task.disturbances) if d.applicable(world)]
+    if not applicable:
+        return None
+    options = [weights[i] for i in applicable]
+    options.append(max(0.0, 1.0 - sum(options)))  # the last option: no disturbance
+    pick = draw_index(rng, options)
+    return task.disturbances[applicable[pick]] if pick < len(applicable) else None
+
+
+def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Random,
+             probabilities: Probabilities, max_ticks: int, index: int, start: int,
+             trace: bool) -> RunResult:
+    session = engine.session()
+    draw: Draw = lambda weights: draw_index(rng, weights)  # noqa: E731
+    d_weights = _disturbance_weights(task, probabilities)
+    world, records = start, []
+    for tick in range(1, max_ticks + 1):
+        status, after, events, running = session.tick(world, draw)
+        fired = _draw_disturbance(task, rng, d_weights, after) \
+            if status == Status.RUNNING and regime.with_disturbances else None
+        disturbed = fired.apply(after) if fired is not None else after
+        if trace:
+            added, removed = _diff(task, world, after)
+            dadded, dremoved = _diff(task, after, disturbed)
+            records.append(TickRecord(tick, added, removed, events, running,
+                                      Status(status).name, fired.label if fired else None,
+                                      dadded, dremoved))
+        world = disturbed
+        if status != Status.RUNNING:
+            if status == Status.FAILURE:
+                outcome = FAILED
+            else:
+                outcome = SUCCESS if task.goal_holds(world) else FALSE_SUCCESS
+            return RunResult(index, outcome, tick, task.describe(start), task.describe(world),
+                             tuple(records), start, world)
+    session.halt()
+    return RunResult(index, TIMEOUT, max_ticks, task.describe(start), task.describe(world),
+                     tuple(records), start, world)
+
+
+class ProgressBar:
+    """A one-line progress bar on a stream (stderr), shown only for long batches."""
+
+    def __init__(self, total: int, stream=None, width: int = 30, minimum: int = 200):
+        self.total, self.width = total, width
+        self.stream = stream if stream is not None else sys.stderr
+        self.enabled = total >= minimum and getattr(self.stream, "isatty", lambda: False)()
+        self.shown = -1
+
+    def update(self, done: int) -> None:
+        if not self.enabled:
+            return
+        filled = self.width * done // self.total
+        if filled != self.shown or done == self.total:
+            self.shown = filled
+            bar = "#" * filled + "." * (self.width - filled)
+            self.stream.write(f"\r[{bar}] {done}/{self.total} runs")
+            if done == self.total:
+                self.stream.write("\n")
+            self.stream.flush()
+
+
+def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: int = 100,
+             seed: int = 0, probabilities: Probabilities = Probabilities(),
+             max_ticks: int = DEFAULT_MAX_TICKS, trace: bool = False,
+             progress: Callable[[int], None] | None = None) -> SimulationReport:
+    """`runs` seeded runs of the engine's tree; the same seed gives the same runs."""
+    if runs < 1:
+        raise InputError(f"--runs must be at least 1; found {runs}")
+    if max_ticks < 1:
+        raise InputError(f"--max-ticks must be at least 1; found {max_ticks}")
+    rng = random.Random(seed)
+    starts = reachable_states(task, regime.failures, regime.with_disturbances) \
+        if regime.start == "all" else (task.initial,)
+    results = []
+    for i in range(runs):
+        start = starts[rng.randrange(len(starts))] if len(starts) > 1 else starts[0]
+        results.append(run_once(engine, task, regime, rng, probabilities, max_ticks, i, start,
+                                trace))
+        if progress is not None:
+            progress(i + 1)
+    return SimulationReport(engine.name, seed, max_ticks, regime, tuple(results))
+
+
+# ---------------------------------------------------------------- our engine
+
+
+class OurEngine:
+    """The project's tick engine (`btsynth.sim.tick`) as a simulation engine."""
+
+    name = "ours"
+
+    def __init__(self, tree: Node, task: GroundTask, regime: Regime,
+                 probabilities: Probabilities = Probabilities(), source: str | None = None):
+        from btsynth.sim.tick import compile_tree
+
+        self.task = task
+        self.exe = compile_tree(tree, task, regime.failures, source)
+        self.names = tuple(action_label(info) for info in self.exe.actions)
+        self.weights = tuple(outcome_weights(info.skill, tuple(info.outcomes), probabilities)
+                             for info in self.exe.actions)
+
+    def session(self) -> _OurSession:
+        return _OurSession(self)
+
+
+def action_label(info) -> str:
+    skill = getattr(info, "skill", None)
+    name = getattr(skill, "name", None)
+    return name if isinstance(name, str) else (info.node.name or info.node.kind)
+
+
+class _OurSession:
+    def __init__(self, engine: OurEngine):
+        self.engine = engine
+        self.memory = engine.exe.initial_memory
+
+    def tick(self, world: int, draw: Draw):
+        engine = self.engine
+        log: list = []
+
+        def choose(action: int, n_outcomes: int) -> int:
+            weights = engine.weights[action]
+            if len(weights) != n_outcomes:
+                raise AssertionError(f"engine offers {n_outcomes} outcomes for "
+                                     f"{engine.names[action]}, expected {len(weights)}")
+            return draw(weights)
+
+        status, after, self.memory = engine.exe.tick(world, self.memory, choose, log)
+        events = tuple(_event_text(engine.names, engine.exe.actions, e) for e in log
+                       if e[0] != "running")
+        running = tuple(sorted(engine.names[i] for i in engine.exe.running_actions(self.memory)))
+        return Status(status), after, events, running
+
+    def halt(self) -> None:
+        self.memory = self.engine.exe.initial_memory
+
+
+EVENT_WORDS = {"start": "started", "fail_start": "failed at start",
+               "fail_complete": "failed on completion", "halt": "halted"}
+
+
+def _event_text(names, actions, event) -> str:
+    kind, index = event[0], event[1]
+    if kind == "complete":
+        return f"{names[index]}: {actions[index].outcomes[event[2]]}"
+    return f"{names[index]}: {EVENT_WORDS.get(kind, kind)}"
+
+
+def make_engine(name: str, tree: Node, task: GroundTask, regime: Regime,
+                probabilities: Probabilities = Probabilities(), source: str | None = None):
+    """The simulation engine called `name` ("ours" or "btcpp")."""
+    if name == "ours":
+        return OurEngine(tree, task, regime, probabilities, source)
+    if name == "btcpp":
+        from btsynth.sim.btcpp import BtcppEngine
+
+        OurEngine(tree, task, regime, probabilities, source)  # same input checks, same errors
+        return BtcppEngine(tree, task, regime, probabilities)
+    raise InputError(f"--engine must be ours or btcpp; found {name!r}")
+
+
+@dataclass(frozen=True)
+class ReplayedStep:
+    world_before: int
+    status: str  # root status after a tick; "" after a disturbance
+    world_after: int
+
+
+def replay(engine: Engine, task: GroundTask, start: int, steps) -> tuple[ReplayedStep, ...]:
+    """Re-enact a recorded run (e.g. a verifier counterexample) in an engine.
+
+    `steps` have `event` ("tick" or "disturbance"), `choices` (the outcome indices drawn
+    during a tick, in order) and `disturbance` (an index into task.disturbances). Raises
+    ValueError when the engine asks for a different number of outcome choices than recorded.
+    """
+    session = engine.session()
+    world, replayed = start, []
+    for step in steps:
+        if step.event == "disturbance":
+            after = task.disturbances[step.disturbance].apply(world)
+            replayed.append(ReplayedStep(world, "", after))
+        else:
+            pending = list(step.choices)
+
+            def scripted(weights: Sequence[float]) -> int:
+                if not pending:
+                    raise ValueError("the engine drew more outcomes than the run recorded")
+                return pending.pop(0)
+
+            status, after, _, _ = session.tick(world, scripted)
+            if pending:
+                raise ValueError("the engine drew fewer outcomes than the run recorded")
+            replayed.append(ReplayedStep(world, Status(status).name, after))
+        world = after
+    return tuple(replayed)

@@ -1,0 +1,1 @@
+"""Backward chaining: PPA trees by regression, contingencies, reachability."""

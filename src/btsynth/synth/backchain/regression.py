@@ -1,0 +1,233 @@
+"""Conjunction-level regression (BT Expansion, Cai et al. 2021; cost-ordered as OBTEA, 2024).
+
+A condition is a conjunction of literals (positive and negative masks). Regressing condition
+c through skill a gives c' = pre(a) ∪ (c minus eff(a)); it is valid only when a undoes nothing
+in c, contributes something to c, and c' is consistent (no literal both ways, no h2 mutex
+pair). Every state satisfying c' reaches a state satisfying c by running a.
+
+The search is best-first on cost to the goal (plus, when a start state is given, twice the
+h_add estimate of the cost from the start: weighted A*, a working chain rather than the
+cheapest one). A condition that contains an already expanded
+condition is skipped (subsumption: the smaller one covers every state the larger one does).
+
+The tree (DESIGN §4): `ReactiveFallback(goal, KeepRunningUntilFailure(ReactiveFallback(
+RSeq(c'_1, a_1), RSeq(c'_2, a_2), ...)))` with the steps in expansion order, so that each
+step's action leads to a condition checked to its left. The KeepRunningUntilFailure turns an
+intermediate step's SUCCESS into RUNNING: the root returns SUCCESS only when the goal holds.
+"""
+
+from __future__ import annotations
+
+import heapq
+from dataclasses import dataclass
+
+from btsynth.bt.nodes import Node, control
+from btsynth.synth import idioms as build
+from btsynth.synth.backchain.literals import (
+    GLit,
+    action_node,
+    bits,
+    conjunction_node,
+    conjunction_text,
+    lits_of,
+)
+from btsynth.synth.backchain.reachability import (
+    INF,
+    Budget,
+    Mutexes,
+    conjunction_cost,
+    relaxed_costs,
+)
+from btsynth.task.ground import GroundTask
+
+# Weight of the h_add estimate when searching for a chain from a start state: weighted A*
+# finds a working (not necessarily cheapest) chain with far fewer expansions.
+HEURISTIC_WEIGHT = 2.0
+
+
+@dataclass(frozen=True, order=True)
+class Condition:
+    pos: int
+    neg: int
+
+    def holds(self, state: int) -> bool:
+        return state & self.pos == self.pos and not state & self.neg
+
+    def within(self, other: Condition) -> bool:
+        """Whether every literal of self is also in other (self covers other's states)."""
+        return not (self.pos & ~other.pos) and not (self.neg & ~other.neg)
+
+    def lits(self) -> tuple[GLit, ...]:
+        return lits_of(self.pos, self.neg)
+
+
+@dataclass(frozen=True)
+class Step:
+    """Run `skill` when `condition` holds; it brings the world into `leads_to`."""
+
+    condition: Condition
+    skill: int
+    leads_to: Condition
+    cost_to_goal: float
+
+
+@dataclass(frozen=True)
+class Regression:
+    goal: Condition
+    steps: tuple[Step, ...]  # in expansion order: nearest the goal first
+    covers_start: bool  # the start state satisfies the goal or some step's condition
+    expanded: int
+    exhausted: bool  # the whole regression space was searched
+
+
+def regress(task: GroundTask, c: Condition, k: int) -> Condition | None:
+    """c' = pre(a) ∪ (c minus eff(a)), or None when a is not relevant or not valid for c."""
+    skill = task.skills[k]
+    if not (skill.add & c.pos or skill.delete & c.neg):
+        return None  # contributes nothing to c
+    if skill.delete & c.pos or skill.add & c.neg:
+        return None  # undoes part of c
+    pos = skill.pre_pos | (c.pos & ~skill.add)
+    neg = skill.pre_neg | (c.neg & ~skill.delete)
+    if pos & neg:
+        return None
+    return Condition(pos, neg)
+
+
+def _relevant_index(task: GroundTask) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
+    """Per atom: skills that make it true, and skills that make it false."""
+    n = len(task.atoms)
+    adders: list[list[int]] = [[] for _ in range(n)]
+    deleters: list[list[int]] = [[] for _ in range(n)]
+    for k, skill in enumerate(task.skills):
+        for i in bits(skill.add):
+            adders[i].append(k)
+        for i in bits(skill.delete):
+            deleters[i].append(k)
+    return tuple(map(tuple, adders)), tuple(map(tuple, deleters))
+
+
+def _literal_codes(c: Condition) -> list[int]:
+    """The condition's literals as sorted integer codes (2i: atom i true, 2i+1: false)."""
+    return sorted([2 * i for i in bits(c.pos)] + [2 * i + 1 for i in bits(c.neg)])
+
+
+class _Closed:
+    """Expanded conditions, indexed by their two lowest literals for fast subsumption tests:
+    a condition d is within c only if d's two lowest literals are a pair of c's literals."""
+
+    def __init__(self) -> None:
+        self.by_key: dict[tuple[int, int], list[Condition]] = {}
+
+    def add(self, c: Condition) -> None:
+        codes = _literal_codes(c) + [-1, -1]
+        key = (codes[0], codes[1]) if codes[0] != -1 else (-1, -1)
+        self.by_key.setdefault(key, []).append(c)
+
+    def subsumes(self, c: Condition) -> bool:
+        if (-1, -1) in self.by_key:
+            return True
+        codes = _literal_codes(c)
+        for i, first in enumerate(codes):
+            for d in self.by_key.get((first, -1), ()):
+                if d.within(c):
+                    return True
+            for second in codes[i + 1:]:
+                for d in self.by_key.get((first, second), ()):
+                    if d.within(c):
+                        return True
+        return False
+
+
+def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
+           start: int | None = None) -> Regression:
+    """Regress from `goal`. With `start`: stop at the first condition the start satisfies and
+    keep only the chain from it to the goal. Without: expand everything (complete)."""
+    adders, deleters = _relevant_index(task)
+    costs = relaxed_costs(task, start) if start is not None else None
+    closed = _Closed()
+    best_g: dict[Condition, float] = {goal: 0.0}
+    parent: dict[Condition, tuple[Condition, int]] = {}
+    order: list[Condition] = []
+    done: set[Condition] = set()
+    counter = 0
+    queue: list[tuple[float, int, Condition, float]] = [(0.0, 0, goal, 0.0)]
+    while queue:
+        _, _, c, g = heapq.heappop(queue)
+        if g > best_g.get(c, INF) or closed.subsumes(c):
+            continue
+        closed.add(c)
+        done.add(c)
+        order.append(c)
+        if start is not None and c.holds(start):
+            return _chain(goal, c, parent, best_g, len(order))
+        relevant = sorted(set(k for i in bits(c.pos) for k in adders[i])
+                          | set(k for i in bits(c.neg) for k in deleters[i]))
+        for k in relevant:
+            c2 = regress(task, c, k)
+            if c2 is None or c2 in done or not mutex.consistent(c2.pos, c2.neg):
+                continue
+            g2 = g + task.skills[k].cost
+            if g2 >= best_g.get(c2, INF):
+                continue
+            h = 0.0
+            if costs is not None:
+                h = conjunction_cost(costs, c2.pos)
+                if h == INF:
+                    continue  # no state reachable from the start satisfies c2
+            budget.spend()
+            best_g[c2] = g2
+            parent[c2] = (c, k)
+            counter += 1
+            heapq.heappush(queue, (g2 + HEURISTIC_WEIGHT * h, counter, c2, g2))
+    if start is not None:
+        return Regression(goal, (), goal.holds(start), len(order), True)
+    steps = tuple(Step(c, parent[c][1], parent[c][0], best_g[c]) for c in order if c != goal)
+    return Regression(goal, steps, False, len(order), True)
+
+
+def _chain(goal: Condition, last: Condition,
+           parent: dict[Condition, tuple[Condition, int]], best_g: dict[Condition, float],
+           expanded: int) -> Regression:
+    steps: list[Step] = []
+    c = last
+    while c != goal:
+        up, k = parent[c]
+        steps.append(Step(c, k, up, best_g[c]))
+        c = up
+    return Regression(goal, tuple(reversed(steps)), True, expanded, False)
+
+
+def goal_condition(task: GroundTask) -> Condition:
+    return Condition(task.goal_pos, task.goal_neg)
+
+
+def first_step(steps: tuple[Step, ...], state: int) -> Step | None:
+    """The step the regression tree runs in `state` (the leftmost whose condition holds)."""
+    for step in steps:
+        if step.condition.holds(state):
+            return step
+    return None
+
+
+def step_node(task: GroundTask, step: Step, failures: str) -> Node:
+    lits = step.condition.lits()
+    act = action_node(task, step.skill, failures)
+    children = [conjunction_node(task, (lit,)) for lit in lits] + [act]
+    name = f"{task.skills[step.skill].name} when {conjunction_text(task, lits)}"
+    return build.reactive_sequence(children, name=name,
+                                   meta=(("_leads_to", conjunction_text(task, step.leads_to.lits())),))
+
+
+def tree(task: GroundTask, goal: Condition, steps: tuple[Step, ...], failures: str,
+         what: str = "goal") -> Node:
+    """The regression tree: goal check first, then the steps, SUCCESS only at the goal."""
+    goal_lits = goal.lits()
+    check = conjunction_node(task, goal_lits, name=f"{what} holds")
+    if not steps:
+        return check
+    chain = build.reactive_fallback([step_node(task, s, failures) for s in steps],
+                                    name=f"a step towards the {what}")
+    keep = control("KeepRunningUntilFailure", chain, name=f"keep stepping until the {what}")
+    return build.reactive_fallback([check, keep], name=f"reach {conjunction_text(task, goal_lits)}",
+                                   meta=(("_method", "regression"),))

@@ -1,0 +1,1 @@
+"""Counterexample-guided rounds: re-synthesis until the verifier is satisfied."""

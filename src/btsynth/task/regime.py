@@ -1,0 +1,52 @@
+"""The regime a tree is simulated or verified under (DESIGN §6, §8).
+
+A regime says where runs start (`init`: the initial state; `all`: every world state reachable
+in the domain), which skill outcomes exist (`none`: skills always succeed; `declared`: success
+and the spec's declared failures; `any`: also "failed, no effect" for every skill), and whether
+the spec's disturbances fire between ticks. A domain may ask for its own defaults in a
+`verify:` block; command-line flags override them one by one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from btsynth.domain.model import Spec
+from btsynth.errors import InputError
+
+STARTS = ("init", "all")
+FAILURES = ("none", "declared", "any")
+DISTURBANCES = ("none", "declared")
+
+
+@dataclass(frozen=True)
+class Regime:
+    start: str = "init"
+    failures: str = "declared"
+    disturbances: str = "declared"
+
+    def __post_init__(self) -> None:
+        for value, allowed, what in ((self.start, STARTS, "start"),
+                                     (self.failures, FAILURES, "failures"),
+                                     (self.disturbances, DISTURBANCES, "disturbances")):
+            if value not in allowed:
+                raise InputError(f"{what} regime must be one of {', '.join(allowed)}; "
+                                 f"found {value!r}")
+
+    @property
+    def with_disturbances(self) -> bool:
+        return self.disturbances == "declared"
+
+    def describe(self) -> str:
+        return (f"from {self.start}, failures {self.failures}, "
+                f"disturbances {self.disturbances}")
+
+
+def regime_for(spec: Spec, start: str | None = None, failures: str | None = None,
+               disturbances: str | None = None) -> Regime:
+    """The spec's `verify:` block (or the DESIGN §8 defaults), overridden by the given flags."""
+    base = spec.verify
+    default = Regime() if base is None else Regime(base.start, base.failures, base.disturbances)
+    return Regime(start if start is not None else default.start,
+                  failures if failures is not None else default.failures,
+                  disturbances if disturbances is not None else default.disturbances)

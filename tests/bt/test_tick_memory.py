@@ -1,0 +1,120 @@
+"""The two memory layouts of the generated tick code (dense tuple, sparse pairs).
+
+Small trees get a dense memory and large ones a sparse one, so the differential test
+against BehaviorTree.CPP (small trees) exercises mostly the dense code. Here the sparse
+code is checked against BehaviorTree.CPP on the same random trees, and the two layouts
+against each other, tick by tick, on larger trees and on the world binding.
+"""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from btsynth.bt.codegen import DENSE_LIMIT
+from btsynth.bt.control import MAX_DEPTH
+from btsynth.bt.nodes import Category, Node, Status, control
+from btsynth.bt.randtree import name_leaves, random_tree
+from btsynth.bt.scripted import compile_scripted
+from btsynth.sim.tick import compile_tree
+from tests.sim.test_tick_differential import Scripts, our_run, reference_run
+from tests.verify.test_explore_memo import random_task, world_leaves
+
+pytest.importorskip("behaviortreepy")
+
+TICKS = 8
+
+
+def scripted_run(tree, scripts: Scripts, ticks: int, dense: bool):
+    trace, _ = our_run(tree, scripts, ticks, dense)
+    return trace
+
+
+@pytest.mark.parametrize("block", range(2))
+def test_sparse_memory_matches_behaviortree_cpp(block):
+    for seed in range(block * 100, (block + 1) * 100):
+        rng = random.Random(seed)
+        tree = random_tree(rng, 3 + seed % 28)
+        leaves = compile_scripted(tree).leaves
+        script_seed = rng.random()
+        ours = scripted_run(tree, Scripts(random.Random(script_seed), leaves), TICKS, False)
+        theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
+        assert ours == theirs, f"seed {seed}"
+
+
+def test_layouts_agree_on_large_trees():
+    for seed in range(30):
+        rng = random.Random(1000 + seed)
+        tree = random_tree(rng, 60 + 10 * seed)
+        leaves = compile_scripted(tree).leaves
+        script_seed = rng.random()
+        dense = scripted_run(tree, Scripts(random.Random(script_seed), leaves), 12, True)
+        sparse = scripted_run(tree, Scripts(random.Random(script_seed), leaves), 12, False)
+        assert dense == sparse, f"seed {seed}"
+
+
+def test_layout_follows_tree_size():
+    small = compile_scripted(random_tree(random.Random(1), 10))
+    large = compile_scripted(random_tree(random.Random(1), 8 * DENSE_LIMIT))
+    assert small.layout.dense and small.initial_memory == (0,) * small.layout.slots
+    assert not large.layout.dense and large.initial_memory == ()
+
+
+def test_sparse_memory_keeps_only_nonzero_slots_sorted():
+    tree = random_tree(random.Random(7), 400)
+    exe = compile_scripted(tree, dense=False)
+    scripts = Scripts(random.Random(7), exe.leaves)
+    memory, seen_nonempty = exe.initial_memory, False
+    for _ in range(40):
+        status, memory = exe.tick(memory, scripts)
+        slots = [slot for slot, _ in memory]
+        assert slots == sorted(set(slots)) and all(value for _, value in memory)
+        seen_nonempty |= bool(memory)
+        if status is not Status.RUNNING:
+            assert memory == () or any(n.kind == "SequenceWithMemory" for n in tree.walk())
+    assert seen_nonempty
+
+
+def test_world_layouts_agree():
+    for seed in range(40):
+        rng = random.Random(seed)
+        task = random_task(rng)
+        tree = world_leaves(random_tree(rng, 10 + 3 * seed), rng)
+        runs = []
+        for dense in (True, False):
+            exe = compile_tree(tree, task, "any", dense=dense)
+            draw = random.Random(seed)
+            world, memory, trace = task.initial, exe.initial_memory, []
+            for _ in range(15):
+                log: list = []
+                status, world, memory = exe.tick(world, memory,
+                                                 lambda i, n: draw.randrange(n), log)
+                trace.append((status, world, exe.running_actions(memory), tuple(log)))
+                if status is not Status.RUNNING:
+                    world = task.initial
+            runs.append(trace)
+        assert runs[0] == runs[1], f"seed {seed}"
+
+
+def _chain(kind: str, depth: int, **ports) -> Node:
+    node = Node("A", Category.ACTION)
+    for _ in range(depth - 1):
+        node = control(kind, node, **ports)
+    return name_leaves(node)
+
+
+@pytest.mark.parametrize("kind, ports", [
+    ("Sequence", {}), ("ReactiveFallback", {}), ("SequenceWithMemory", {}),
+    ("Parallel", {}), ("RetryUntilSuccessful", {"num_attempts": "2"}),
+    ("KeepRunningUntilFailure", {}), ("Inverter", {}), ("ForceSuccess", {})])
+def test_deepest_trees_tick_and_halt(kind, ports):
+    """A chain as deep as the reader allows ticks (first calls included) and halts."""
+    for dense in (True, False):
+        exe = compile_scripted(_chain(kind, MAX_DEPTH, **ports), dense=dense)
+        memory = exe.initial_memory
+        for _ in range(3):
+            status, memory = exe.tick(memory, lambda i: Status.RUNNING)
+        assert status is Status.RUNNING and memory != exe.initial_memory
+        log: list = []
+        assert exe.halt(memory, log) == exe.initial_memory and log == [("halt", 0)]

@@ -1,0 +1,1 @@
+"""Shared test helpers: the catalogue of example domains, spec texts, domain families."""
