@@ -1,0 +1,384 @@
+"""The convergence rule (docs/design.md, verification) decided over sets of configurations.
+
+A configuration is (world, tree memory); sets of them are BDDs (`worlds`), the closed loop
+is `model.Model`. Runs start from the start worlds with fresh memory; a *node* is a
+configuration with a flag (0: the next event is a tick; 1: reached by a tick, so one
+disturbance may fire before the next tick), as in the explicit search (`explore.py`).
+
+1. R, breadth first by forward images, layer by layer (the layers give shortest runs);
+2. recoverable worlds: the least fixpoint of skill-success pre-images from the goal;
+3. the tick's terminal outcomes: dead ends (root FAILURE in a recoverable world), false
+   successes (root SUCCESS, goal false), goal-SUCCESS by the nominal tick;
+4. nominal convergence: the least fixpoint of nominal pre-images (every action that
+   completes takes its success outcome; no disturbance) from the nominal goal-SUCCESS
+   ticks; a configuration of R with a recoverable world outside it is a livelock;
+5. the region of attraction: start worlds whose start configuration converges nominally
+   and from whose start node no violating configuration is reachable (a backward fixpoint
+   over nodes).
+Counts are exact integers; a counterexample is one shortest run, re-enacted tick by tick
+in the explicit engine's tick function, so its steps read exactly like the explicit
+engine's.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from btsynth.bt.control import FAILURE, SUCCESS
+from btsynth.bt.nodes import Node, Status
+from btsynth.sim.tick import Executable, compile_tree
+from btsynth.task.ground import GroundTask
+from btsynth.task.regime import Regime
+from btsynth.task.statespace import other_moves, skill_moves
+from btsynth.verify.symbolic.model import (
+    Group,
+    Model,
+    check_deadline,
+    memory_bits,
+    memory_table,
+    move_image,
+    move_preimage,
+    world_moves,
+)
+from btsynth.verify.symbolic.tick import Branch, SymbolicTree
+from btsynth.verify.symbolic.worlds import Function, WorldVars
+from btsynth.verify.verifier import (
+    CONVERGES,
+    DEAD_END,
+    DOES_NOT_CONVERGE,
+    FALSE_SUCCESS,
+    LIVELOCK,
+    Step,
+    Verification,
+    Violation,
+    describe_tick,
+)
+
+_LASSO_LIMIT = 200
+
+
+def verify_symbolic(task: GroundTask, tree: Node, regime: Regime = Regime(),
+                    source: str | None = None, timeout: float | None = None) -> Verification:
+    """`verifier.verify` computed symbolically: the same verdict, figures and shortest
+    counterexample length, for state spaces far beyond enumeration. LimitReached after
+    `timeout` seconds (no verdict is claimed)."""
+    began = time.perf_counter()
+    deadline = None if timeout is None else time.monotonic() + timeout
+    exe = compile_tree(tree, task, regime.failures, source)
+    result = _Verification(exe, task, regime, deadline).run()
+    return Verification(seconds=time.perf_counter() - began, **result)
+
+
+@dataclass(frozen=True)
+class _Node:
+    depth: int
+    flag: int
+    world: int
+    memory: int
+
+
+class _Verification:
+    def __init__(self, exe: Executable, task: GroundTask, regime: Regime,
+                 deadline: float | None) -> None:
+        self.exe, self.task, self.regime, self.deadline = exe, task, regime, deadline
+        self.worlds = w = WorldVars(len(task.atoms))
+        self.tree = SymbolicTree(exe, w)
+        self.table = memory_table(self.tree, deadline)
+        w.add_memory(memory_bits(len(self.table.memories)))
+        self.model = Model(w, self.table)
+        self.goal = w.false if task.goal_impossible else w.cube(task.goal_pos, task.goal_neg)
+        self.disturbances = world_moves(w, ((d.pre_pos, d.pre_neg, d.add, d.delete)
+                                            for d in task.disturbances)) \
+            if regime.with_disturbances else ()
+        self.layers: list[tuple[Function, Function]] = []
+
+    def _check(self, doing: str) -> None:
+        check_deadline(self.deadline, doing)
+
+    # ------------------------------------------------------------------ world sets
+
+    def _closure(self, seeds: Function, groups: tuple[Group, ...], backward: bool,
+                 doing: str) -> Function:
+        w = self.worlds
+        found, frontier = seeds, seeds
+        while frontier != w.false:
+            self._check(doing)
+            step = (move_preimage if backward else move_image)(w, frontier, groups)
+            frontier = step & ~found
+            found |= frontier
+        return found
+
+    def starts(self) -> Function:
+        w, task = self.worlds, self.task
+        initial = w.world(task.initial)
+        if self.regime.start == "init":
+            return initial
+        moves = world_moves(w, skill_moves(task) + other_moves(
+            task, self.regime.failures, self.regime.with_disturbances))
+        return self._closure(initial, moves, False, "enumerating the start states")
+
+    def recoverable(self) -> Function:
+        return self._closure(self.goal, world_moves(self.worlds, skill_moves(self.task)),
+                             True, "deciding recoverability")
+
+    # ------------------------------------------------------------------ R
+
+    def reach(self, starts: Function) -> Function:
+        """R, keeping the layers of newly reached nodes (flag 0, flag 1) per depth."""
+        w, model = self.worlds, self.model
+        f0, f1 = starts & w.memory(0), w.false
+        seen0, seen1 = f0, f1
+        self.layers = [(f0, f1)]
+        while True:
+            self._check("exploring the configurations")
+            ticked = model.tick_image(f0 | f1, model.ticks)
+            disturbed = move_image(w, f1, self.disturbances) if self.disturbances else w.false
+            f1, f0 = ticked & ~seen1, disturbed & ~seen0
+            if f0 == w.false and f1 == w.false:
+                return seen0 | seen1
+            seen0, seen1 = seen0 | f0, seen1 | f1
+            self.layers.append((f0, f1))
+
+    def nominal_good(self, goal_ticks: Function, reached: Function) -> tuple[Function, int | None]:
+        """(configurations whose nominal continuation reaches goal-SUCCESS, the most
+        nominal ticks that takes from a configuration of `reached`)."""
+        w, model = self.worlds, self.model
+        good, frontier, k = goal_ticks, goal_ticks, 1
+        worst = 1 if goal_ticks & reached != w.false else None
+        while frontier != w.false:
+            self._check("deciding nominal convergence")
+            frontier = model.tick_preimage(frontier, model.nominal) & ~good
+            k += 1
+            if frontier & reached != w.false:
+                worst = k
+            good |= frontier
+        return good, worst
+
+    def reaches_bad(self, bad: Function, reached: Function) -> Function:
+        """The configurations (of `reached`) whose flag-0 node can reach one of `bad`."""
+        w, model = self.worlds, self.model
+        b0 = b1 = d0 = d1 = bad
+        while d0 != w.false or d1 != w.false:
+            self._check("computing the region of attraction")
+            ticked = model.tick_preimage(d1, model.ticks) & reached if d1 != w.false \
+                else w.false
+            disturbed = move_preimage(w, d0, self.disturbances) & reached \
+                if self.disturbances and d0 != w.false else w.false
+            d1 = (ticked | disturbed) & ~b1
+            d0 = ticked & ~b0
+            b1, b0 = b1 | d1, b0 | d0
+        return b0
+
+    def acyclic(self, reached: Function) -> bool:
+        """Whether the tick graph on `reached` has no cycle (greatest fixpoint of the
+        configurations with a tick successor among themselves is empty)."""
+        w, model = self.worlds, self.model
+        cyclic = reached
+        while True:
+            self._check("looking for cycles")
+            smaller = cyclic & model.tick_preimage(cyclic, model.ticks)
+            if smaller == cyclic:
+                return cyclic == w.false
+            cyclic = smaller
+
+    # ------------------------------------------------------------------ the verdict
+
+    def run(self) -> dict:
+        w, model, task = self.worlds, self.model, self.task
+        starts = self.starts()
+        reached = self.reach(starts)
+        recoverable = self.recoverable()
+        dead = model.terminal_sources((FAILURE,), recoverable)
+        false_success = model.terminal_sources((SUCCESS,), ~self.goal)
+        goal_ticks = _union(w, model.terminal_sources((SUCCESS,), self.goal, nominal_only=True))
+        good, worst = self.nominal_good(goal_ticks, reached)
+        dead_sources, false_sources = _union(w, dead), _union(w, false_success)
+        livelocked = reached & recoverable & ~good
+        violations = []
+        if dead_sources & reached != w.false:
+            violations.append(self.terminal_violation(DEAD_END, dead, reached, recoverable))
+        if false_sources & reached != w.false:
+            violations.append(self.terminal_violation(FALSE_SUCCESS, false_success, reached,
+                                                      recoverable))
+        if livelocked != w.false:
+            violations.append(self.livelock_violation(livelocked))
+        bad = (dead_sources | false_sources | livelocked) & reached
+        fresh = w.memory(0)
+        region = starts & fresh & good
+        if bad != w.false:
+            region &= ~self.reaches_bad(bad, reached)
+        region = w.bdd.exist(set(w.m), region)
+        worlds_in_r = w.bdd.exist(set(w.m), reached)
+        unrecoverable = (worlds_in_r | self.failure_worlds(reached)) & ~recoverable
+        converges = not violations
+        return dict(
+            verdict=CONVERGES if converges else DOES_NOT_CONVERGE, regime=self.regime,
+            configurations=w.count(reached), world_states=w.count(worlds_in_r, memory=False),
+            region_of_attraction=w.count(region, memory=False),
+            states_considered=w.count(starts, memory=False),
+            worst_case_ticks=worst if converges else None,
+            violations=tuple(violations),
+            counterexample=min((v.counterexample for v in violations), key=len, default=()),
+            unrecoverable_states=w.count(unrecoverable, memory=False),
+            unrecoverable_examples=tuple(task.describe(s) for s in w.smallest(unrecoverable, 5)),
+            tick_edges=sum(w.count(reached & e) for e in model.edges_by_choices().values()),
+            acyclic=self.acyclic(reached) if converges else None)
+
+    def failure_worlds(self, reached: Function) -> Function:
+        """The worlds in which a tick from `reached` ends with root FAILURE."""
+        w = self.worlds
+        out = w.false
+        for mid, row in enumerate(self.table.branches):
+            configs = reached & w.memory(mid)
+            if configs == w.false:
+                continue
+            for b in row:
+                if b.status == FAILURE:
+                    moved = move_image(w, w.bdd.exist(set(w.m), configs),
+                                       (Group(b.set, b.clear, b.guard),))
+                    out |= moved
+        return out
+
+    # ------------------------------------------------------------------ counterexamples
+
+    def first(self, target: Function) -> _Node:
+        """A node of the earliest layer that meets `target`."""
+        w = self.worlds
+        for depth, (f0, f1) in enumerate(self.layers):
+            for flag, layer in ((0, f0), (1, f1)):
+                hit = layer & target
+                if hit != w.false:
+                    world, memory = w.pick(hit)
+                    return _Node(depth, flag, world, memory)
+        raise AssertionError("the target meets no layer of R")
+
+    def path(self, node: _Node) -> list[tuple[str, int, object]]:
+        """A shortest run to `node`: (event, world before, choices or disturbance index)."""
+        w, model, task = self.worlds, self.model, self.task
+        events: list[tuple[str, int, object]] = []
+        current = node
+        for depth in reversed(range(node.depth)):
+            f0, f1 = self.layers[depth]
+            point = w.world(current.world) & w.memory(current.memory)
+            if current.flag == 1:
+                options = model.tick_preimage(point, model.ticks) & (f0 | f1)
+                world, memory = w.pick(options)
+                flag = 0 if w.holds(f0, world, memory) else 1
+                branch = self.running_branch(world, memory, current.world, current.memory)
+                events.append(("tick", world, branch.choices))
+            else:
+                options = move_preimage(w, point, self.disturbances) & f1
+                world, memory = w.pick(options)
+                flag = 1
+                index = next(i for i, d in enumerate(task.disturbances)
+                             if d.applicable(world) and d.apply(world) == current.world)
+                events.append(("disturbance", world, index))
+            current = _Node(depth, flag, world, memory)
+        return events[::-1]
+
+    def branches_at(self, world: int, memory: int) -> list[Branch]:
+        w = self.worlds
+        return [b for b in self.table.branches[memory] if w.holds(b.guard, world)]
+
+    def running_branch(self, world: int, memory: int, world_after: int,
+                       memory_after: int) -> Branch:
+        row, targets = self.table.branches[memory], self.table.targets[memory]
+        for b, target in zip(row, targets):
+            if target == memory_after and _after(b, world) == world_after and \
+                    self.worlds.holds(b.guard, world):
+                return b
+        raise AssertionError("no tick branch between two consecutive configurations")
+
+    def replay(self, events) -> tuple[list[Step], int, object]:
+        """The events as Steps, re-enacted in the explicit tick function; the world and the
+        explicit memory after them."""
+        exe, task = self.exe, self.task
+        memory = exe.initial_memory
+        steps: list[Step] = []
+        world = events[0][1] if events else None
+        for event, before, data in events:
+            if before != world:
+                raise AssertionError("the explicit tick disagrees with the symbolic one")
+            if event == "tick":
+                step, world, memory = describe_tick(exe, task, before, memory, data)
+            else:
+                d = task.disturbances[data]
+                world = d.apply(before)
+                step = Step(tuple(map(str, task.true_atoms(before))), "disturbance", d.label,
+                            "fired", "", tuple(map(str, task.true_atoms(world))), (), data)
+            steps.append(step)
+        return steps, world, memory
+
+    def terminal_violation(self, kind: str, sources: dict, reached: Function,
+                           recoverable: Function) -> Violation:
+        w, task = self.worlds, self.task
+        union = _union(w, sources)
+        node = self.first(union)
+        status = FAILURE if kind == DEAD_END else SUCCESS
+        final = next(b for b in self.branches_at(node.world, node.memory)
+                     if b.status == status and
+                     (w.holds(recoverable, _after(b, node.world)) if kind == DEAD_END
+                      else not task.goal_holds(_after(b, node.world))))
+        events = self.path(node) + [("tick", node.world, final.choices)]
+        steps, last, _ = self.replay(events)
+        count = sum(w.count(reached & s) for s in sources.values())
+        goal = _goal_text(task)
+        if kind == DEAD_END:
+            why = (f"dead end: the root returned FAILURE in a recoverable state "
+                   f"({task.describe(last)}); the goal {goal} can still be reached with the "
+                   f"domain's skills")
+        else:
+            why = (f"false success: the root returned SUCCESS but the goal {goal} does not "
+                   f"hold in ({task.describe(last)})")
+        return Violation(kind, count, why, tuple(steps))
+
+    def livelock_violation(self, livelocked: Function) -> Violation:
+        exe, task = self.exe, self.task
+        node = self.first(livelocked)
+        steps, world, memory = self.replay(self.path(node))
+        if not steps:
+            world, memory = node.world, exe.initial_memory
+        start = world
+        on_path = {(world, memory): 0}
+        for _ in range(_LASSO_LIMIT):
+            choices: list[int] = []
+
+            def nominal(action: int, n_outcomes: int, made: list[int] = choices) -> int:
+                made.append(0)
+                return 0
+            status, after, after_memory = exe.tick(world, memory, nominal)
+            step, _, _ = describe_tick(exe, task, world, memory, tuple(choices))
+            steps.append(step)
+            if status != Status.RUNNING:
+                ending = f"the run ends with root {status.name}"
+                break
+            key = (after, after_memory)
+            if key in on_path:
+                ending = f"the last {len(on_path) - on_path[key]} tick(s) repeat forever"
+                break
+            on_path[key] = len(on_path)
+            world, memory = after, after_memory
+        else:
+            ending = (f"the run continues for more than {_LASSO_LIMIT} ticks without "
+                      f"reaching the goal")
+        why = (f"livelock: from ({task.describe(start)}) the goal {_goal_text(task)} is "
+               f"reachable with the domain's skills, but the nominal continuation (every "
+               f"action succeeds, no disturbance fires) never reaches goal-SUCCESS; {ending}")
+        return Violation(LIVELOCK, self.worlds.count(livelocked), why, tuple(steps))
+
+
+def _after(branch: Branch, world: int) -> int:
+    return (world & ~branch.clear) | branch.set
+
+
+def _union(worlds: WorldVars, sets: dict) -> Function:
+    out = worlds.false
+    for u in sets.values():
+        out |= u
+    return out
+
+
+def _goal_text(task: GroundTask) -> str:
+    return ", ".join(str(g) for g in task.spec.goal) or "(empty goal)"
+

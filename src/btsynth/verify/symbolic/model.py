@@ -1,0 +1,193 @@
+"""The closed loop as relations over BDDs: ticks, nominal ticks, disturbances, skills.
+
+Every move of the closed loop sets some world bits to constants and leaves the others
+alone (an action's effects, a disturbance's, a skill's), so a move is a guard and a pair
+of masks (bits set, bits cleared) and needs no primed world variables: its image is
+"exists the written bits of (X and guard), then the written bits take their values", its
+pre-image "the guard, and Y with the written bits substituted". Moves that write the same
+bits the same way are one `Group`, whose guard is the union of theirs. Tick groups also
+relate the memory before (m bits) to the memory after (n bits).
+
+The memories are found first, without looking at worlds: from the fresh memory, every
+memory a tick can leave in some world (`MemoryTable`); they are few (for a tree of
+reactive nodes: which action runs, and its progress).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from dd.cudd import and_exists
+
+from btsynth.bt.control import RUNNING
+from btsynth.errors import LimitReached
+from btsynth.verify.symbolic.tick import Branch, Memory, SymbolicTree
+from btsynth.verify.symbolic.worlds import Function, WorldVars
+
+
+@dataclass(frozen=True)
+class Group:
+    """Moves that set `set` and clear `clear`; `guard` over x (and m, n for ticks)."""
+
+    set: int
+    clear: int
+    guard: Function
+
+
+@dataclass(frozen=True)
+class MemoryTable:
+    memories: tuple[Memory, ...]  # id -> memory; id 0 is the fresh memory
+    branches: tuple[tuple[Branch, ...], ...]  # id -> the branches of a tick from it
+    targets: tuple[tuple[int, ...], ...]  # id -> per branch: memory id after (-1: ends)
+
+
+def memory_table(tree: SymbolicTree, deadline: float | None = None) -> MemoryTable:
+    """Every memory reachable from the fresh one by ticks (in some world)."""
+    ids: dict[Memory, int] = {tree.fresh: 0}
+    memories: list[Memory] = [tree.fresh]
+    branches: list[tuple[Branch, ...]] = []
+    targets: list[tuple[int, ...]] = []
+    i = 0
+    while i < len(memories):
+        check_deadline(deadline, "finding the tree's memories")
+        found = tree.branches(memories[i])
+        row = []
+        for b in found:
+            if b.status != RUNNING:
+                row.append(-1)
+                continue
+            j = ids.get(b.after)
+            if j is None:
+                j = ids[b.after] = len(memories)
+                memories.append(b.after)
+            row.append(j)
+        branches.append(found)
+        targets.append(tuple(row))
+        i += 1
+    return MemoryTable(tuple(memories), tuple(branches), tuple(targets))
+
+
+def check_deadline(deadline: float | None, doing: str) -> None:
+    if deadline is not None and time.monotonic() > deadline:
+        raise LimitReached(f"limit reached: the time limit ran out while {doing}, "
+                           "without a verdict")
+
+
+def memory_bits(count: int) -> int:
+    return max(1, (count - 1).bit_length())
+
+
+def grouped(worlds: WorldVars, moves) -> tuple[Group, ...]:
+    """Groups of (set, clear, guard) moves, in a fixed order."""
+    guards: dict[tuple[int, int], Function] = {}
+    for set_, clear, guard in moves:
+        key = (set_, clear & ~set_)
+        found = guards.get(key)
+        guards[key] = guard if found is None else found | guard
+    return tuple(Group(s, c, g) for (s, c), g in sorted(guards.items()))
+
+
+class Model:
+    """The tick and disturbance relations of one tree in one task, and world moves."""
+
+    def __init__(self, worlds: WorldVars, table: MemoryTable) -> None:
+        self.worlds = worlds
+        self.table = table
+        moves, nominal = [], []
+        for mid, (row, target_row) in enumerate(zip(table.branches, table.targets)):
+            here = worlds.memory(mid)
+            for b, target in zip(row, target_row):
+                if b.status == RUNNING:
+                    move = (b.set, b.clear, b.guard & here & worlds.memory(target, after=True))
+                    moves.append(move)
+                    if not any(b.choices):
+                        nominal.append(move)
+        self.ticks = grouped(worlds, moves)
+        self.nominal = grouped(worlds, nominal)
+        self.memory_vars = set(worlds.m)
+        self.next_vars = set(worlds.n)
+
+    # ------------------------------------------------------------------ tick relations
+
+    def tick_image(self, configs: Function, groups: tuple[Group, ...]) -> Function:
+        """The configurations one tick (RUNNING) away from `configs`."""
+        w = self.worlds
+        out = w.false
+        if configs == w.false:
+            return out
+        for g in groups:
+            qvars = set(w.names(g.set | g.clear)) | self.memory_vars
+            step = and_exists(configs, g.guard, qvars)
+            if step != w.false:
+                out |= w.bdd.let(w.to_current, step) & w.cube(g.set, g.clear)
+        return out
+
+    def tick_preimage(self, configs: Function, groups: tuple[Group, ...]) -> Function:
+        """The configurations with a tick (RUNNING) into `configs`."""
+        w = self.worlds
+        out = w.false
+        if configs == w.false:
+            return out
+        for g in groups:
+            after = w.bdd.let(w.assigned(g.set, g.clear), configs) if g.set | g.clear \
+                else configs
+            if after == w.false:
+                continue
+            out |= and_exists(w.bdd.let(w.to_next, after), g.guard, self.next_vars)
+        return out
+
+    def terminal_sources(self, statuses: tuple[int, ...], after: Function,
+                         nominal_only: bool = False) -> dict[tuple[int, ...], Function]:
+        """Per choices: the configurations whose tick with those choices ends with a root
+        status in `statuses` in a world of `after` (a set of worlds)."""
+        w = self.worlds
+        out: dict[tuple[int, ...], Function] = {}
+        for mid, row in enumerate(self.table.branches):
+            here = w.memory(mid)
+            for b in row:
+                if b.status not in statuses or (nominal_only and any(b.choices)):
+                    continue
+                landing = w.bdd.let(w.assigned(b.set, b.clear), after) \
+                    if b.set | b.clear else after
+                source = b.guard & landing
+                if source != w.false:
+                    source &= here
+                    out[b.choices] = out.get(b.choices, w.false) | source
+        return out
+
+    def edges_by_choices(self) -> dict[tuple[int, ...], Function]:
+        """Per choices: the configurations that have a tick with those choices."""
+        w = self.worlds
+        out: dict[tuple[int, ...], Function] = {}
+        for mid, row in enumerate(self.table.branches):
+            here = w.memory(mid)
+            for b in row:
+                out[b.choices] = out.get(b.choices, w.false) | (b.guard & here)
+        return out
+
+
+def move_image(worlds: WorldVars, states: Function, groups: tuple[Group, ...]) -> Function:
+    """The states one move of `groups` (guards over x only) away from `states`."""
+    out = worlds.false
+    for g in groups:
+        step = and_exists(states, g.guard, set(worlds.names(g.set | g.clear)))
+        if step != worlds.false:
+            out |= step & worlds.cube(g.set, g.clear)
+    return out
+
+
+def move_preimage(worlds: WorldVars, states: Function, groups: tuple[Group, ...]) -> Function:
+    """The states with a move of `groups` into `states`."""
+    out = worlds.false
+    for g in groups:
+        after = worlds.bdd.let(worlds.assigned(g.set, g.clear), states) \
+            if g.set | g.clear else states
+        out |= g.guard & after
+    return out
+
+
+def world_moves(worlds: WorldVars, moves) -> tuple[Group, ...]:
+    """Groups of (pre_pos, pre_neg, add, delete) moves."""
+    return grouped(worlds, ((add, delete, worlds.cube(pos, neg))
+                            for pos, neg, add, delete in moves))
