@@ -26,6 +26,11 @@ def register(sub) -> None:
                    help="stop (exit 1, no verdict) after exploring N configurations")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="stop (exit 1, no verdict) after S seconds")
+    p.add_argument("--engine", choices=("explicit", "symbolic", "auto"), default="explicit",
+                   help="explicit: one configuration at a time (default); symbolic: sets of "
+                        "configurations as BDDs, for state spaces beyond enumeration "
+                        "(--max-configurations does not bound it); auto: explicit, then "
+                        "symbolic if the explicit search reaches its limit")
     p.set_defaults(run=run)
 
 
@@ -46,8 +51,8 @@ def format_step(number: int, step) -> str:
     return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
 
 
-def format_verification(result) -> str:
-    lines = [f"verdict: {result.verdict}",
+def format_verification(result, engine: str | None = None) -> str:
+    lines = [f"verdict: {result.verdict}"] + ([f"engine: {engine}"] if engine else []) + [
              f"regime: {result.regime.describe()}",
              f"configurations explored: {result.configurations} "
              f"({result.configurations_per_second:,.0f}/s)",
@@ -74,7 +79,8 @@ def run(args) -> int:
     from btsynth.io import write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
+    from btsynth.verify.symbolic.engines import verify_with
+    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS
 
     domain, tree_path = split_paths(args.paths)
     limit = args.max_configurations if args.max_configurations is not None \
@@ -85,10 +91,11 @@ def run(args) -> int:
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
-    result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
-                    timeout=args.timeout)
+    ran = verify_with(args.engine, task, tree, regime, max_configurations=limit,
+                      source=tree_path, timeout=args.timeout)
+    result = ran.verification
     if args.json:
-        write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
+        write_atomic(args.json, json.dumps(ran.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))
-    print(format_verification(result))
+    print(format_verification(result, ran.engine))
     return EXIT_OK if result.converges else EXIT_NEGATIVE

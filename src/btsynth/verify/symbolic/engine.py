@@ -82,7 +82,7 @@ class _Verification:
     def __init__(self, exe: Executable, task: GroundTask, regime: Regime,
                  deadline: float | None) -> None:
         self.exe, self.task, self.regime, self.deadline = exe, task, regime, deadline
-        self.worlds = w = WorldVars(len(task.atoms))
+        self.worlds = w = WorldVars(len(task.atoms), variable_order(task))
         self.tree = SymbolicTree(exe, w)
         self.table = memory_table(self.tree, deadline)
         w.add_memory(memory_bits(len(self.table.memories)))
@@ -99,15 +99,23 @@ class _Verification:
     # ------------------------------------------------------------------ world sets
 
     def _closure(self, seeds: Function, groups: tuple[Group, ...], backward: bool,
-                 doing: str) -> Function:
+                 doing: str, within: Function | None = None) -> Function:
+        """Everything `groups` lead to from `seeds` (forward), or that leads to them
+        (backward), within `within`. Chained: each group is applied to the set found so
+        far, so that few passes are needed (no layers are kept: none are asked for)."""
         w = self.worlds
-        found, frontier = seeds, seeds
-        while frontier != w.false:
-            self._check(doing)
-            step = (move_preimage if backward else move_image)(w, frontier, groups)
-            frontier = step & ~found
-            found |= frontier
-        return found
+        found = seeds
+        step = move_preimage if backward else move_image
+        while True:
+            before = found
+            for g in groups:
+                self._check(doing)
+                new = step(w, found, (g,))
+                if within is not None:
+                    new &= within
+                found |= new
+            if found == before:
+                return found
 
     def starts(self) -> Function:
         w, task = self.worlds, self.task
@@ -118,9 +126,20 @@ class _Verification:
             task, self.regime.failures, self.regime.with_disturbances))
         return self._closure(initial, moves, False, "enumerating the start states")
 
-    def recoverable(self) -> Function:
-        return self._closure(self.goal, world_moves(self.worlds, skill_moves(self.task)),
-                             True, "deciding recoverability")
+    def space(self, starts: Function) -> Function:
+        """Every world the closed loop can meet: the start worlds and what skills, failure
+        outcomes and disturbances lead to (closed under skill successes)."""
+        if self.regime.start == "all":
+            return starts
+        moves = world_moves(self.worlds, skill_moves(self.task) + other_moves(
+            self.task, self.regime.failures, self.regime.with_disturbances))
+        return self._closure(starts, moves, False, "enumerating the world states")
+
+    def recoverable(self, space: Function) -> Function:
+        """The worlds of `space` from which skill successes reach the goal (exact there:
+        `space` is closed under them)."""
+        return self._closure(self.goal & space, world_moves(self.worlds, skill_moves(self.task)),
+                             True, "deciding recoverability", space)
 
     # ------------------------------------------------------------------ R
 
@@ -188,7 +207,7 @@ class _Verification:
         w, model, task = self.worlds, self.model, self.task
         starts = self.starts()
         reached = self.reach(starts)
-        recoverable = self.recoverable()
+        recoverable = self.recoverable(self.space(starts))
         dead = model.terminal_sources((FAILURE,), recoverable)
         false_success = model.terminal_sources((SUCCESS,), ~self.goal)
         goal_ticks = _union(w, model.terminal_sources((SUCCESS,), self.goal, nominal_only=True))
@@ -366,6 +385,14 @@ class _Verification:
                f"reachable with the domain's skills, but the nominal continuation (every "
                f"action succeeds, no disturbance fires) never reaches goal-SUCCESS; {ending}")
         return Violation(LIVELOCK, self.worlds.count(livelocked), why, tuple(steps))
+
+
+def variable_order(task: GroundTask) -> list[int]:
+    """World bits in BDD order: atoms about the same objects next to each other (by their
+    arguments, then predicate), which keeps sets of world states small where facts about
+    one object constrain each other (one location, one holder)."""
+    atoms = task.atoms
+    return sorted(range(len(atoms)), key=lambda i: (atoms[i].args, atoms[i].predicate))
 
 
 def _after(branch: Branch, world: int) -> int:

@@ -24,7 +24,6 @@ from dataclasses import dataclass
 from btsynth.bt.control import FAILURE, RUNNING, SUCCESS
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.domain.model import Atom
-from btsynth.errors import InputError
 from btsynth.sim.tick import Executable
 from btsynth.task.ground import GroundSkill
 from btsynth.verify.symbolic.worlds import Function, WorldVars
@@ -33,7 +32,8 @@ Memory = tuple[int, ...]
 Key = tuple[Memory, int, int, tuple[int, ...]]  # memory, bits set, bits cleared, choices
 States = dict[Key, Function]
 NEVER = (-1, 0)  # a test that never holds
-_MAX_LOOPS = 64  # a decorator loop within one tick: attempts beyond this are an error
+_MAX_LOOPS = 4  # passes of a loop decorator in one tick: two ticks of its child, the
+# used-up attempts, the end
 
 
 @dataclass(frozen=True)
@@ -458,8 +458,7 @@ class _Loop(_Node):
                     else:
                         _add(following, _with_memory(key, _put(key[0], slot, count)), guard)
             current = following
-        raise InputError(f"a {'RetryUntilSuccessful' if self.stop_on == SUCCESS else 'Repeat'}"
-                         f" node loops more than {_MAX_LOOPS} times within one tick")
+        raise AssertionError("a loop decorator ticked its child more often than twice")
 
     def halt(self, memory):
         memory = _put(memory, self.slot, 0)
@@ -566,8 +565,7 @@ class SymbolicTree:
             return _Loop(slot, kids[0], FAILURE, _int_port(node, "num_cycles"))
         if kind == "KeepRunningUntilFailure":
             return _KeepRunningUntilFailure(slot, kids[0])
-        raise InputError(f"the symbolic engine does not support node {kind}"
-                         f"{' (' + node.name + ')' if node.name else ''}")
+        raise AssertionError(f"no symbolic semantics for the built-in node {kind}")
 
     def _condition(self, node: Node) -> tuple[int, int]:
         task = self.exe.task

@@ -8,7 +8,7 @@ configurations is then one BDD over the x and m variables. Counts are exact Pyth
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 import dd.cudd as cudd
 
@@ -18,11 +18,12 @@ Function = cudd.Function
 class WorldVars:
     """The BDD manager of one verification: world bits, memory bits, cubes, counts."""
 
-    def __init__(self, n_atoms: int) -> None:
+    def __init__(self, n_atoms: int, order: Sequence[int] | None = None) -> None:
         self.bdd = cudd.BDD()
+        self.bdd.configure(reordering=False)
         self.n_atoms = n_atoms
         self.x = tuple(f"x{i}" for i in range(n_atoms))
-        self.bdd.declare(*self.x)
+        self.bdd.declare(*(self.x[i] for i in (range(n_atoms) if order is None else order)))
         self.true, self.false = self.bdd.true, self.bdd.false
         self._cubes: dict[tuple[int, int], Function] = {}
         self.add_memory(0)

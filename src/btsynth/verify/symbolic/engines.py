@@ -1,0 +1,53 @@
+"""The choice of verification engine: explicit (one configuration at a time), symbolic
+(sets of configurations as BDDs), or auto.
+
+`auto` runs the explicit engine, which is faster on small state spaces, and switches to
+the symbolic one when the explicit search stops at its configuration limit (with the time
+that is left, when there is a time limit). Both engines give the same verdict, figures and
+shortest counterexample length; the result says which one ran.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from btsynth.bt.nodes import Node
+from btsynth.errors import InputError, LimitReached
+from btsynth.task.ground import GroundTask
+from btsynth.task.regime import Regime
+from btsynth.verify.symbolic.engine import verify_symbolic
+from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
+
+ENGINES = ("explicit", "symbolic", "auto")
+
+
+@dataclass(frozen=True)
+class EngineResult:
+    verification: Verification
+    engine: str  # the engine that gave the verdict: explicit | symbolic
+
+    def to_json(self) -> dict:
+        return {**self.verification.to_json(), "engine": self.engine}
+
+
+def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime = Regime(),
+                max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                source: str | None = None, timeout: float | None = None) -> EngineResult:
+    """Verify with `engine` (one of ENGINES). The configuration limit bounds the explicit
+    search only; the time limit bounds both (all of `auto` together)."""
+    if engine not in ENGINES:
+        raise InputError(f"engine must be one of {', '.join(ENGINES)}; found {engine!r}")
+    if engine == "symbolic":
+        return EngineResult(verify_symbolic(task, tree, regime, source, timeout), "symbolic")
+    began = time.monotonic()
+    try:
+        return EngineResult(verify(task, tree, regime, max_configurations, source, timeout),
+                            "explicit")
+    except LimitReached:
+        if engine == "explicit":
+            raise
+        remaining = None if timeout is None else timeout - (time.monotonic() - began)
+        if remaining is not None and remaining <= 0:
+            raise
+    return EngineResult(verify_symbolic(task, tree, regime, source, remaining), "symbolic")
