@@ -1,16 +1,22 @@
-"""Verifier speed: configurations per second and seconds, per domain and per size.
+"""Verifier speed: configurations per second and seconds, per domain and per size, for the
+explicit and the symbolic engine on the same rows.
 
     python benchmarks/verify.py                 # shipped domains, blocksworld 4-7 --from all
     python benchmarks/verify.py --blocks 4 5 6  # choose the blocksworld sizes
     python benchmarks/verify.py --repeat 3      # best of 3 runs per row
+    python benchmarks/verify.py --large 10 14   # then blocksworld 10..14 --from all, symbolic
+                                                # only, each within --large-timeout seconds
 
 Trees come from backward chaining (`btsynth generate --method backchain`), the fastest
 generator, so that the table measures the verifier (compiling the tree included). `seconds`
 is wall-clock, `cpu s` the CPU time of this process (steadier on a shared machine); the
 verifier is single-threaded. Each run starts after a garbage collection, so that no run
-pays for the garbage of the one before. Targets: >= 100,000 configurations/s on
-blocksworld with 7 blocks from all states, and blocksworld with 6 blocks from all states in
-under 10 s.
+pays for the garbage of the one before. A run that stops at a limit (configurations, time)
+shows the verdict "limit". Targets: explicit >= 100,000 configurations/s on blocksworld
+with 7 blocks from all states, and blocksworld with 6 blocks from all states in under
+10 s; symbolic within 3x of explicit on blocksworld with 7 blocks from all states, and
+blocksworld with 10 blocks from all states in at most 60 s. The household domain (when
+domains/household.yaml exists) has rows of its own, each within --large-timeout seconds.
 """
 
 from __future__ import annotations
@@ -28,18 +34,23 @@ sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from btsynth.domain.load import load_domain  # noqa: E402
+from btsynth.errors import LimitReached  # noqa: E402
 from btsynth.synth.generate import Request, generate  # noqa: E402
 from btsynth.task.ground import ground  # noqa: E402
 from btsynth.task.regime import regime_for  # noqa: E402
+from btsynth.verify.symbolic.engine import verify_symbolic  # noqa: E402
 from btsynth.verify.verifier import verify  # noqa: E402
 from tests.support.catalogue import ALL_DOMAINS, domain_id  # noqa: E402
 from tests.support.families import blocksworld, write_pair  # noqa: E402
+
+ENGINES = ("explicit", "symbolic")
 
 
 @dataclass(frozen=True)
 class Row:
     name: str
     start: str
+    engine: str
     verdict: str
     configurations: int
     world_states: int
@@ -55,54 +66,80 @@ class Row:
         return self.configurations / self.cpu_seconds if self.cpu_seconds > 0 else float("inf")
 
 
-def measure(name: str, paths: list[str], start: str, repeat: int) -> Row:
+def _run(engine: str, task, tree, regime, timeout: float | None):
+    if engine == "explicit":
+        return verify(task, tree, regime, timeout=timeout)
+    return verify_symbolic(task, tree, regime, timeout=timeout)
+
+
+def measure(name: str, paths: list[str], start: str, repeat: int,
+            engines: tuple[str, ...] = ENGINES, timeout: float | None = None):
+    """One row per engine, the best of `repeat` runs."""
     task = ground(load_domain(paths))
     tree = generate(task, Request(method="backchain")).tree
     regime = regime_for(task.spec, start)
-    best = None
-    for _ in range(repeat):
-        gc.collect()
-        began, cpu = time.perf_counter(), time.process_time()
-        result = verify(task, tree, regime)
-        seconds, cpu = time.perf_counter() - began, time.process_time() - cpu
-        if best is None or seconds < best[1]:
-            best = (result, seconds, cpu)
-    result, seconds, cpu = best
-    return Row(name, start, result.verdict, result.configurations, result.world_states, seconds,
-               cpu)
+    for engine in engines:
+        best = None
+        for _ in range(repeat):
+            gc.collect()
+            began, cpu = time.perf_counter(), time.process_time()
+            try:
+                result = _run(engine, task, tree, regime, timeout)
+            except LimitReached:
+                result = None
+            seconds, cpu = time.perf_counter() - began, time.process_time() - cpu
+            if best is None or seconds < best[1]:
+                best = (result, seconds, cpu)
+        result, seconds, cpu = best
+        if result is None:
+            yield Row(name, start, engine, "limit", 0, 0, seconds, cpu)
+        else:
+            yield Row(name, start, engine, result.verdict, result.configurations,
+                      result.world_states, seconds, cpu)
 
 
-def rows(blocks: list[int], repeat: int, directory: Path):
+def rows(blocks: list[int], large: list[int], large_timeout: float, repeat: int,
+         directory: Path):
     for paths in ALL_DOMAINS:
         for start in ("init", "all"):
-            yield measure(domain_id(paths), [str(p) for p in paths], start, repeat)
+            yield from measure(domain_id(paths), [str(p) for p in paths], start, repeat)
     for n in blocks:
         domain, problem = write_pair(blocksworld(n), directory / f"blocks{n}")
-        yield measure(f"blocksworld {n} blocks", [str(domain), str(problem)], "all", repeat)
+        yield from measure(f"blocksworld {n} blocks", [str(domain), str(problem)], "all",
+                           repeat)
+    household = ROOT / "domains" / "household.yaml"
+    if household.is_file():
+        for start in ("init", "all"):
+            yield from measure("household", [str(household)], start, 1,
+                               timeout=large_timeout)
+    for n in large:
+        domain, problem = write_pair(blocksworld(n), directory / f"blocks{n}")
+        found = list(measure(f"blocksworld {n} blocks", [str(domain), str(problem)], "all", 1,
+                             ("symbolic",), large_timeout))
+        yield from found
+        if found[-1].verdict == "limit":
+            return  # a larger size will not fit either
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--blocks", type=int, nargs="*", default=[4, 5, 6, 7])
     parser.add_argument("--repeat", type=int, default=1)
+    parser.add_argument("--large", type=int, nargs=2, default=None, metavar=("FROM", "TO"),
+                        help="blocksworld sizes FROM..TO from all states, symbolic only")
+    parser.add_argument("--large-timeout", type=float, default=60.0, metavar="S")
     args = parser.parse_args(argv)
-    header = f"{'domain':<28} {'from':<5} {'verdict':<18} {'configs':>9} {'states':>8} " \
-             f"{'seconds':>8} {'cpu s':>7} {'configs/s':>10} {'per cpu s':>10}"
+    large = list(range(args.large[0], args.large[1] + 1)) if args.large else []
+    header = f"{'domain':<24} {'from':<5} {'engine':<9} {'verdict':<18} {'configs':>14} " \
+             f"{'states':>12} {'seconds':>8} {'cpu s':>7} {'configs/s':>12} {'per cpu s':>12}"
     print(header)
     print("-" * len(header))
-    total_configs, total_seconds, total_cpu = 0, 0.0, 0.0
     with tempfile.TemporaryDirectory() as tmp:
-        for row in rows(args.blocks, args.repeat, Path(tmp)):
-            total_configs += row.configurations
-            total_seconds += row.seconds
-            total_cpu += row.cpu_seconds
-            print(f"{row.name:<28} {row.start:<5} {row.verdict:<18} {row.configurations:>9} "
-                  f"{row.world_states:>8} {row.seconds:>8.3f} {row.cpu_seconds:>7.3f} "
-                  f"{row.rate:>10,.0f} {row.cpu_rate:>10,.0f}", flush=True)
-    print("-" * len(header))
-    print(f"{'all rows':<53} {total_configs:>9} {'':>8} {total_seconds:>8.3f} "
-          f"{total_cpu:>7.3f} {total_configs / total_seconds:>10,.0f} "
-          f"{total_configs / total_cpu:>10,.0f}")
+        for row in rows(args.blocks, large, args.large_timeout, args.repeat, Path(tmp)):
+            print(f"{row.name:<24} {row.start:<5} {row.engine:<9} {row.verdict:<18} "
+                  f"{row.configurations:>14} {row.world_states:>12} {row.seconds:>8.3f} "
+                  f"{row.cpu_seconds:>7.3f} {row.rate:>12,.0f} {row.cpu_rate:>12,.0f}",
+                  flush=True)
     return 0
 
 

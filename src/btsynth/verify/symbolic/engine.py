@@ -58,12 +58,13 @@ from btsynth.verify.verifier import (
 _LASSO_LIMIT = 200
 
 
-def verify_symbolic(task: GroundTask, tree: Node, regime: Regime = Regime(),
+def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
                     source: str | None = None, timeout: float | None = None) -> Verification:
     """`verifier.verify` computed symbolically: the same verdict, figures and shortest
     counterexample length, for state spaces far beyond enumeration. LimitReached after
     `timeout` seconds (no verdict is claimed)."""
     began = time.perf_counter()
+    regime = Regime() if regime is None else regime
     deadline = None if timeout is None else time.monotonic() + timeout
     exe = compile_tree(tree, task, regime.failures, source)
     result = _Verification(exe, task, regime, deadline).run()
@@ -160,14 +161,15 @@ class _Verification:
             self.layers.append((f0, f1))
 
     def nominal_good(self, goal_ticks: Function, reached: Function) -> tuple[Function, int | None]:
-        """(configurations whose nominal continuation reaches goal-SUCCESS, the most
-        nominal ticks that takes from a configuration of `reached`)."""
+        """(the configurations of `reached` whose nominal continuation reaches
+        goal-SUCCESS, the most nominal ticks that takes from one of them)."""
         w, model = self.worlds, self.model
+        goal_ticks &= reached  # R is closed under ticks: its nominal runs stay in R
         good, frontier, k = goal_ticks, goal_ticks, 1
         worst = 1 if goal_ticks & reached != w.false else None
         while frontier != w.false:
             self._check("deciding nominal convergence")
-            frontier = model.tick_preimage(frontier, model.nominal) & ~good
+            frontier = model.tick_preimage(frontier, model.nominal) & reached & ~good
             k += 1
             if frontier & reached != w.false:
                 worst = k
@@ -188,18 +190,6 @@ class _Verification:
             d0 = ticked & ~b0
             b1, b0 = b1 | d1, b0 | d0
         return b0
-
-    def acyclic(self, reached: Function) -> bool:
-        """Whether the tick graph on `reached` has no cycle (greatest fixpoint of the
-        configurations with a tick successor among themselves is empty)."""
-        w, model = self.worlds, self.model
-        cyclic = reached
-        while True:
-            self._check("looking for cycles")
-            smaller = cyclic & model.tick_preimage(cyclic, model.ticks)
-            if smaller == cyclic:
-                return cyclic == w.false
-            cyclic = smaller
 
     # ------------------------------------------------------------------ the verdict
 
@@ -242,7 +232,7 @@ class _Verification:
             unrecoverable_states=w.count(unrecoverable, memory=False),
             unrecoverable_examples=tuple(task.describe(s) for s in w.smallest(unrecoverable, 5)),
             tick_edges=sum(w.count(reached & e) for e in model.edges_by_choices().values()),
-            acyclic=self.acyclic(reached) if converges else None)
+            acyclic=None)  # not computed: the worst case counts nominal ticks
 
     def failure_worlds(self, reached: Function) -> Function:
         """The worlds in which a tick from `reached` ends with root FAILURE."""
@@ -303,19 +293,19 @@ class _Verification:
     def running_branch(self, world: int, memory: int, world_after: int,
                        memory_after: int) -> Branch:
         row, targets = self.table.branches[memory], self.table.targets[memory]
-        for b, target in zip(row, targets):
+        for b, target in zip(row, targets, strict=True):
             if target == memory_after and _after(b, world) == world_after and \
                     self.worlds.holds(b.guard, world):
                 return b
         raise AssertionError("no tick branch between two consecutive configurations")
 
-    def replay(self, events) -> tuple[list[Step], int, object]:
+    def replay(self, events) -> tuple[list[Step], int, tuple]:
         """The events as Steps, re-enacted in the explicit tick function; the world and the
         explicit memory after them."""
         exe, task = self.exe, self.task
         memory = exe.initial_memory
         steps: list[Step] = []
-        world = events[0][1] if events else None
+        world: int = events[0][1] if events else -1
         for event, before, data in events:
             if before != world:
                 raise AssertionError("the explicit tick disagrees with the symbolic one")

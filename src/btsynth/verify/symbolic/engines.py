@@ -31,11 +31,12 @@ class EngineResult:
         return {**self.verification.to_json(), "engine": self.engine}
 
 
-def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime = Regime(),
+def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime | None = None,
                 max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
                 source: str | None = None, timeout: float | None = None) -> EngineResult:
     """Verify with `engine` (one of ENGINES). The configuration limit bounds the explicit
     search only; the time limit bounds both (all of `auto` together)."""
+    regime = Regime() if regime is None else regime
     if engine not in ENGINES:
         raise InputError(f"engine must be one of {', '.join(ENGINES)}; found {engine!r}")
     if engine == "symbolic":

@@ -18,12 +18,10 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from dd.cudd import and_exists
-
 from btsynth.bt.control import RUNNING
 from btsynth.errors import LimitReached
 from btsynth.verify.symbolic.tick import Branch, Memory, SymbolicTree
-from btsynth.verify.symbolic.worlds import Function, WorldVars
+from btsynth.verify.symbolic.worlds import Function, WorldVars, and_exists
 
 
 @dataclass(frozen=True)
@@ -95,9 +93,9 @@ class Model:
         self.worlds = worlds
         self.table = table
         moves, nominal = [], []
-        for mid, (row, target_row) in enumerate(zip(table.branches, table.targets)):
+        for mid, (row, target_row) in enumerate(zip(table.branches, table.targets, strict=True)):
             here = worlds.memory(mid)
-            for b, target in zip(row, target_row):
+            for b, target in zip(row, target_row, strict=True):
                 if b.status == RUNNING:
                     move = (b.set, b.clear, b.guard & here & worlds.memory(target, after=True))
                     moves.append(move)
@@ -113,15 +111,15 @@ class Model:
     def tick_image(self, configs: Function, groups: tuple[Group, ...]) -> Function:
         """The configurations one tick (RUNNING) away from `configs`."""
         w = self.worlds
-        out = w.false
         if configs == w.false:
-            return out
+            return w.false
+        out = w.false  # over x and the memory after (n), renamed to m once at the end
         for g in groups:
             qvars = set(w.names(g.set | g.clear)) | self.memory_vars
             step = and_exists(configs, g.guard, qvars)
             if step != w.false:
-                out |= w.bdd.let(w.to_current, step) & w.cube(g.set, g.clear)
-        return out
+                out |= step & w.cube(g.set, g.clear)
+        return w.bdd.let(w.to_current, out)
 
     def tick_preimage(self, configs: Function, groups: tuple[Group, ...]) -> Function:
         """The configurations with a tick (RUNNING) into `configs`."""
@@ -129,12 +127,12 @@ class Model:
         out = w.false
         if configs == w.false:
             return out
+        after_next = w.bdd.let(w.to_next, configs)  # the memory after, in the n bits
         for g in groups:
-            after = w.bdd.let(w.assigned(g.set, g.clear), configs) if g.set | g.clear \
-                else configs
-            if after == w.false:
-                continue
-            out |= and_exists(w.bdd.let(w.to_next, after), g.guard, self.next_vars)
+            after = w.bdd.let(w.assigned(g.set, g.clear), after_next) if g.set | g.clear \
+                else after_next
+            if after != w.false:
+                out |= and_exists(after, g.guard, self.next_vars)
         return out
 
     def terminal_sources(self, statuses: tuple[int, ...], after: Function,

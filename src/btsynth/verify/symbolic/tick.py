@@ -138,13 +138,13 @@ class _Action(_Node):
     """A world action (`btsynth.sim.tick`): slot (progress << 1) | 1 while RUNNING."""
 
     def __init__(self, slot: int, skill: GroundSkill | None, outcomes) -> None:
-        self.slot = slot
+        self.slot = self.own_slot = slot
         self.skill = skill
         self.outcomes = outcomes  # (add, delete, status) per outcome, success first
 
     def tick(self, states, ctx):
         results = _empty()
-        skill, slot = self.skill, self.slot
+        skill, slot = self.skill, self.own_slot
         if skill is None:  # the ground skill does not exist: it fails at start
             results.failure.update(states)
             return results
@@ -179,7 +179,7 @@ class _Action(_Node):
         return results
 
     def halt(self, memory):
-        return _put(memory, self.slot, 0)
+        return _put(memory, self.own_slot, 0)
 
 
 class _Map(_Node):
@@ -340,12 +340,13 @@ class _Parallel(_Node):
 
     def __init__(self, slot: int, kids: tuple[_Node, ...], need_success: int,
                  need_failure: int) -> None:
-        self.slot, self.kids = slot, kids
+        self.slot = self.own_slot = slot
+        self.kids = kids
         self.need_success, self.need_failure = need_success, need_failure
 
     def _finished(self, memory: Memory) -> tuple[int, int]:
         n = len(self.kids)
-        v = memory[self.slot]
+        v = memory[self.own_slot]
         return (v >> 1) & ((1 << n) - 1), v >> (n + 1)
 
     def _halt_unfinished(self, memory: Memory, unfinished: int) -> Memory:

@@ -9,10 +9,12 @@ configurations is then one BDD over the x and m variables. Counts are exact Pyth
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from typing import Any, TypeAlias
 
-import dd.cudd as cudd
+import dd.cudd as cudd  # type: ignore[import-not-found]  # compiled, no type information
 
-Function = cudd.Function
+Function: TypeAlias = Any  # dd.cudd.Function: a BDD node (&, |, ~, ==; low, high, level)
+and_exists = cudd.and_exists  # (u, v, qvars) -> exists qvars: u and v
 
 
 class WorldVars:
@@ -34,10 +36,11 @@ class WorldVars:
         self.memory_bits = memory_bits
         self.m = tuple(f"m{j}" for j in range(memory_bits))
         self.n = tuple(f"n{j}" for j in range(memory_bits))
-        for level, name in enumerate(name for pair in zip(self.m, self.n) for name in pair):
+        pairs = zip(self.m, self.n, strict=True)
+        for level, name in enumerate(name for pair in pairs for name in pair):
             self.bdd.insert_var(name, level)
-        self.to_next = dict(zip(self.m, self.n))
-        self.to_current = dict(zip(self.n, self.m))
+        self.to_next = dict(zip(self.m, self.n, strict=True))
+        self.to_current = dict(zip(self.n, self.m, strict=True))
         self._memories: dict[tuple[int, bool], Function] = {}
 
     # ------------------------------------------------------------------ building
