@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-from btsynth.domain.model import EQUALITY, Atom, Literal, Where
+from btsynth.domain.model import ANY, EQUALITY, Atom, Literal, Where
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, YNode
 from btsynth.errors import InputError
 
@@ -18,6 +18,8 @@ _LITERAL = re.compile(
     r"(?P<name>=|[A-Za-z][A-Za-z0-9_\-]*)\s*"
     r"(?:\((?P<args>[^()]*)\))?\s*")
 _ARG = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*")
+_INEQUALITY = re.compile(r"\s*(?P<left>[A-Za-z][A-Za-z0-9_\-]*)\s*!=\s*"
+                         r"(?P<right>[A-Za-z][A-Za-z0-9_\-]*)\s*")
 
 
 def literal_texts(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...]:
@@ -84,7 +86,17 @@ def _split_string(node: YNode) -> tuple[tuple[str, Where], ...]:
 
 
 def parse_literal(text: str, where: Where) -> Literal:
-    """`name(a, b)`, `name`, `not name(...)`, `=(x, y)`, `not =(x, y)` -> Literal."""
+    """`name(a, b)`, `name`, `not name(...)`, `=(x, y)`, `not =(x, y)`, `x != y` -> Literal.
+
+    An argument may be `_` (every object of the predicate parameter's type); the vocabulary
+    check allows it only where it means something (deletes)."""
+    inequality = _INEQUALITY.fullmatch(text)
+    if inequality is not None:
+        return Literal(Atom(EQUALITY, (inequality.group("left"), inequality.group("right"))),
+                       positive=False, where=where)
+    if "!=" in text:
+        raise InputError(f"expected 'x != y' with two parameter or object names, found"
+                         f" '{text}'", where.file, where.line, where.column)
     match = _LITERAL.fullmatch(text)
     if match is None:
         raise InputError(f"expected an atom like 'name(arg, ...)' or 'not name(...)',"
@@ -94,10 +106,13 @@ def parse_literal(text: str, where: Where) -> Literal:
     if args_text is not None and args_text.strip():
         args = tuple(a.strip() for a in args_text.split(","))
         for arg in args:
-            if _ARG.fullmatch(arg) is None:
+            if arg != ANY and _ARG.fullmatch(arg) is None:
                 raise InputError(f"expected a parameter or object name as argument of"
                                  f" '{name}', found '{arg}' in '{text}'",
                                  where.file, where.line, where.column)
+    if name == EQUALITY and ANY in args:
+        raise InputError(f"'_' is not allowed in an equality, found '{text}'",
+                         where.file, where.line, where.column)
     if name == EQUALITY and len(args) != 2:
         raise InputError(f"expected two arguments to '=', found {len(args)} in '{text}'",
                          where.file, where.line, where.column)

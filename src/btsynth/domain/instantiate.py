@@ -1,16 +1,18 @@
 """Instantiating lifted skills and disturbances over typed objects (the first half of
 grounding; `btsynth.task.ground` numbers atoms, folds statics and prunes by reachability).
 
-Two parameters may take the same object. Preconditions on static predicates (no skill,
+Two parameters may take the same object. A delete with `_` arguments is expanded over every
+object of the predicate parameter's type. Preconditions on static predicates (no skill,
 failure or disturbance changes them) and equality literals are decided during enumeration,
 as soon as their arguments are bound, so impossible instances are never built.
 """
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
-from btsynth.domain.model import EQUALITY, Atom, Literal, Parameter, Spec
+from btsynth.domain.model import ANY, EQUALITY, Atom, Literal, Parameter, Spec
 from btsynth.domain.vocabulary import Vocabulary
 from btsynth.errors import LimitReached
 
@@ -94,8 +96,8 @@ def _instances(order, name, parameters: tuple[Parameter, ...], preconditions, ef
         if set(pos) & set(neg):
             continue  # asks for an atom and its negation: never applicable
         found.append(Instance(order, name, tuple(binding[n] for n in names), pos, neg,
-                              _effects(effects, binding),
-                              tuple(_effects(e, binding) for e in failure_effects)))
+                              _effects(effects, binding, vocabulary),
+                              tuple(_effects(e, binding, vocabulary) for e in failure_effects)))
     return sorted(found, key=lambda i: i.args)
 
 
@@ -141,9 +143,22 @@ def _ground(atom: Atom, binding: dict[str, str]) -> Atom:
     return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))
 
 
-def _effects(effects: tuple[Literal, ...], binding: dict[str, str]) -> GroundEffects:
-    """Ground add and delete lists; when two parameters alias one object and an atom is both
-    added and deleted, the add wins (PDDL semantics: deletes first, then adds)."""
+def _effects(effects: tuple[Literal, ...], binding: dict[str, str],
+             vocabulary: Vocabulary) -> GroundEffects:
+    """Ground add and delete lists; when two parameters alias one object, or a `_` delete
+    covers an added atom, the add wins (PDDL semantics: deletes first, then adds)."""
     add = {_ground(l.atom, binding) for l in effects if l.positive}
-    delete = {_ground(l.atom, binding) for l in effects if not l.positive} - add
+    delete = {atom for l in effects if not l.positive
+              for atom in expand_any(_ground(l.atom, binding), vocabulary)} - add
     return GroundEffects(tuple(sorted(add)), tuple(sorted(delete)))
+
+
+def expand_any(atom: Atom, vocabulary: Vocabulary) -> tuple[Atom, ...]:
+    """The atom with every `_` argument replaced by each object of the parameter's type."""
+    if ANY not in atom.args:
+        return (atom,)
+    predicate = vocabulary.find_predicate(atom.predicate)
+    assert predicate is not None  # the readers checked every literal's predicate
+    choices = [vocabulary.objects_of(formal.type) if arg == ANY else (arg,)
+               for arg, formal in zip(atom.args, predicate.parameters)]
+    return tuple(Atom(atom.predicate, args) for args in itertools.product(*choices))

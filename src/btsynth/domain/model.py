@@ -11,6 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 EQUALITY = "="  # predicate name of the built-in equality literal (PDDL `(= ?x ?y)`)
+# An effect argument that stands for every object of the predicate parameter's type:
+# `not near(r, _)` deletes near(r, y) for every y (PDDL `(forall (?y - t) (not (near ?r ?y)))`).
+ANY = "_"
 
 
 @dataclass(frozen=True)
@@ -43,7 +46,14 @@ class Literal:
     where: Where | None = field(default=None, compare=False, hash=False)
 
     def __str__(self) -> str:
+        if self.atom.predicate == EQUALITY and not self.positive:
+            return f"{self.atom.args[0]} != {self.atom.args[1]}"
         return str(self.atom) if self.positive else f"not {self.atom}"
+
+    @property
+    def quantified(self) -> bool:
+        """Whether some argument is `_` (every object of the parameter's type)."""
+        return ANY in self.atom.args
 
 
 @dataclass(frozen=True)
@@ -127,6 +137,15 @@ class ObjectDecl:
 
 
 @dataclass(frozen=True)
+class Task:
+    """One goal of a domain's task list: `tasks: [{name: ..., goal: [...]}, ...]`."""
+
+    name: str
+    goal: tuple[Literal, ...]
+    where: Where | None = field(default=None, compare=False, hash=False)
+
+
+@dataclass(frozen=True)
 class Spec:
     domain: str
     source: str  # the file it was read from (the YAML file, or the PDDL problem file)
@@ -140,6 +159,7 @@ class Spec:
     disturbances: tuple[Disturbance, ...] = ()
     verify: VerifyRegime | None = None
     problem: str = ""  # problem name (PDDL problem name, or the domain name for YAML)
+    tasks: tuple[Task, ...] = ()  # further goals over the same world (YAML `tasks:`)
 
     def predicate(self, name: str) -> Predicate:
         for p in self.predicates:

@@ -1,7 +1,8 @@
 """Spec <-> unified_planning Problem.
 
 `to_problem(spec)` builds a plain STRIPS problem (typed objects, boolean fluents,
-instantaneous actions, initial state, goals) any UP planner engine can solve; durations,
+instantaneous actions, initial state, goals; a `_` delete becomes a `forall` effect) any UP
+planner engine can solve; durations,
 costs, failures, contingencies and disturbances stay in the Spec. `from_problem` reads a UP
 problem back into a Spec and refuses, by name, every feature btsynth does not model.
 
@@ -16,10 +17,11 @@ import warnings
 from collections import OrderedDict
 
 from unified_planning.environment import Environment, get_environment
-from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
+from unified_planning.model import Fluent, InstantaneousAction, Object, Problem, Variable
 from unified_planning.model.fnode import FNode
 
 from btsynth.domain.model import (
+    ANY,
     EQUALITY,
     Atom,
     Literal,
@@ -35,7 +37,7 @@ from btsynth.domain.names import node_id_of
 from btsynth.errors import InputError
 
 ALLOWED_FEATURES = frozenset({"ACTION_BASED", "FLAT_TYPING", "HIERARCHICAL_TYPING",
-                              "NEGATIVE_CONDITIONS", "EQUALITIES"})
+                              "NEGATIVE_CONDITIONS", "EQUALITIES", "FORALL_EFFECTS"})
 
 # UP problem-kind feature -> what a user calls it
 FEATURE_NAMES = {
@@ -136,9 +138,24 @@ def _action(skill: Skill, types, objects, fluents, env) -> InstantaneousAction:
         action.add_precondition(_expression(literal, params, objects, fluents, env))
     for literal in skill.effects:
         atom = literal.atom
-        args = [params.get(a) or objects[a] for a in atom.args]
-        action.add_effect(fluents[atom.predicate](*args), literal.positive)
+        fluent = fluents[atom.predicate]
+        variables = [Variable(_free_name(fluent.signature[i].name, skill), fluent.signature[i].type,
+                              env)
+                     for i, a in enumerate(atom.args) if a == ANY]
+        quantified = iter(variables)
+        args = [next(quantified) if a == ANY else params.get(a) or objects[a]
+                for a in atom.args]
+        action.add_effect(fluent(*args), literal.positive, forall=variables)
     return action
+
+
+def _free_name(name: str, skill: Skill) -> str:
+    """A name for a quantified variable that no parameter of the skill has."""
+    taken = {p.name for p in skill.parameters}
+    candidate, n = name, 1
+    while candidate in taken:
+        candidate, n = f"{name}_{n}", n + 1
+    return candidate
 
 
 def _expression(literal: Literal, params, objects, fluents, env) -> FNode:
@@ -219,8 +236,8 @@ def _skill(action, where: Where | None, source: str) -> Skill:
             raise InputError(f"conditional effects are not supported (action"
                              f" '{action.name}')", source, line)
         if effect.is_forall():
-            raise InputError(f"quantified effects (forall) are not supported (action"
-                             f" '{action.name}')", source, line)
+            effects.append(_forall_delete(action.name, effect, source, where))
+            continue
         if not effect.is_assignment() or not effect.value.is_bool_constant():
             raise InputError(f"only add and delete effects are supported; action"
                              f" '{action.name}' has '{effect}'", source, line)
@@ -232,6 +249,33 @@ def _skill(action, where: Where | None, source: str) -> Skill:
             raise InputError(f"the effects of action '{action.name}' both add and delete"
                              f" '{literal.atom}'", source, line)
     return Skill(action.name, params, pre, tuple(effects), node_id_of(action.name), where=where)
+
+
+def _forall_delete(action: str, effect, source: str, where: Where | None) -> Literal:
+    """`(forall (?y - t) (not (p ?x ?y)))` -> `not p(x, _)`: each quantified variable is one
+    argument, of the predicate parameter's own type (anything else has no `_` form)."""
+    line = where.line if where else None
+    if not effect.is_assignment() or not effect.value.is_false():
+        raise InputError(f"only deletes may be quantified (forall (...) (not ...)); action"
+                         f" '{action}' has '{effect}'", source, line)
+    fluent = effect.fluent.fluent()
+    variables = {v.name: v for v in effect.forall}
+    args: list[str] = []
+    for position, arg in enumerate(effect.fluent.args):
+        if arg.is_variable_exp() and arg.variable().name in variables:
+            variable = variables.pop(arg.variable().name)
+            formal = fluent.signature[position]
+            if variable.type != formal.type:
+                raise InputError(f"forall over ?{variable.name} - {variable.type} in action"
+                                 f" '{action}': only a variable of the predicate's own type"
+                                 f" '{formal.type}' is supported", source, line)
+            args.append(ANY)
+        else:
+            args.append(_argument(arg, source, where))
+    if variables:
+        raise InputError(f"forall variable ?{sorted(variables)[0]} of action '{action}' must"
+                         f" be an argument of the deleted atom, once", source, line)
+    return Literal(Atom(fluent.name, tuple(args)), False, where=where)
 
 
 def _literals(expression: FNode, source: str, where: Where | None) -> tuple[Literal, ...]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from btsynth.domain.model import (
+    ANY,
     EQUALITY,
     Literal,
     ObjectDecl,
@@ -69,10 +70,16 @@ class Vocabulary:
         return type_name
 
     def check_literal(self, literal: Literal, parameters: tuple[Parameter, ...], what: str,
-                      allow_equality: bool) -> Literal:
-        """`literal` if its predicate exists, arity matches and every argument fits."""
+                      allow_equality: bool, allow_any: bool = False) -> Literal:
+        """`literal` if its predicate exists, arity matches and every argument fits.
+
+        `allow_any`: a delete may have `_` arguments (every object of the parameter's type)."""
         where = literal.where
         atom = literal.atom
+        if ANY in atom.args and not (allow_any and not literal.positive):
+            found = f"the add '{literal}'" if allow_any else f"'{literal}'"
+            raise InputError(f"'_' (every object) is only allowed in deletes, like"
+                             f" 'not near(r, _)'; found {found} in {what}", *_at(where))
         if atom.predicate == EQUALITY:
             if not allow_equality:
                 raise InputError(f"equality '{literal}' is only allowed in preconditions;"
@@ -90,6 +97,8 @@ class Vocabulary:
                              f" {len(predicate.parameters)} argument(s)"
                              f" ({_signature(predicate)}), found {len(atom.args)}", *_at(where))
         for arg, formal in zip(atom.args, predicate.parameters):
+            if arg == ANY:
+                continue
             actual = self._argument_type(arg, parameters, literal, what)
             if not self.is_subtype(actual, formal.type):
                 raise InputError(f"argument '{arg}' of '{literal}' ({what}) has type '{actual}';"

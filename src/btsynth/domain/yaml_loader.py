@@ -10,6 +10,7 @@ from btsynth.domain.model import Spec
 from btsynth.domain.names import check_name
 from btsynth.domain.pddl_loader import load_pddl
 from btsynth.domain.source import read_text
+from btsynth.domain.tasks import read_tasks
 from btsynth.domain.vocabulary import Vocabulary
 from btsynth.domain.yaml_skills import (
     OVERLAY_SKILL_KEYS,
@@ -30,7 +31,7 @@ from btsynth.domain.yaml_world import (
 from btsynth.errors import InputError
 
 TOP_KEYS = ("domain", "types", "objects", "predicates", "skills", "initial", "goal",
-            "contingencies", "disturbances", "verify", "pddl")
+            "contingencies", "disturbances", "verify", "pddl", "tasks")
 REQUIRED_KEYS = ("domain", "predicates", "skills", "initial", "goal")
 PDDL_MODE_KEYS = ("pddl", "domain", "predicates", "skills", "contingencies", "disturbances",
                   "verify")
@@ -53,7 +54,8 @@ def load_yaml(path: str) -> Spec:
         goal=read_ground_literals(root.get("goal"), "goal", vocabulary, required=True),
         contingencies=read_contingencies(root.get("contingencies"), vocabulary),
         disturbances=read_disturbances(root.get("disturbances"), vocabulary),
-        verify=read_verify(root.get("verify")), problem=domain)
+        verify=read_verify(root.get("verify")), problem=domain,
+        tasks=read_tasks(root.get("tasks"), vocabulary))
 
 
 def _root(path: str) -> YNode:

@@ -84,17 +84,21 @@ def read_failures(node: YNode, what: str, params: tuple[Parameter, ...],
 
 
 def read_lifted(node: YNode | None, what: str, params: tuple[Parameter, ...],
-                vocabulary: Vocabulary, allow_equality: bool) -> tuple[Literal, ...]:
+                vocabulary: Vocabulary, allow_equality: bool,
+                allow_any: bool = False) -> tuple[Literal, ...]:
     literals = unique(parse_literals(node, what))
     for literal in literals:
-        vocabulary.check_literal(literal, params, what, allow_equality)
+        vocabulary.check_literal(literal, params, what, allow_equality, allow_any)
     return literals
 
 
 def read_effects(node: YNode | None, what: str, params: tuple[Parameter, ...],
                  vocabulary: Vocabulary, owner: Where) -> tuple[Literal, ...]:
-    """Effects; adding and deleting the same atom is an error at the owner's line."""
-    effects = read_lifted(node, what, params, vocabulary, allow_equality=False)
+    """Effects; adding and deleting the same atom is an error at the owner's line. A delete
+    may have `_` arguments: `not near(r, _)` deletes near(r, y) for every object y of the
+    parameter's type (an add of the same skill wins over it, as in PDDL)."""
+    effects = read_lifted(node, what, params, vocabulary, allow_equality=False,
+                          allow_any=True)
     added = {l.atom for l in effects if l.positive}
     for literal in effects:
         if not literal.positive and literal.atom in added:

@@ -207,6 +207,18 @@ def ground(spec: Spec) -> GroundTask:
     return _replace(task, goal_pos=goal[0], goal_neg=goal[1], contingencies=contingencies)
 
 
+def retarget(task: GroundTask, spec: Spec) -> GroundTask:
+    """The ground task of `spec`, a spec that differs from `task.spec` in its goal only (a
+    task of its task list, `btsynth.domain.tasks.select_task`): atoms, skills and the initial
+    state are kept; only the goal masks are computed again."""
+    goal = task.literals_mask(spec.goal)
+    if goal is None:
+        return dataclasses.replace(task, spec=spec, goal_pos=0, goal_neg=0,
+                                   goal_impossible=True)
+    return dataclasses.replace(task, spec=spec, goal_pos=goal[0], goal_neg=goal[1],
+                               goal_impossible=False)
+
+
 def _replace(task: GroundTask, **changes) -> GroundTask:
     return dataclasses.replace(task, index=None, **changes)
 

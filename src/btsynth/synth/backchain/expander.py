@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from btsynth.bt.nodes import depth, size
 from btsynth.errors import InputError, LimitReached, NoTreeError
 from btsynth.synth.backchain import ppa_tree, regression
+from btsynth.synth.backchain.analysis import WorldAnalysis, analysis_for
 from btsynth.synth.backchain.contingency import (
     Policy,
     Recovery,
@@ -40,7 +41,6 @@ from btsynth.synth.backchain.contingency import (
 from btsynth.synth.backchain.literals import (
     FAILURE_REGIMES,
     GLit,
-    achievers,
     lit_holds,
     skill_preconditions,
 )
@@ -62,9 +62,8 @@ from btsynth.synth.backchain.reachability import (
     Mutexes,
     conjunction_cost,
     goal_reachable,
-    mutexes,
-    relaxed_costs,
 )
+from btsynth.synth.backchain.relevance import relevant_skills
 from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
 
@@ -72,6 +71,9 @@ DEFAULT_MAX_NODES = 500_000
 RECOVERABILITY_STATES = 20_000  # exact search size for deciding that a state is unrecoverable
 DISTURBANCE_REGIMES = ("none", "declared")
 UNREACHABLE = "goal unreachable from the initial state (proven)"
+# Atom-level chaining ranks alternatives by a delete relaxation over every ground skill in
+# each state it expands; above this many ground skills it is not tried.
+ATOM_LEVEL_SKILLS = 1000
 
 
 @dataclass(frozen=True)
@@ -100,9 +102,10 @@ class _Recoverability:
     RECOVERABILITY_STATES states). A state it cannot decide counts as recoverable, so the
     tree is never excused without proof. Answers are remembered."""
 
-    def __init__(self, task: GroundTask, budget: Budget):
+    def __init__(self, task: GroundTask, budget: Budget, analysis: WorldAnalysis):
         self.task = task
         self.budget = budget
+        self.analysis = analysis
         self.known: dict[int, bool] = {}
 
     def __call__(self, state: int) -> bool:
@@ -111,7 +114,7 @@ class _Recoverability:
         return self.known[state]
 
     def _decide(self, state: int) -> bool:
-        costs = relaxed_costs(self.task, state)
+        costs = self.analysis.costs_from(state)
         if any(costs[i] == INF for i in range(len(self.task.atoms)) if self.task.goal_pos >> i & 1):
             return False
         search = Budget(RECOVERABILITY_STATES, self.budget.timeout)
@@ -220,7 +223,7 @@ def _goal_literals(task: GroundTask) -> tuple[GLit, ...]:
     return tuple(out)
 
 
-def _alternatives(task: GroundTask, failed: Failed, mutex: Mutexes,
+def _alternatives(task: GroundTask, failed: Failed, mutex: Mutexes, analysis: WorldAnalysis,
                   state: int | None = None) -> tuple[Alt, ...]:
     """The PPA alternatives for a failed condition, most promising first.
 
@@ -232,9 +235,10 @@ def _alternatives(task: GroundTask, failed: Failed, mutex: Mutexes,
     disturbance may make them the right choice.
     """
     blocked = set(failed.ancestors) | {failed.lit}
-    costs = relaxed_costs(task, state) if state is not None else None
+    costs = analysis.costs_from(state) if state is not None else None
     ranked = []
-    for k in achievers(task, failed.lit):
+    found = analysis.achievers_of(*failed.lit)
+    for k in sorted(found, key=lambda k: (task.skills[k].cost, k)):
         skill = task.skills[k]
         pres = skill_preconditions(task, skill)
         if any(p in blocked for p in pres) or not mutex.consistent(skill.pre_pos, skill.pre_neg):
@@ -246,20 +250,21 @@ def _alternatives(task: GroundTask, failed: Failed, mutex: Mutexes,
 
 
 def chain_atoms(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes,
-                recoveries: tuple[Recovery, ...], recoverable: _Recoverability) -> Mission:
+                recoveries: tuple[Recovery, ...], recoverable: _Recoverability,
+                analysis: WorldAnalysis) -> Mission:
     """PA-BT: grow the mission until the closed loop has no problem left."""
     mission: Mission = tuple(Cond(lit) for lit in _goal_literals(task))
     tried = {mission}
 
     def expandable(failed: tuple[Failed, ...]) -> bool:
-        return any(_alternatives(task, f, mutex) for f in failed)
+        return any(_alternatives(task, f, mutex, analysis) for f in failed)
 
     while True:
         policy = with_recoveries(recoveries, lambda s, m=mission: ppa_tree.tick(m, s))
         violation = explore(task, policy, regime, budget, recoverable, expandable)
         if violation is None:
             return mission
-        mission = _fix(task, mission, violation, mutex)
+        mission = _fix(task, mission, violation, mutex, analysis)
         if mission in tried:
             raise _Stuck("raising priority went round in a circle")
         tried.add(mission)
@@ -267,15 +272,15 @@ def chain_atoms(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes
 
 
 def _most_promising(task: GroundTask, mission: Mission, violation: Violation,
-                    mutex: Mutexes) -> tuple[Failed, tuple[Alt, ...]] | None:
+                    mutex: Mutexes, analysis: WorldAnalysis) -> tuple[Failed, tuple[Alt, ...]] | None:
     """The failed condition to expand: the one whose enclosing alternatives look cheapest to
     run from the failing state (sum of skill cost plus h_add of the preconditions), first in
     tick order on ties. Expanding the first failure alone (plain PA-BT) may chase a
     precondition of an alternative that cannot run anyway."""
-    costs = relaxed_costs(task, violation.state)
+    costs = analysis.costs_from(violation.state)
     best = None
     for order, failed in enumerate(violation.tick.failed):
-        alternatives = _alternatives(task, failed, mutex, violation.state)
+        alternatives = _alternatives(task, failed, mutex, analysis, violation.state)
         if not alternatives:
             continue
         score = sum(task.skills[alt.skill].cost
@@ -287,12 +292,13 @@ def _most_promising(task: GroundTask, mission: Mission, violation: Violation,
     return None if best is None else (best[1], best[2])
 
 
-def _fix(task: GroundTask, mission: Mission, violation: Violation, mutex: Mutexes) -> Mission:
+def _fix(task: GroundTask, mission: Mission, violation: Violation, mutex: Mutexes,
+         analysis: WorldAnalysis) -> Mission:
     if violation.kind == "conflict":
         assert violation.guard is not None
         return ppa_tree.raise_priority(mission, violation.guard)
     if violation.kind == "failure":
-        choice = _most_promising(task, mission, violation, mutex)
+        choice = _most_promising(task, mission, violation, mutex, analysis)
         if choice is not None:
             failed, alternatives = choice
             expanded = ppa_tree.replace(mission, failed.path, Ppa(failed.lit, alternatives))
@@ -312,18 +318,48 @@ def _regression_policy(steps: tuple[regression.Step, ...], goal: regression.Cond
     return decide
 
 
+def cheapest_chain(task: GroundTask, mutex: Mutexes, budget: Budget,
+                   analysis: WorldAnalysis) -> regression.Regression:
+    """The cost-optimal regression chain from the initial state (A*, h_max): first over the
+    skills relevant to the goal (`relevance.py`), then, when they do not reach the initial
+    state, over every skill. Its `covers_start` is False only when the goal is unreachable."""
+    goal = regression.goal_condition(task)
+    relevant = relevant_skills(task, analysis)
+    if len(relevant) < len(task.skills):
+        found = regression.search(task, goal, mutex, budget, start=task.initial,
+                                  analysis=analysis, optimal=True, skills=relevant)
+        if found.covers_start:
+            return found
+    return regression.search(task, goal, mutex, budget, start=task.initial, analysis=analysis,
+                             optimal=True)
+
+
+def chain_cost(task: GroundTask, steps: tuple[regression.Step, ...]) -> float:
+    return sum(task.skills[step.skill].cost for step in steps)
+
+
+def nominal_cost(task: GroundTask, policy: Policy) -> float:
+    """The cost of the skills the tree runs from the initial state when every skill succeeds
+    and nothing disturbs it; infinite when that run does not end in SUCCESS."""
+    state, total, seen = task.initial, 0.0, set()
+    while state not in seen:
+        seen.add(state)
+        decision = policy(state)
+        if decision.status != ACT:
+            return total if decision.status == SUCCESS else INF
+        total += task.skills[decision.skill].cost
+        state = task.skills[decision.skill].apply(state)
+    return INF
+
+
 def _by_regression(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes,
                    recoveries: tuple[Recovery, ...], recoverable: _Recoverability,
-                   complete: bool) -> tuple[tuple[regression.Step, ...], bool, bool]:
-    """Regression steps: the chain from the initial state when it withstands the regime, else
-    every step (complete). Returns the steps, whether they are complete, whether they withstand
-    the regime."""
+                   chain: regression.Regression | None) -> tuple[tuple[regression.Step, ...], bool, bool]:
+    """Regression steps: the cheapest chain from the initial state when it withstands the
+    regime, else every step (complete). Returns the steps, whether they are complete, whether
+    they withstand the regime."""
     goal = regression.goal_condition(task)
-    if not complete:
-        chain = regression.search(task, goal, mutex, budget, start=task.initial)
-        if not chain.covers_start:
-            raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
-                              f"{chain.expanded} conditions without reaching the initial state")
+    if chain is not None:
         policy = with_recoveries(recoveries, _regression_policy(chain.steps, goal))
         if explore(task, policy, regime, budget, recoverable) is None:
             return chain.steps, False, True
@@ -337,10 +373,10 @@ def _by_regression(task: GroundTask, regime: Regime, budget: Budget, mutex: Mute
 
 # ---------------------------------------------------------------- entry point
 
-def _prove_reachable(task: GroundTask, mutex: Mutexes) -> None:
+def _prove_reachable(task: GroundTask, mutex: Mutexes, analysis: WorldAnalysis) -> None:
     if task.goal_impossible:
         raise NoTreeError(f"{UNREACHABLE}: the goal needs a static atom with the other value")
-    costs = relaxed_costs(task, task.initial)
+    costs = analysis.costs_from(task.initial)
     missing = [i for i in range(len(task.atoms)) if task.goal_pos >> i & 1 and costs[i] == INF]
     if missing:
         names = ", ".join(str(task.atoms[i]) for i in missing)
@@ -362,13 +398,21 @@ def _check_regime(regime: Regime) -> None:
 
 def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEFAULT_MAX_NODES,
                timeout: float | None = None, failures: str | None = None,
-               disturbances: str | None = None) -> Synthesis:
+               disturbances: str | None = None,
+               analysis: WorldAnalysis | None = None) -> Synthesis:
     """A backward-chained tree that reaches the goal from the initial state.
 
     The tree withstands the failure regime and the disturbances asked for whenever chaining
     can make it so (details say `robust` yes/no); it always converges from the initial state
-    without failures or disturbances. `complete=True` gives the conjunction-level tree that
-    converges from every reachable state the goal can be reached from.
+    without failures or disturbances, and its run from there costs what an optimal plan costs
+    whenever a tree that withstands the regime does (details: `nominal_cost`, `optimal_cost`).
+    Atom-level chaining (PPA trees) is tried on worlds of at most ATOM_LEVEL_SKILLS ground
+    skills, and kept when its run is that cheap; otherwise the cheapest regression chain is
+    the tree when it withstands the regime. `complete=True` gives the conjunction-level tree
+    that converges from every reachable state the goal can be reached from.
+
+    `analysis`: what is known about the task's world from an earlier call (another goal of
+    the same domain); it is extended, never recomputed.
 
     Raises NoTreeError when the goal is proven unreachable from the initial state, and
     LimitReached when `max_nodes` search nodes or `timeout` seconds run out first.
@@ -381,27 +425,59 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
     regime = Regime(failures, disturbances)
     _check_regime(regime)
     budget = Budget(max_nodes, timeout)
-    mutex = mutexes(task)
-    _prove_reachable(task, mutex)
+    world = analysis_for(task, analysis)
+    mutex = world.mutexes
+    _prove_reachable(task, mutex, world)
     recoveries = plan_recoveries(task, mutex, budget)
-    recoverable = _Recoverability(task, budget)
+    recoverable = _Recoverability(task, budget, world)
     notes: list[tuple[str, str]] = []
     mission_node, how, robust = None, "", False
+    chain = None
+    costs: tuple[tuple[str, str], ...] = ()
     if not complete:
-        try:
-            mission = chain_atoms(task, regime, budget, mutex, recoveries, recoverable)
-            mission_node, how, robust = ppa_tree.to_node(task, mission, failures), "ppa", True
-        except _Stuck as stuck:
-            notes.append(("atom_level", f"gave up: {stuck}"))
+        chain = cheapest_chain(task, mutex, budget, world)
+        if not chain.covers_start:
+            raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
+                              f"{chain.expanded} conditions without reaching the initial state")
+        optimal = chain_cost(task, chain.steps)
+        costs = (("optimal_cost", f"{optimal:g}"),)
+        if len(task.skills) <= ATOM_LEVEL_SKILLS:
+            try:
+                mission = chain_atoms(task, regime, budget, mutex, recoveries, recoverable,
+                                      world)
+                policy = with_recoveries(recoveries, lambda s, m=mission: ppa_tree.tick(m, s))
+                nominal = nominal_cost(task, policy)
+                if nominal <= optimal or not _withstands(task, regime, budget, recoverable,
+                                                         recoveries, chain):
+                    mission_node, how, robust = ppa_tree.to_node(task, mission, failures), \
+                        "ppa", True
+                    costs = (("nominal_cost", f"{nominal:g}"),) + costs
+                else:
+                    notes.append(("atom_level", f"its run costs {nominal:g}, more than the "
+                                                f"cheapest chain's {optimal:g}"))
+            except _Stuck as stuck:
+                notes.append(("atom_level", f"gave up: {stuck}"))
+        else:
+            notes.append(("atom_level", f"not tried: more than {ATOM_LEVEL_SKILLS} ground "
+                                        "skills"))
     if mission_node is None:
         steps, is_complete, robust = _by_regression(task, regime, budget, mutex, recoveries,
-                                                    recoverable, complete)
+                                                    recoverable, chain)
         mission_node = regression.tree(task, regression.goal_condition(task), steps, failures)
         how = "regression (complete)" if is_complete else "regression (chain from the initial state)"
         notes.append(("regression_steps", str(len(steps))))
+        if not is_complete:
+            costs = (("nominal_cost", f"{chain_cost(task, steps):g}"),) + costs
     tree = with_contingencies(task, task.spec, mission_node,
                               recovery_builder(task, recoveries, failures))
     details = (("tree", how), ("robust", "yes" if robust else "no"),
                ("failures", failures), ("disturbances", disturbances),
-               ("nodes", str(size(tree))), ("depth", str(depth(tree)))) + tuple(notes)
+               ("nodes", str(size(tree))), ("depth", str(depth(tree)))) + costs + tuple(notes)
     return Synthesis("backchain", tree, time.perf_counter() - started, details)
+
+
+def _withstands(task: GroundTask, regime: Regime, budget: Budget, recoverable: _Recoverability,
+                recoveries: tuple[Recovery, ...], chain: regression.Regression) -> bool:
+    goal = regression.goal_condition(task)
+    policy = with_recoveries(recoveries, _regression_policy(chain.steps, goal))
+    return explore(task, policy, regime, budget, recoverable) is None

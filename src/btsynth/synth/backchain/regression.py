@@ -7,7 +7,9 @@ pair). Every state satisfying c' reaches a state satisfying c by running a.
 
 The search is best-first on cost to the goal (plus, when a start state is given, twice the
 h_add estimate of the cost from the start: weighted A*, a working chain rather than the
-cheapest one). A condition that contains an already expanded
+cheapest one). With `optimal=True` it is A* with the h_max estimate from the start, which
+never overestimates: the first condition found that holds in the start is at the least
+cost to the goal, so the chain's run from the start costs what an optimal plan costs. A condition that contains an already expanded
 condition is skipped (subsumption: the smaller one covers every state the larger one does).
 
 The tree (DESIGN §4): `ReactiveFallback(goal, KeepRunningUntilFailure(ReactiveFallback(
@@ -23,6 +25,7 @@ from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node, control
 from btsynth.synth import idioms as build
+from btsynth.synth.backchain.analysis import WorldAnalysis
 from btsynth.synth.backchain.literals import (
     GLit,
     action_node,
@@ -94,6 +97,11 @@ def regress(task: GroundTask, c: Condition, k: int) -> Condition | None:
     return Condition(pos, neg)
 
 
+def max_cost(costs: tuple[float, ...], pos: int) -> float:
+    """h_max of a conjunction's positive part (0 for none)."""
+    return max((costs[i] for i in bits(pos)), default=0.0)
+
+
 def _relevant_index(task: GroundTask) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
     """Per atom: skills that make it true, and skills that make it false."""
     n = len(task.atoms)
@@ -140,20 +148,34 @@ class _Closed:
 
 
 def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
-           start: int | None = None) -> Regression:
+           start: int | None = None, analysis: WorldAnalysis | None = None,
+           optimal: bool = False, skills: frozenset[int] | None = None) -> Regression:
     """Regress from `goal`. With `start`: stop at the first condition the start satisfies and
-    keep only the chain from it to the goal. Without: expand everything (complete)."""
-    adders, deleters = _relevant_index(task)
-    costs = relaxed_costs(task, start) if start is not None else None
+    keep only the chain from it to the goal (`optimal`: the cheapest such chain). Without:
+    expand everything (complete). `analysis` (of the task's world) saves recomputing the
+    skill index and the cost estimates; `skills` restricts the search to those skills."""
+    if analysis is not None:
+        adders, deleters = analysis.adders, analysis.deleters
+    else:
+        adders, deleters = _relevant_index(task)
+    costs: tuple[float, ...] | None = None
+    if start is not None:
+        if optimal:
+            costs = (analysis or WorldAnalysis(task)).max_costs_from(start)
+        else:
+            costs = analysis.costs_from(start) if analysis is not None \
+                else relaxed_costs(task, start)
+    weight = 1.0 if optimal else HEURISTIC_WEIGHT
+    estimate = max_cost if optimal else conjunction_cost
     closed = _Closed()
     best_g: dict[Condition, float] = {goal: 0.0}
     parent: dict[Condition, tuple[Condition, int]] = {}
     order: list[Condition] = []
     done: set[Condition] = set()
     counter = 0
-    queue: list[tuple[float, int, Condition, float]] = [(0.0, 0, goal, 0.0)]
+    queue: list[tuple[float, float, int, Condition, float]] = [(0.0, 0.0, 0, goal, 0.0)]
     while queue:
-        _, _, c, g = heapq.heappop(queue)
+        _, _, _, c, g = heapq.heappop(queue)
         if g > best_g.get(c, INF) or closed.subsumes(c):
             continue
         closed.add(c)
@@ -163,6 +185,8 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
             return _chain(goal, c, parent, best_g, len(order))
         relevant = sorted(set(k for i in bits(c.pos) for k in adders[i])
                           | set(k for i in bits(c.neg) for k in deleters[i]))
+        if skills is not None:
+            relevant = [k for k in relevant if k in skills]
         for k in relevant:
             c2 = regress(task, c, k)
             if c2 is None or c2 in done or not mutex.consistent(c2.pos, c2.neg):
@@ -172,14 +196,15 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
                 continue
             h = 0.0
             if costs is not None:
-                h = conjunction_cost(costs, c2.pos)
+                h = estimate(costs, c2.pos)
                 if h == INF:
                     continue  # no state reachable from the start satisfies c2
             budget.spend()
             best_g[c2] = g2
             parent[c2] = (c, k)
             counter += 1
-            heapq.heappush(queue, (g2 + HEURISTIC_WEIGHT * h, counter, c2, g2))
+            tie = -g2 if optimal else 0.0  # A*: among equal estimates, nearest the start first
+            heapq.heappush(queue, (g2 + weight * h, tie, counter, c2, g2))
     if start is not None:
         return Regression(goal, (), goal.holds(start), len(order), True)
     steps = tuple(Step(c, parent[c][1], parent[c][0], best_g[c]) for c in order if c != goal)

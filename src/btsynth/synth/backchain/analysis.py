@@ -1,0 +1,139 @@
+"""What backward chaining knows about a ground world whatever the goal, computed on first use
+and kept for every goal of the same world (the tasks of a domain's task list).
+
+A world is the ground task without its goal: atoms, skills, disturbances, initial state.
+`WorldAnalysis(task)` answers, each computed at most once:
+- `mutexes`: h2 pairs over every way the world changes (they do not depend on the goal);
+- `achievers_of(index, positive)`: the skills that make one literal true, and `deleters`;
+- `costs_from(state)`: h_add of every atom from a state, and `max_costs_from(state)`:
+  h_max (admissible: the cost-optimal regression's estimate), both remembered per state.
+
+Everything a synthesis call needs that depends on the goal (relevance, the search itself)
+is computed by that call alone; `synthesize(task, analysis=...)` reuses the rest.
+"""
+
+from __future__ import annotations
+
+import heapq
+
+from btsynth.synth.backchain.literals import bits
+from btsynth.synth.backchain.reachability import INF, Mutexes, mutexes
+from btsynth.task.ground import GroundTask
+
+
+class WorldAnalysis:
+    def __init__(self, task: GroundTask):
+        self.atoms, self.skills = task.atoms, task.skills
+        self.disturbances, self.initial = task.disturbances, task.initial
+        self._task = task
+        self._mutexes: Mutexes | None = None
+        self._adders: tuple[tuple[int, ...], ...] | None = None
+        self._deleters: tuple[tuple[int, ...], ...] | None = None
+        self._costs: dict[int, tuple[float, ...]] = {}
+        self._max_costs: dict[int, tuple[float, ...]] = {}
+        self._pre = tuple(bits(s.pre_pos) for s in task.skills)
+        self._add = tuple(bits(s.add) for s in task.skills)
+
+    def serves(self, task: GroundTask) -> bool:
+        """Whether `task` has this world (it may have another goal)."""
+        return task.atoms is self.atoms and task.skills is self.skills and \
+            task.disturbances is self.disturbances and task.initial == self.initial
+
+    @property
+    def mutexes(self) -> Mutexes:
+        if self._mutexes is None:
+            self._mutexes = mutexes(self._task)
+        return self._mutexes
+
+    def _index(self) -> None:
+        n = len(self.atoms)
+        adders: list[list[int]] = [[] for _ in range(n)]
+        deleters: list[list[int]] = [[] for _ in range(n)]
+        for k, skill in enumerate(self.skills):
+            for i in self._add[k]:
+                adders[i].append(k)
+            for i in bits(skill.delete):
+                deleters[i].append(k)
+        self._adders = tuple(map(tuple, adders))
+        self._deleters = tuple(map(tuple, deleters))
+
+    @property
+    def adders(self) -> tuple[tuple[int, ...], ...]:
+        """Per atom: the skills whose success makes it true, in task order."""
+        if self._adders is None:
+            self._index()
+        assert self._adders is not None
+        return self._adders
+
+    @property
+    def deleters(self) -> tuple[tuple[int, ...], ...]:
+        """Per atom: the skills whose success makes it false, in task order."""
+        if self._deleters is None:
+            self._index()
+        assert self._deleters is not None
+        return self._deleters
+
+    def preconditions(self, k: int) -> tuple[int, ...]:
+        """The positive precondition atoms of skill k."""
+        return self._pre[k]
+
+    def achievers_of(self, index: int, positive: bool) -> tuple[int, ...]:
+        return self.adders[index] if positive else self.deleters[index]
+
+    def costs_from(self, state: int) -> tuple[float, ...]:
+        """h_add of every atom from `state` (skills only), remembered per state."""
+        if state not in self._costs:
+            self._costs[state] = self._relaxed(state, sum)
+        return self._costs[state]
+
+    def max_costs_from(self, state: int) -> tuple[float, ...]:
+        """h_max of every atom from `state`: a lower bound on the cost of making it true, so
+        the largest over a condition's atoms is an admissible estimate. Remembered."""
+        if state not in self._max_costs:
+            self._max_costs[state] = self._relaxed(state, max)
+        return self._max_costs[state]
+
+    def _relaxed(self, state: int, combine) -> tuple[float, ...]:
+        """Delete-relaxed costs by a Dijkstra-style sweep: a skill fires once the last of its
+        preconditions is settled; its cost is `combine` of theirs plus its own."""
+        n = len(self.atoms)
+        cost = [INF] * n
+        waiting = [len(pre) for pre in self._pre]
+        users: list[list[int]] = [[] for _ in range(n)]
+        for k, pre in enumerate(self._pre):
+            for i in pre:
+                users[i].append(k)
+        queue: list[tuple[float, int]] = []
+        for i in bits(state):
+            cost[i] = 0.0
+            queue.append((0.0, i))
+        heapq.heapify(queue)
+        free = [k for k, pre in enumerate(self._pre) if not pre]
+        for k in free:
+            self._fire(k, 0.0, cost, queue)
+        settled = [False] * n
+        while queue:
+            c, i = heapq.heappop(queue)
+            if settled[i] or c > cost[i]:
+                continue
+            settled[i] = True
+            for k in users[i]:
+                waiting[k] -= 1
+                if waiting[k] == 0:
+                    reached = combine([cost[p] for p in self._pre[k]])
+                    self._fire(k, reached, cost, queue)
+        return tuple(cost)
+
+    def _fire(self, k: int, reached: float, cost: list[float], queue) -> None:
+        total = reached + self.skills[k].cost
+        for a in self._add[k]:
+            if total < cost[a]:
+                cost[a] = total
+                heapq.heappush(queue, (total, a))
+
+
+def analysis_for(task: GroundTask, analysis: WorldAnalysis | None) -> WorldAnalysis:
+    """`analysis` when it is about the task's world, else a fresh one."""
+    if analysis is not None and analysis.serves(task):
+        return analysis
+    return WorldAnalysis(task)
