@@ -25,3 +25,18 @@ def positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, found '{text}'")
     return value
+
+
+def add_task_argument(parser) -> None:
+    """`--task N`: the goal of task N of the domain's task list instead of its `goal:`."""
+    parser.add_argument("--task", type=positive_int, metavar="N", default=None,
+                        help="use the goal of task N (from 1) of the domain's tasks: list")
+
+
+def with_task(spec, number: int | None):
+    """The spec with the goal of task `number`, or the spec itself when none is asked."""
+    if number is None:
+        return spec
+    from btsynth.domain.tasks import select_task
+
+    return select_task(spec, number)

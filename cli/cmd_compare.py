@@ -10,6 +10,7 @@ from btsynth.domain.load import load_domain
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.io import write_atomic
 from btsynth.task.ground import ground
+from btsynth_cli.arguments import add_task_argument, with_task
 
 
 def register(sub) -> None:
@@ -22,6 +23,7 @@ def register(sub) -> None:
                     "it Monte-Carlo under both. Prints a table; progress goes to stderr.")
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
+    add_task_argument(p)
     p.add_argument("--json", metavar="FILE", help="write the report as JSON")
     p.add_argument("--markdown", metavar="FILE", help="write the report as Markdown")
     p.add_argument("--plot", metavar="FILE.png", help="write a bar chart (PNG)")
@@ -47,7 +49,7 @@ def _check_outputs(args) -> None:
 
 def run(args) -> int:
     _check_outputs(args)
-    task = ground(load_domain(args.domain))
+    task = ground(with_task(load_domain(args.domain), args.task))
 
     def progress(message: str) -> None:
         if not args.quiet:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from btsynth.errors import EXIT_OK, InputError
 from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis
-from btsynth_cli.arguments import positive_float, positive_int
+from btsynth_cli.arguments import add_task_argument, positive_float, positive_int, with_task
 
 
 def register(sub) -> None:
@@ -13,6 +13,7 @@ def register(sub) -> None:
                                    "or from a PDDL planner's plan.")
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
+    add_task_argument(p)
     p.add_argument("--method", choices=("backchain", "planner"), default="backchain")
     p.add_argument("--planner", metavar="NAME", default=None,
                    help="unified-planning OneshotPlanner engine (default fast-downward)")
@@ -81,7 +82,7 @@ def run(args) -> int:
 
     _check_robust_flags(args)
     refuse_input_as_output(args.output, tuple(args.domain))
-    spec = load_domain(args.domain)
+    spec = with_task(load_domain(args.domain), args.task)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
                       timeout=args.timeout, complete=args.complete, robust=args.robust,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth_cli.arguments import positive_float
+from btsynth_cli.arguments import add_task_argument, positive_float, with_task
 
 
 def register(sub) -> None:
@@ -15,6 +15,7 @@ def register(sub) -> None:
                                    "converges to the goal.")
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
+    add_task_argument(p)
     p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
                    help="start from the initial state (default) or every reachable state")
     p.add_argument("--failures", choices=("none", "declared", "any"), default=None,
@@ -81,7 +82,7 @@ def run(args) -> int:
         else DEFAULT_MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
-    spec = load_domain(domain)
+    spec = with_task(load_domain(domain), args.task)
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)

@@ -5,8 +5,7 @@ A world is the ground task without its goal: atoms, skills, disturbances, initia
 `WorldAnalysis(task)` answers, each computed at most once:
 - `mutexes`: h2 pairs over every way the world changes (they do not depend on the goal);
 - `achievers_of(index, positive)`: the skills that make one literal true, and `deleters`;
-- `costs_from(state)`: h_add of every atom from a state, and `max_costs_from(state)`:
-  h_max (admissible: the cost-optimal regression's estimate), both remembered per state.
+- `costs_from(state)`: h_add of every atom from a state, remembered per state.
 
 Everything a synthesis call needs that depends on the goal (relevance, the search itself)
 is computed by that call alone; `synthesize(task, analysis=...)` reuses the rest.
@@ -30,7 +29,6 @@ class WorldAnalysis:
         self._adders: tuple[tuple[int, ...], ...] | None = None
         self._deleters: tuple[tuple[int, ...], ...] | None = None
         self._costs: dict[int, tuple[float, ...]] = {}
-        self._max_costs: dict[int, tuple[float, ...]] = {}
         self._pre = tuple(bits(s.pre_pos) for s in task.skills)
         self._add = tuple(bits(s.add) for s in task.skills)
 
@@ -85,13 +83,6 @@ class WorldAnalysis:
         if state not in self._costs:
             self._costs[state] = self._relaxed(state, sum)
         return self._costs[state]
-
-    def max_costs_from(self, state: int) -> tuple[float, ...]:
-        """h_max of every atom from `state`: a lower bound on the cost of making it true, so
-        the largest over a condition's atoms is an admissible estimate. Remembered."""
-        if state not in self._max_costs:
-            self._max_costs[state] = self._relaxed(state, max)
-        return self._max_costs[state]
 
     def _relaxed(self, state: int, combine) -> tuple[float, ...]:
         """Delete-relaxed costs by a Dijkstra-style sweep: a skill fires once the last of its

@@ -320,18 +320,18 @@ def _regression_policy(steps: tuple[regression.Step, ...], goal: regression.Cond
 
 def cheapest_chain(task: GroundTask, mutex: Mutexes, budget: Budget,
                    analysis: WorldAnalysis) -> regression.Regression:
-    """The cost-optimal regression chain from the initial state (A*, h_max): first over the
+    """The cheapest regression chain from the initial state (A*, h_add): first over the
     skills relevant to the goal (`relevance.py`), then, when they do not reach the initial
     state, over every skill. Its `covers_start` is False only when the goal is unreachable."""
     goal = regression.goal_condition(task)
     relevant = relevant_skills(task, analysis)
     if len(relevant) < len(task.skills):
         found = regression.search(task, goal, mutex, budget, start=task.initial,
-                                  analysis=analysis, optimal=True, skills=relevant)
+                                  analysis=analysis, cheapest=True, skills=relevant)
         if found.covers_start:
             return found
     return regression.search(task, goal, mutex, budget, start=task.initial, analysis=analysis,
-                             optimal=True)
+                             cheapest=True)
 
 
 def chain_cost(task: GroundTask, steps: tuple[regression.Step, ...]) -> float:
@@ -404,8 +404,9 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
 
     The tree withstands the failure regime and the disturbances asked for whenever chaining
     can make it so (details say `robust` yes/no); it always converges from the initial state
-    without failures or disturbances, and its run from there costs what an optimal plan costs
-    whenever a tree that withstands the regime does (details: `nominal_cost`, `optimal_cost`).
+    without failures or disturbances, and its run from there costs no more than the cheapest
+    regression chain's whenever that chain withstands the regime (details: `nominal_cost`,
+    `chain_cost`).
     Atom-level chaining (PPA trees) is tried on worlds of at most ATOM_LEVEL_SKILLS ground
     skills, and kept when its run is that cheap; otherwise the cheapest regression chain is
     the tree when it withstands the regime. `complete=True` gives the conjunction-level tree
@@ -439,22 +440,22 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
         if not chain.covers_start:
             raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
                               f"{chain.expanded} conditions without reaching the initial state")
-        optimal = chain_cost(task, chain.steps)
-        costs = (("optimal_cost", f"{optimal:g}"),)
+        cheapest = chain_cost(task, chain.steps)
+        costs = (("chain_cost", f"{cheapest:g}"),)
         if len(task.skills) <= ATOM_LEVEL_SKILLS:
             try:
                 mission = chain_atoms(task, regime, budget, mutex, recoveries, recoverable,
                                       world)
                 policy = with_recoveries(recoveries, lambda s, m=mission: ppa_tree.tick(m, s))
                 nominal = nominal_cost(task, policy)
-                if nominal <= optimal or not _withstands(task, regime, budget, recoverable,
+                if nominal <= cheapest or not _withstands(task, regime, budget, recoverable,
                                                          recoveries, chain):
                     mission_node, how, robust = ppa_tree.to_node(task, mission, failures), \
                         "ppa", True
                     costs = (("nominal_cost", f"{nominal:g}"),) + costs
                 else:
                     notes.append(("atom_level", f"its run costs {nominal:g}, more than the "
-                                                f"cheapest chain's {optimal:g}"))
+                                                f"cheapest chain's {cheapest:g}"))
             except _Stuck as stuck:
                 notes.append(("atom_level", f"gave up: {stuck}"))
         else:

@@ -7,10 +7,12 @@ pair). Every state satisfying c' reaches a state satisfying c by running a.
 
 The search is best-first on cost to the goal (plus, when a start state is given, twice the
 h_add estimate of the cost from the start: weighted A*, a working chain rather than the
-cheapest one). With `optimal=True` it is A* with the h_max estimate from the start, which
-never overestimates: the first condition found that holds in the start is at the least
-cost to the goal, so the chain's run from the start costs what an optimal plan costs. A condition that contains an already expanded
-condition is skipped (subsumption: the smaller one covers every state the larger one does).
+cheapest one). With `cheapest=True` it is A* proper (weight 1, h_add): conditions are
+expanded in order of cost to the goal plus estimated cost from the start, so the chain found
+is the cheapest whenever the estimate does not overestimate (h_add may, on goals whose parts
+share preconditions; `benchmarks/household.py` compares the chains with an optimal planner).
+A condition that contains an already expanded condition is skipped (subsumption: the
+smaller one covers every state the larger one does).
 
 The tree (DESIGN §4): `ReactiveFallback(goal, KeepRunningUntilFailure(ReactiveFallback(
 RSeq(c'_1, a_1), RSeq(c'_2, a_2), ...)))` with the steps in expansion order, so that each
@@ -97,11 +99,6 @@ def regress(task: GroundTask, c: Condition, k: int) -> Condition | None:
     return Condition(pos, neg)
 
 
-def max_cost(costs: tuple[float, ...], pos: int) -> float:
-    """h_max of a conjunction's positive part (0 for none)."""
-    return max((costs[i] for i in bits(pos)), default=0.0)
-
-
 def _relevant_index(task: GroundTask) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
     """Per atom: skills that make it true, and skills that make it false."""
     n = len(task.atoms)
@@ -149,9 +146,9 @@ class _Closed:
 
 def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
            start: int | None = None, analysis: WorldAnalysis | None = None,
-           optimal: bool = False, skills: frozenset[int] | None = None) -> Regression:
+           cheapest: bool = False, skills: frozenset[int] | None = None) -> Regression:
     """Regress from `goal`. With `start`: stop at the first condition the start satisfies and
-    keep only the chain from it to the goal (`optimal`: the cheapest such chain). Without:
+    keep only the chain from it to the goal (`cheapest`: A*, see above). Without:
     expand everything (complete). `analysis` (of the task's world) saves recomputing the
     skill index and the cost estimates; `skills` restricts the search to those skills."""
     if analysis is not None:
@@ -160,13 +157,9 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
         adders, deleters = _relevant_index(task)
     costs: tuple[float, ...] | None = None
     if start is not None:
-        if optimal:
-            costs = (analysis or WorldAnalysis(task)).max_costs_from(start)
-        else:
-            costs = analysis.costs_from(start) if analysis is not None \
-                else relaxed_costs(task, start)
-    weight = 1.0 if optimal else HEURISTIC_WEIGHT
-    estimate = max_cost if optimal else conjunction_cost
+        costs = analysis.costs_from(start) if analysis is not None \
+            else relaxed_costs(task, start)
+    weight = 1.0 if cheapest else HEURISTIC_WEIGHT
     closed = _Closed()
     best_g: dict[Condition, float] = {goal: 0.0}
     parent: dict[Condition, tuple[Condition, int]] = {}
@@ -196,14 +189,14 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
                 continue
             h = 0.0
             if costs is not None:
-                h = estimate(costs, c2.pos)
+                h = conjunction_cost(costs, c2.pos)
                 if h == INF:
                     continue  # no state reachable from the start satisfies c2
             budget.spend()
             best_g[c2] = g2
             parent[c2] = (c, k)
             counter += 1
-            tie = -g2 if optimal else 0.0  # A*: among equal estimates, nearest the start first
+            tie = -g2 if cheapest else 0.0  # A*: among equal estimates, nearest the start first
             heapq.heappush(queue, (g2 + weight * h, tie, counter, c2, g2))
     if start is not None:
         return Regression(goal, (), goal.holds(start), len(order), True)

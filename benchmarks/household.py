@@ -1,0 +1,212 @@
+"""The household task list: backward-chaining time, tree size and plan cost against an optimal
+planner.
+
+    python benchmarks/household.py [--domain domains/household.yaml] [--tasks 1-120]
+                                   [--planner fast-downward-opt] [--planner-timeout S]
+                                   [--no-planner] [--json FILE]
+
+The domain is loaded and grounded once; what backward chaining learns about its world (h2
+mutexes, relaxed costs from the initial state) is computed once too and reported as
+"preparation". Per task: in-process synthesis time (the goal's share only), tree nodes, the
+nominal cost (the skills the tree runs from the initial state when every skill succeeds,
+ticked by our engine), and the cost of an optimal plan from a unified-planning engine with an
+admissible heuristic (Fast Downward, A* with LM-cut: `fast-downward-opt`), with the skills'
+costs as the metric. Prints every task, then medians, p95 and the cost ratios.
+Targets: every task solved; synthesis median <= 10 ms, p95 <= 100 ms; nominal cost equal to
+the optimal on >= 95 % of tasks, never above 1.25x.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import tempfile
+import time
+import warnings
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from btsynth.domain.load import load_domain
+from btsynth.domain.model import Spec
+from btsynth.domain.tasks import select_task
+from btsynth.errors import BtsynthError
+from btsynth.sim.montecarlo import Probabilities, make_engine, run_once
+from btsynth.synth.backchain.analysis import WorldAnalysis
+from btsynth.synth.backchain.expander import synthesize
+from btsynth.task.ground import GroundTask, ground, retarget
+from btsynth.task.regime import Regime
+
+REPO = Path(__file__).resolve().parent.parent
+NOMINAL = Regime("init", "none", "none")
+
+
+@dataclass(frozen=True)
+class Row:
+    task: int
+    name: str
+    goal: str
+    ms: float | None
+    nodes: int | None
+    nominal_cost: float | None
+    optimal_cost: float | None
+    note: str = ""
+
+
+def nominal_cost(tree, task: GroundTask) -> float | None:
+    """Cost of the skills our engine runs from the initial state in good weather; None when
+    the run does not end in SUCCESS with the goal holding."""
+    import random
+
+    engine = make_engine("ours", tree, task, NOMINAL)
+    result = run_once(engine, task, NOMINAL, random.Random(0), Probabilities(), 10_000, 0,
+                      task.initial, trace=True)
+    if result.outcome != "success":
+        return None
+    costs = {skill.name: skill.cost for skill in task.skills}
+    total = 0.0
+    for record in result.trace:
+        for event in record.events:
+            label, _, outcome = event.rpartition(": ")
+            if outcome == "success":
+                total += costs[label]
+    return total
+
+
+def optimal_cost(spec: Spec, engine: str, timeout: float) -> float | None:
+    """Cost of the plan an optimal unified-planning engine finds (None: none in time)."""
+    from unified_planning.engines import PlanGenerationResultStatus
+    from unified_planning.model.metrics import MinimizeActionCosts
+    from unified_planning.shortcuts import OneshotPlanner
+
+    from btsynth.domain.up_bridge import to_problem
+
+    problem = to_problem(spec)
+    expressions = problem.environment.expression_manager
+    problem.add_quality_metric(MinimizeActionCosts(
+        {problem.action(s.name): _number(expressions, s.cost) for s in spec.skills}))
+    problem.environment.credits_stream = None
+    costs = {s.name: s.cost for s in spec.skills}
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory() as scratch, warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        os.chdir(scratch)  # the planner writes its files into the working directory
+        try:
+            with OneshotPlanner(name=engine) as planner:
+                result = planner.solve(problem, timeout=timeout)
+        finally:
+            os.chdir(here)
+    if result.status != PlanGenerationResultStatus.SOLVED_OPTIMALLY or result.plan is None:
+        print(f"  {engine}: {result.status.name}", file=sys.stderr)
+        return None
+    return sum(costs[a.action.name] for a in result.plan.actions)
+
+
+def _number(expressions, value: float):
+    """An integer cost as an integer (Fast Downward takes integer costs only)."""
+    if float(value).is_integer():
+        return expressions.Int(int(value))
+    from fractions import Fraction
+
+    return expressions.Real(Fraction(value).limit_denominator(1000))
+
+
+def _task_range(text: str, count: int) -> range:
+    first, _, last = text.partition("-")
+    return range(int(first), int(last or first) + 1) if text else range(1, count + 1)
+
+
+def _percentile(values: list[float], share: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, max(0, round(share * len(ordered)) - 1))]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--domain", default=str(REPO / "domains" / "household.yaml"))
+    parser.add_argument("--tasks", default="", metavar="FIRST-LAST")
+    parser.add_argument("--planner", default="fast-downward-opt")
+    parser.add_argument("--planner-timeout", type=float, default=120.0, metavar="S")
+    parser.add_argument("--no-planner", action="store_true", help="skip the optimal planner")
+    parser.add_argument("--timeout", type=float, default=30.0, help="synthesis seconds per task")
+    parser.add_argument("--json", type=Path, default=None, metavar="FILE")
+    args = parser.parse_args(argv)
+
+    began = time.perf_counter()
+    spec = load_domain([args.domain])
+    world = ground(spec)
+    loaded = time.perf_counter() - began
+    began = time.perf_counter()
+    analysis = WorldAnalysis(world)
+    analysis.mutexes, analysis.costs_from(world.initial)  # noqa: B018 (computed once, here)
+    prepared = time.perf_counter() - began
+    print(f"{spec.domain}: {len(spec.objects)} objects, {len(spec.skills)} lifted skills, "
+          f"{len(world.skills)} ground skills, {len(world.atoms)} fluent atoms, "
+          f"{len(spec.tasks)} tasks")
+    print(f"load and ground {loaded * 1000:.0f} ms; preparation (h2 mutexes, relaxed costs) "
+          f"{prepared * 1000:.0f} ms, once for every task")
+    print(f"{'task':>4} {'ms':>9} {'nodes':>6} {'nominal':>8} {'optimal':>8}  goal")
+    rows = []
+    for number in _task_range(args.tasks, len(spec.tasks)):
+        task_spec = select_task(spec, number)
+        task = retarget(world, task_spec)
+        goal = ", ".join(str(literal) for literal in task_spec.goal)
+        name = spec.tasks[number - 1].name
+        try:
+            began = time.perf_counter()
+            result = synthesize(task, analysis=analysis, timeout=args.timeout)
+            ms = (time.perf_counter() - began) * 1000
+            nominal = nominal_cost(result.tree, task)
+            nodes, note = int(dict(result.details)["nodes"]), ""
+        except BtsynthError as error:
+            ms, nominal, nodes, note = None, None, None, f"{type(error).__name__}: {error}"[:80]
+        optimal = None if args.no_planner else \
+            optimal_cost(task_spec, args.planner, args.planner_timeout)
+        row = Row(number, name, goal, ms, nodes, nominal, optimal, note)
+        rows.append(row)
+        print(_line(row), flush=True)
+    _summary(rows, args.no_planner)
+    if args.json is not None:
+        args.json.write_text(json.dumps([asdict(r) for r in rows], indent=2) + "\n",
+                             encoding="utf-8")
+    return 0
+
+
+def _text(value, digits: int = 0) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def _line(row: Row) -> str:
+    return (f"{row.task:4d} {_text(row.ms, 1):>9} {_text(row.nodes):>6} "
+            f"{_text(row.nominal_cost, 1):>8} {_text(row.optimal_cost, 1):>8}  {row.goal}"
+            + (f"  [{row.note}]" if row.note else ""))
+
+
+def _summary(rows: list[Row], no_planner: bool) -> None:
+    solved = [r for r in rows if r.nominal_cost is not None]
+    times = [r.ms for r in rows if r.ms is not None]
+    print(f"\nsolved {len(solved)}/{len(rows)} (the tree reaches the goal from the initial "
+          "state)")
+    if times:
+        print(f"synthesis: median {statistics.median(times):.1f} ms, p95 "
+              f"{_percentile(times, 0.95):.1f} ms, max {max(times):.1f} ms")
+    nodes = [r.nodes for r in rows if r.nodes is not None]
+    if nodes:
+        print(f"tree nodes: median {statistics.median(nodes):.0f}, max {max(nodes)}")
+    if no_planner:
+        return
+    compared = [r for r in solved if r.optimal_cost]
+    if not compared:
+        print("no optimal plan to compare with")
+        return
+    ratios = [r.nominal_cost / r.optimal_cost for r in compared]  # type: ignore[operator]
+    equal = sum(1 for ratio in ratios if ratio <= 1 + 1e-9)
+    print(f"nominal cost / optimal cost over {len(compared)} tasks: equal on {equal} "
+          f"({100 * equal / len(compared):.0f} %), mean {statistics.mean(ratios):.3f}, "
+          f"max {max(ratios):.3f}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
