@@ -255,6 +255,7 @@ def _forall_delete(action: str, effect, source: str, where: Where | None) -> Lit
     """`(forall (?y - t) (not (p ?x ?y)))` -> `not p(x, _)`: each quantified variable is one
     argument, of the predicate parameter's own type (anything else has no `_` form)."""
     line = where.line if where else None
+    source = where.file if where else source  # the action's own file (the domain file)
     if not effect.is_assignment() or not effect.value.is_false():
         raise InputError(f"only deletes may be quantified (forall (...) (not ...)); action"
                          f" '{action}' has '{effect}'", source, line)
