@@ -1,6 +1,7 @@
 """The shared catalogue of domains and example specs that every test reuses.
 
-- `SHIPPED_YAML`: the YAML domains shipped in domains/ (sorted paths).
+- `SHIPPED_YAML`: the YAML domains shipped in domains/ (sorted paths), except the
+  benchmark-scale ones in `SCALE_DOMAINS` (`HOUSEHOLD`), which have tests of their own.
 - `PDDL_PAIRS`: the shipped classical PDDL (domain, problem) pairs.
 - `ALL_DOMAINS`: every shipped domain as the tuple of paths `load_domain` accepts.
 - `spec_path(name)`: a small example spec under tests/specs/ (hand-written trees: `TREES_DIR`, tests/trees/) (`two_rooms`, `unsolvable`,
@@ -21,7 +22,12 @@ PDDL_DIR = DOMAINS_DIR / "pddl"
 SPECS_DIR = TESTS_DIR / "specs"
 TREES_DIR = TESTS_DIR / "trees"
 
-SHIPPED_YAML: list[Path] = sorted(DOMAINS_DIR.glob("*.yaml"))
+# Domains at benchmark scale (a thousand ground skills, a task list): their own tests
+# (tests/synth/test_household.py) rather than every per-domain test of the catalogue.
+HOUSEHOLD = DOMAINS_DIR / "household.yaml"
+SCALE_DOMAINS: list[Path] = [HOUSEHOLD]
+
+SHIPPED_YAML: list[Path] = sorted(p for p in DOMAINS_DIR.glob("*.yaml") if p not in SCALE_DOMAINS)
 
 
 def _pddl_pairs() -> list[tuple[Path, Path]]:

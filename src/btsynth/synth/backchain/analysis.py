@@ -5,7 +5,8 @@ A world is the ground task without its goal: atoms, skills, disturbances, initia
 `WorldAnalysis(task)` answers, each computed at most once:
 - `mutexes`: h2 pairs over every way the world changes (they do not depend on the goal);
 - `achievers_of(index, positive)`: the skills that make one literal true, and `deleters`;
-- `costs_from(state)`: h_add of every atom from a state, remembered per state.
+- `costs_from(state)`: h_add of every atom from a state, and `supports_from(state)`: each
+  atom's relaxed plan (for the FF estimate `relaxed_plan_cost`), both remembered per state.
 
 Everything a synthesis call needs that depends on the goal (relevance, the search itself)
 is computed by that call alone; `synthesize(task, analysis=...)` reuses the rest.
@@ -29,6 +30,7 @@ class WorldAnalysis:
         self._adders: tuple[tuple[int, ...], ...] | None = None
         self._deleters: tuple[tuple[int, ...], ...] | None = None
         self._costs: dict[int, tuple[float, ...]] = {}
+        self._supports: dict[int, tuple[frozenset[int] | None, ...]] = {}
         self._pre = tuple(bits(s.pre_pos) for s in task.skills)
         self._add = tuple(bits(s.add) for s in task.skills)
 
@@ -83,6 +85,46 @@ class WorldAnalysis:
         if state not in self._costs:
             self._costs[state] = self._relaxed(state, sum)
         return self._costs[state]
+
+    def supports_from(self, state: int) -> tuple[frozenset[int] | None, ...]:
+        """Per atom: the skills of its relaxed plan from `state` (each atom supported by its
+        cheapest achiever under h_add, and that achiever's preconditions in turn); None when
+        the atom cannot become true. Remembered per state."""
+        if state not in self._supports:
+            self._supports[state] = self._relaxed_plans(state)
+        return self._supports[state]
+
+    def relaxed_plan_cost(self, state: int, pos: int) -> float:
+        """The FF estimate of a conjunction from `state`: the cost of the union of its atoms'
+        relaxed plans, each skill counted once (h_add counts a shared skill once per atom)."""
+        supports = self.supports_from(state)
+        used: set[int] = set()
+        for i in bits(pos):
+            support = supports[i]
+            if support is None:
+                return INF
+            used |= support
+        return sum(self.skills[k].cost for k in used)
+
+    def _relaxed_plans(self, state: int) -> tuple[frozenset[int] | None, ...]:
+        costs = self.costs_from(state)
+        best: list[int | None] = [None] * len(self.atoms)
+        for k, skill in enumerate(self.skills):
+            reached = sum(costs[p] for p in self._pre[k]) + skill.cost
+            for a in self._add[k]:
+                if costs[a] > 0 and reached == costs[a] and best[a] is None:
+                    best[a] = k
+        supports: list[frozenset[int] | None] = [None] * len(self.atoms)
+        for i in sorted(range(len(self.atoms)), key=lambda i: (costs[i], i)):
+            if costs[i] == 0:
+                supports[i] = frozenset()
+            elif costs[i] < INF and best[i] is not None:
+                k = best[i]
+                found: set[int] = {k}
+                for p in self._pre[k]:
+                    found |= supports[p] or frozenset()
+                supports[i] = frozenset(found)
+        return tuple(supports)
 
     def _relaxed(self, state: int, combine) -> tuple[float, ...]:
         """Delete-relaxed costs by a Dijkstra-style sweep: a skill fires once the last of its

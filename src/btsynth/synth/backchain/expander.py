@@ -320,7 +320,7 @@ def _regression_policy(steps: tuple[regression.Step, ...], goal: regression.Cond
 
 def cheapest_chain(task: GroundTask, mutex: Mutexes, budget: Budget,
                    analysis: WorldAnalysis) -> regression.Regression:
-    """The cheapest regression chain from the initial state (A*, h_add): first over the
+    """The cheapest regression chain from the initial state (A*, FF estimate): first over the
     skills relevant to the goal (`relevance.py`), then, when they do not reach the initial
     state, over every skill. Its `covers_start` is False only when the goal is unreachable."""
     goal = regression.goal_condition(task)

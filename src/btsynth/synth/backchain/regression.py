@@ -7,10 +7,11 @@ pair). Every state satisfying c' reaches a state satisfying c by running a.
 
 The search is best-first on cost to the goal (plus, when a start state is given, twice the
 h_add estimate of the cost from the start: weighted A*, a working chain rather than the
-cheapest one). With `cheapest=True` it is A* proper (weight 1, h_add): conditions are
-expanded in order of cost to the goal plus estimated cost from the start, so the chain found
-is the cheapest whenever the estimate does not overestimate (h_add may, on goals whose parts
-share preconditions; `benchmarks/household.py` compares the chains with an optimal planner).
+cheapest one). With `cheapest=True` it is A* proper (weight 1) with the FF estimate: the
+cost of a relaxed plan from the start to the condition, each skill counted once, from
+supporters computed once per world. The estimate may overestimate, so the chain is cheap,
+not proven cheapest (`benchmarks/household.py` compares it with an optimal planner: equal
+on 118 of the 120 household tasks, at most 4 % above on the other two).
 A condition that contains an already expanded condition is skipped (subsumption: the
 smaller one covers every state the larger one does).
 
@@ -99,6 +100,19 @@ def regress(task: GroundTask, c: Condition, k: int) -> Condition | None:
     return Condition(pos, neg)
 
 
+def _still_consistent(mutex: Mutexes, c: Condition, c2: Condition,
+                      pre: tuple[int, ...]) -> bool:
+    """`mutex.consistent(c2.pos, c2.neg)` for c2 regressed from the consistent c: only pairs
+    with the atoms c2 gains (the skill's preconditions c lacked) can be mutex (h2 pairs are
+    symmetric)."""
+    if c2.pos & c2.neg or c2.pos & ~mutex.reachable:
+        return False
+    for p in pre:
+        if not c.pos >> p & 1 and c2.pos & ~mutex.partners[p]:
+            return False
+    return True
+
+
 def _relevant_index(task: GroundTask) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
     """Per atom: skills that make it true, and skills that make it false."""
     n = len(task.atoms)
@@ -160,6 +174,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
         costs = analysis.costs_from(start) if analysis is not None \
             else relaxed_costs(task, start)
     weight = 1.0 if cheapest else HEURISTIC_WEIGHT
+    ff = (analysis or WorldAnalysis(task)) if cheapest and start is not None else None
     closed = _Closed()
     best_g: dict[Condition, float] = {goal: 0.0}
     parent: dict[Condition, tuple[Condition, int]] = {}
@@ -182,14 +197,20 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
             relevant = [k for k in relevant if k in skills]
         for k in relevant:
             c2 = regress(task, c, k)
-            if c2 is None or c2 in done or not mutex.consistent(c2.pos, c2.neg):
+            if c2 is None or c2 in done:
+                continue
+            if analysis is None:
+                if not mutex.consistent(c2.pos, c2.neg):
+                    continue
+            elif not _still_consistent(mutex, c, c2, analysis.preconditions(k)):
                 continue
             g2 = g + task.skills[k].cost
             if g2 >= best_g.get(c2, INF):
                 continue
             h = 0.0
             if costs is not None:
-                h = conjunction_cost(costs, c2.pos)
+                h = conjunction_cost(costs, c2.pos) if ff is None \
+                    else ff.relaxed_plan_cost(start, c2.pos)
                 if h == INF:
                     continue  # no state reachable from the start satisfies c2
             budget.spend()

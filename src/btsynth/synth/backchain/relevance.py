@@ -44,8 +44,19 @@ def relaxed_plan(task: GroundTask, analysis: WorldAnalysis, goal_pos: int) -> tu
 
 
 def relevant_skills(task: GroundTask, analysis: WorldAnalysis) -> frozenset[int]:
-    """Ground skills whose arguments are all among the goal's and a relaxed plan's objects."""
-    objects = {arg for i in bits(task.goal_pos | task.goal_neg) for arg in task.atoms[i].args}
-    for k in relaxed_plan(task, analysis, task.goal_pos):
+    """Ground skills whose arguments are all among the relevant objects: those of the goal,
+    of every skill that achieves a goal literal, and of a relaxed plan for the preconditions
+    of each of those skills (so each way of achieving a goal literal can be completed)."""
+    goal = task.goal_pos | task.goal_neg
+    objects = {arg for i in bits(goal) for arg in task.atoms[i].args}
+    first = {k for i in bits(task.goal_pos) if not task.initial >> i & 1
+             for k in analysis.adders[i]}
+    first |= {k for i in bits(task.goal_neg) if task.initial >> i & 1
+              for k in analysis.deleters[i]}
+    needed = 0
+    for k in first:
+        objects.update(task.skills[k].args)
+        needed |= task.skills[k].pre_pos
+    for k in relaxed_plan(task, analysis, needed | task.goal_pos):
         objects.update(task.skills[k].args)
     return frozenset(k for k, skill in enumerate(task.skills) if set(skill.args) <= objects)
