@@ -44,8 +44,12 @@ class Row:
     note: str = ""
 
 
+SCALE_DOMAINS = ("household.yaml",)  # its task list has a benchmark of its own: household.py
+
+
 def shipped() -> list[tuple[str, tuple[str, ...]]]:
-    out = [(p.stem, (str(p),)) for p in sorted((REPO / "domains").glob("*.yaml"))]
+    out = [(p.stem, (str(p),)) for p in sorted((REPO / "domains").glob("*.yaml"))
+           if p.name not in SCALE_DOMAINS]
     for domain in sorted((REPO / "domains" / "pddl").glob("*/domain.pddl")):
         for problem in sorted(domain.parent.glob("*.pddl")):
             if problem.name != "domain.pddl":
