@@ -17,6 +17,8 @@ from btsynth_cli import (
     cmd_export_pddl,
     cmd_generate,
     cmd_render,
+    cmd_run,
+    cmd_scaffold,
     cmd_show,
     cmd_simulate,
     cmd_validate,
@@ -24,7 +26,7 @@ from btsynth_cli import (
 )
 
 COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, cmd_render,
-            cmd_show, cmd_export_pddl, cmd_check)
+            cmd_show, cmd_export_pddl, cmd_check, cmd_scaffold, cmd_run)
 
 
 class _Parser(argparse.ArgumentParser):

@@ -63,3 +63,10 @@ class NotCovered(NoTreeError):
     A NoTreeError: no robust tree was found (whoever handles NoTreeError handles this)."""
 
     exit_code = EXIT_NEGATIVE
+
+
+class SkillError(BtsynthError):
+    """A skill implementation raised, or answered something that is not a status, while a
+    tree ran; the message names the tick and the skill or predicate."""
+
+    exit_code = EXIT_NEGATIVE

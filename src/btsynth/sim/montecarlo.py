@@ -20,7 +20,7 @@ from typing import Protocol
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.errors import InputError
-from btsynth.task.ground import GroundDisturbance, GroundSkill, GroundTask
+from btsynth.task.ground import GroundSkill, GroundTask
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import reachable_states
 
@@ -57,6 +57,8 @@ class TickRecord:
     disturbance: str | None = None  # fired after the tick
     disturbance_added: tuple[str, ...] = ()
     disturbance_removed: tuple[str, ...] = ()
+    choices: tuple[int, ...] = ()  # outcome indices drawn during the tick, in order
+    disturbance_index: int | None = None  # the fired disturbance, in task.disturbances
 
     def render(self) -> str:
         changes = [f"+{a}" for a in self.added] + [f"-{a}" for a in self.removed]
@@ -175,35 +177,43 @@ def _disturbance_weights(task: GroundTask, probabilities: Probabilities) -> tupl
 
 
 def _draw_disturbance(task: GroundTask, rng: random.Random, weights: Sequence[float],
-                      world: int) -> GroundDisturbance | None:
-    """At most one applicable disturbance; one random number when any is applicable."""
+                      world: int) -> int | None:
+    """The index of at most one applicable disturbance; one random number when any is
+    applicable."""
     applicable = [i for i, d in enumerate(task.disturbances) if d.applicable(world)]
     if not applicable:
         return None
     options = [weights[i] for i in applicable]
     options.append(max(0.0, 1.0 - sum(options)))  # the last option: no disturbance
     pick = draw_index(rng, options)
-    return task.disturbances[applicable[pick]] if pick < len(applicable) else None
+    return applicable[pick] if pick < len(applicable) else None
 
 
 def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Random,
              probabilities: Probabilities, max_ticks: int, index: int, start: int,
              trace: bool) -> RunResult:
     session = engine.session()
-    draw: Draw = lambda weights: draw_index(rng, weights)  # noqa: E731
+    drawn: list[int] = []
+
+    def draw(weights: Sequence[float]) -> int:
+        drawn.append(draw_index(rng, weights))
+        return drawn[-1]
+
     d_weights = _disturbance_weights(task, probabilities)
     world, records = start, []
     for tick in range(1, max_ticks + 1):
+        drawn.clear()
         status, after, events, running = session.tick(world, draw)
-        fired = _draw_disturbance(task, rng, d_weights, after) \
+        fired_index = _draw_disturbance(task, rng, d_weights, after) \
             if status == Status.RUNNING and regime.with_disturbances else None
+        fired = task.disturbances[fired_index] if fired_index is not None else None
         disturbed = fired.apply(after) if fired is not None else after
         if trace:
             added, removed = _diff(task, world, after)
             dadded, dremoved = _diff(task, after, disturbed)
             records.append(TickRecord(tick, added, removed, events, running,
                                       Status(status).name, fired.label if fired else None,
-                                      dadded, dremoved))
+                                      dadded, dremoved, tuple(drawn), fired_index))
         world = disturbed
         if status != Status.RUNNING:
             if status == Status.FAILURE:
@@ -346,6 +356,27 @@ class ReplayedStep:
     world_after: int
 
 
+@dataclass(frozen=True)
+class RecordedStep:
+    """One event of a recorded run, as `replay` takes it (a verifier's counterexample step
+    has the same fields)."""
+
+    event: str  # "tick" | "disturbance"
+    status: str  # root status after a tick; "" for a disturbance
+    choices: tuple[int, ...] = ()
+    disturbance: int | None = None
+
+
+def recorded_steps(run: RunResult) -> tuple[RecordedStep, ...]:
+    """The events of a traced run, for `replay`: each tick, then the disturbance it fired."""
+    steps: list[RecordedStep] = []
+    for record in run.trace:
+        steps.append(RecordedStep("tick", record.status, record.choices))
+        if record.disturbance_index is not None:
+            steps.append(RecordedStep("disturbance", "", (), record.disturbance_index))
+    return tuple(steps)
+
+
 def replay(engine: Engine, task: GroundTask, start: int, steps) -> tuple[ReplayedStep, ...]:
     """Re-enact a recorded run (e.g. a verifier counterexample) in an engine.
 
@@ -353,7 +384,12 @@ def replay(engine: Engine, task: GroundTask, start: int, steps) -> tuple[Replaye
     during a tick, in order) and `disturbance` (an index into task.disturbances). Raises
     ValueError when the engine asks for a different number of outcome choices than recorded.
     """
-    session = engine.session()
+    return replay_in_session(engine.session(), task, start, steps)
+
+
+def replay_in_session(session: Session, task: GroundTask, start: int, steps
+                      ) -> tuple[ReplayedStep, ...]:
+    """`replay` in a session the caller made (to attach a logger to it first)."""
     world, replayed = start, []
     for step in steps:
         if step.event == "disturbance":
