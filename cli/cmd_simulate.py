@@ -36,6 +36,9 @@ def register(sub) -> None:
                         "reachable state")
     p.add_argument("--failures", choices=("none", "declared", "any"), default=None)
     p.add_argument("--disturbances", choices=("none", "declared"), default=None)
+    p.add_argument("--btlog", metavar="FILE", default=None,
+                   help="re-enact the first failed run (else the first run) in "
+                        "BehaviorTree.CPP and save it as a Groot2 replay file")
     p.set_defaults(run=run)
 
 
@@ -62,11 +65,14 @@ def format_run(run) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
+    from btsynth.io import refuse_input_as_output
     from btsynth.sim.montecarlo import Probabilities, ProgressBar, make_engine, simulate
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
 
     domain, tree_path = split_paths(args.paths)
+    if args.btlog:
+        refuse_input_as_output(args.btlog, tuple(args.paths))
     if args.runs < 1:
         raise InputError(f"--runs must be at least 1; found {args.runs}")
     spec = load_domain(domain)
@@ -77,10 +83,23 @@ def run(args) -> int:
     engine = make_engine(args.engine, tree, task, regime, probabilities, source=tree_path)
     bar = ProgressBar(args.runs)
     report = simulate(engine, task, regime, runs=args.runs, seed=args.seed,
-                      probabilities=probabilities, max_ticks=args.max_ticks, trace=args.trace,
-                      progress=bar.update)
+                      probabilities=probabilities, max_ticks=args.max_ticks,
+                      trace=args.trace or bool(args.btlog), progress=bar.update)
     if args.trace:
         for result in report.runs:
             print(format_run(result))
     print(format_report(report))
+    if args.btlog:
+        print(_record_run(report, tree, task, regime, args.btlog, tuple(args.paths)))
     return EXIT_OK if report.count("success") == len(report.runs) else EXIT_NEGATIVE
+
+
+def _record_run(report, tree, task, regime, path: str, inputs) -> str:
+    from btsynth.sim.btlog import record_replay
+    from btsynth.sim.montecarlo import SUCCESS, recorded_steps
+
+    failed = [r for r in report.runs if r.outcome != SUCCESS]
+    chosen = failed[0] if failed else report.runs[0]
+    record_replay(tree, task, regime, chosen.start_world, recorded_steps(chosen), path, inputs)
+    return (f"Groot2 replay: run {chosen.index} ({chosen.outcome}) re-enacted in "
+            f"BehaviorTree.CPP, in {path}")

@@ -26,6 +26,9 @@ def register(sub) -> None:
                    help="stop (exit 1, no verdict) after exploring N configurations")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="stop (exit 1, no verdict) after S seconds")
+    p.add_argument("--btlog", metavar="FILE", default=None,
+                   help="re-enact the counterexample in BehaviorTree.CPP and save it as a "
+                        "Groot2 replay file")
     p.set_defaults(run=run)
 
 
@@ -71,12 +74,14 @@ def format_verification(result) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import write_atomic
+    from btsynth.io import refuse_input_as_output, write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
     from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
 
     domain, tree_path = split_paths(args.paths)
+    if args.btlog:
+        refuse_input_as_output(args.btlog, tuple(args.paths))
     limit = args.max_configurations if args.max_configurations is not None \
         else DEFAULT_MAX_CONFIGURATIONS
     if limit < 1:
@@ -91,4 +96,16 @@ def run(args) -> int:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))
     print(format_verification(result))
+    if args.btlog:
+        print(_record_counterexample(result, tree, task, regime, args.btlog, tuple(args.paths)))
     return EXIT_OK if result.converges else EXIT_NEGATIVE
+
+
+def _record_counterexample(result, tree, task, regime, path: str, inputs) -> str:
+    from btsynth.sim.btlog import record_replay, world_of
+
+    steps = result.counterexample
+    if not steps:
+        return f"Groot2 replay: no counterexample to record; {path} not written"
+    record_replay(tree, task, regime, world_of(task, steps[0].world), steps, path, inputs)
+    return f"Groot2 replay: the counterexample re-enacted in BehaviorTree.CPP, in {path}"
