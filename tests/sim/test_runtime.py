@@ -67,7 +67,7 @@ def test_a_skill_that_forgets_its_effect_is_reported_as_drift():
 
     def forgetful(original):
         class Place(original):
-            def running(self, o, l):  # claims success, changes nothing
+            def running(self, o, where):  # claims success, changes nothing
                 return SUCCESS
         return Place
 
@@ -156,7 +156,7 @@ def test_a_status_that_is_not_one_is_refused():
 
     def lazy(original):
         class Pick(original):
-            def start(self, o, l):
+            def start(self, o, where):
                 return "DONE"
         return Pick
 

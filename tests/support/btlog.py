@@ -74,8 +74,11 @@ def read_btlog(path: str | Path) -> Btlog:
 
 def shape(element: ET.Element) -> tuple:
     """An element without BehaviorTree.CPP's bookkeeping attributes (`_uid`, `_fullpath`),
-    as nested tuples (tag, attributes, children), for comparing two trees."""
-    attributes = tuple(sorted((k, v) for k, v in element.attrib.items()
+    as nested tuples (tag, attributes, children), for comparing two trees; a node without a
+    name is named by its ID, as BehaviorTree.CPP names it."""
+    attributes = dict(element.attrib)
+    attributes.setdefault("name", element.tag)
+    attributes = tuple(sorted((k, v) for k, v in attributes.items()
                               if k not in ("_uid", "_fullpath")))
     return (element.tag, attributes, tuple(shape(child) for child in element))
 
