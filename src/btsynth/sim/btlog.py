@@ -8,8 +8,8 @@ a uint16 node UID and one byte, the node's new status (0 IDLE, 1 RUNNING, 2 SUCC
 3 FAILURE, 4 SKIPPED), all little-endian.
 
 FileLogger2 writes from a thread of its own and may drop the transitions still queued when
-it is destroyed, so `BtlogRecorder.finish` first waits until the file ends with the root's
-return to IDLE: the last transition of a run that completed or was halted.
+it is destroyed, so `BtlogRecorder.finish` first waits until the file holds the root's
+return to IDLE: the end of a run that completed or was halted.
 """
 
 from __future__ import annotations
@@ -80,8 +80,10 @@ class BtlogRecorder:
 
 
 def _complete(data: bytes, root_uid: int | None) -> bool:
-    """The file holds the header, the tree, the first timestamp and whole records, the last
-    of them the root's return to IDLE (none at all when `root_uid` is None)."""
+    """The file holds the header, the tree, the first timestamp and whole records, among
+    them the root's return to IDLE (no record at all when `root_uid` is None). The root
+    returns to IDLE only when the run is over (it completed, or was halted), and the logger
+    writes transitions in order, so every earlier transition is in the file then."""
     start = len(HEADER) + 1
     if len(data) < start + 4:
         return False
@@ -91,10 +93,8 @@ def _complete(data: bytes, root_uid: int | None) -> bool:
         return False
     if root_uid is None:
         return len(data) == base
-    if len(data) == base:
-        return False
-    last = data[-RECORD_SIZE:]
-    return int.from_bytes(last[6:8], "little") == root_uid and last[8] == IDLE
+    records = (data[i:i + RECORD_SIZE] for i in range(base, len(data), RECORD_SIZE))
+    return any(int.from_bytes(r[6:8], "little") == root_uid and r[8] == IDLE for r in records)
 
 
 def world_of(task: GroundTask, atoms: Sequence[str]) -> int:
