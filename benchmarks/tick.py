@@ -40,8 +40,9 @@ class Script:
     def __init__(self, rng: random.Random, leaves: tuple[Node, ...]):
         self.table = []
         for leaf in leaves:
-            options = ((int(Status.SUCCESS), int(Status.FAILURE)) if leaf.category is Category.CONDITION
-                       else (int(Status.RUNNING),) * 2 + (int(Status.SUCCESS), int(Status.FAILURE)))
+            ends = (int(Status.SUCCESS), int(Status.FAILURE))
+            options = (ends if leaf.category is Category.CONDITION
+                       else (int(Status.RUNNING),) * 2 + ends)
             self.table.append([rng.choice(options) for _ in range(PERIOD)])
         self.position = [0] * len(self.table)
 
@@ -122,7 +123,8 @@ def py_trees_tree(tree: Node, script: Script):
     import py_trees
     from py_trees import behaviours, common, composites, decorators
 
-    status = {int(Status.SUCCESS): common.Status.SUCCESS, int(Status.FAILURE): common.Status.FAILURE,
+    status = {int(Status.SUCCESS): common.Status.SUCCESS,
+              int(Status.FAILURE): common.Status.FAILURE,
               int(Status.RUNNING): common.Status.RUNNING}
 
     class Leaf(py_trees.behaviour.Behaviour):

@@ -10,7 +10,7 @@ def positive_float(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of seconds, found '{text}'")
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, found '{text}'") from None
     if not value > 0:
         raise argparse.ArgumentTypeError(f"expected a number greater than 0, found '{text}'")
     return value
@@ -21,7 +21,7 @@ def positive_int(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, found '{text}'")
+        raise argparse.ArgumentTypeError(f"expected a whole number, found '{text}'") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, found '{text}'")
     return value

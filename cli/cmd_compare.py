@@ -1,4 +1,5 @@
-"""`btsynth compare DOMAIN [--json FILE] [--markdown FILE] [--plot FILE.png] [--runs N] [--seed S]`."""
+"""`btsynth compare DOMAIN [--json FILE] [--markdown FILE] [--plot FILE.png] [--runs N]
+[--seed S]`."""
 
 from __future__ import annotations
 

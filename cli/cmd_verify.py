@@ -41,7 +41,7 @@ def format_step(number: int, step) -> str:
     world = ", ".join(step.world) or "(nothing true)"
     if step.event == "disturbance":
         return f"  {number:>3}. [{world}]\n       disturbance {step.action}"
-    pairs = zip(step.action.split(" | "), step.outcome.split(" | "))
+    pairs = zip(step.action.split(" | "), step.outcome.split(" | "), strict=True)
     what = "; ".join(f"{a}: {o}" for a, o in pairs) if step.action else "no action ticked"
     return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
 

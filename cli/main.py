@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from typing import NoReturn
 
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
 from btsynth_cli import (
@@ -28,7 +29,7 @@ COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, c
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse's own errors: usage + exit 2
+    def error(self, message: str) -> NoReturn:  # argparse's own errors: usage + exit 2
         self.print_usage(sys.stderr)
         print(f"{self.prog}: error: {message}", file=sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)

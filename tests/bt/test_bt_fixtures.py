@@ -90,7 +90,7 @@ def pick_place_task() -> GroundTask:
     skills = []
     for name, args in GROUND_SKILLS:
         skill = spec.skill(name)
-        binding = dict(zip((p.name for p in skill.parameters), args))
+        binding = dict(zip((p.name for p in skill.parameters), args, strict=True))
         pre = substitute(skill.preconditions, binding)
         eff = substitute(skill.effects, binding)
         failures = tuple(GroundOutcome(f.name, mask(index, substitute(f.effects, binding), True),

@@ -35,6 +35,7 @@ def test_show_command(tmp_path, capsys):
 
 def test_show_bad_file_exits_2_with_line(tmp_path, capsys):
     path = tmp_path / "bad.xml"
-    path.write_text('<root BTCPP_format="4">\n<BehaviorTree ID="M">\n<Nope/>\n</BehaviorTree>\n</root>\n')
+    path.write_text('<root BTCPP_format="4">\n<BehaviorTree ID="M">\n<Nope/>\n'
+                    '</BehaviorTree>\n</root>\n')
     assert main(["show", str(path)]) == 2
     assert f"{path}:3: unknown node Nope" in capsys.readouterr().err

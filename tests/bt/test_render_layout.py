@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import random
-from itertools import combinations
+from itertools import combinations, pairwise
 
 import pytest
 
@@ -57,7 +57,7 @@ def _assert_shape(lay):
     for parent, child in lay.edges:
         children.setdefault(parent, []).append(child)
     assert len(lay.routes) == len(lay.edges) == len(lay.boxes) - 1
-    for (parent, child), route in zip(lay.edges, lay.routes):
+    for (parent, child), route in zip(lay.edges, lay.routes, strict=True):
         a, b = lay.boxes[parent], lay.boxes[child]
         if lay.orientation == TOP_DOWN:
             assert b.top > a.bottom and route[0] == (a.x, a.bottom) and route[-1] == (b.x, b.top)
@@ -109,7 +109,7 @@ def test_small_subtrees_between_big_ones_are_spread_evenly():
     big = control("Sequence", *(leaf(f"leaf_{i}") for i in range(4)))
     lay = layout(control("Sequence", big, leaf("s1"), leaf("s2"), big), TOP_DOWN, legend=False)
     xs = [lay.boxes[child].x for parent, child in lay.edges if parent == 0]
-    gaps = [b - a for a, b in zip(xs, xs[1:])]
+    gaps = [b - a for a, b in pairwise(xs)]
     assert gaps[0] == pytest.approx(gaps[2]) and gaps[1] > 0
 
 

@@ -89,7 +89,7 @@ def test_world_layouts_agree():
             for _ in range(15):
                 log: list = []
                 status, world, memory = exe.tick(world, memory,
-                                                 lambda i, n: draw.randrange(n), log)
+                                                 lambda i, n, draw=draw: draw.randrange(n), log)
                 trace.append((status, world, exe.running_actions(memory), tuple(log)))
                 if status is not Status.RUNNING:
                     world = task.initial

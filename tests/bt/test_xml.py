@@ -51,7 +51,7 @@ EXPECTED = """<?xml version="1.0" encoding="UTF-8"?>
     </Condition>
   </TreeNodesModel>
 </root>
-"""
+"""  # noqa: E501 (the expected XML, verbatim)
 
 
 def test_writer_output_is_exactly_the_convention():

@@ -54,7 +54,7 @@ def test_validate_on_a_damaged_yaml_spec(tmp_path, seed):
 def test_validate_on_a_damaged_pddl_pair(tmp_path, seed):
     domain, problem = pddl_pair("blocksworld", "sussman")
     paths = [tmp_path / "domain.pddl", tmp_path / "problem.pddl"]
-    for path, source in zip(paths, (domain, problem)):
+    for path, source in zip(paths, (domain, problem), strict=True):
         path.write_text(damaged(source.read_text(encoding="utf-8"), seed), encoding="utf-8")
     check(validate(*paths), paths)
 

@@ -62,9 +62,9 @@ def test_block_list_and_comma_string_forms(tmp_path):
     text = SMALL.replace("goal: [at(b)]", "goal:\n  - has(cup, b)\n  - at(b)")
     text = text.replace("initial: [at(a), has(cup, a)]", "initial: 'at(a), has(cup, a)'")
     spec = load(tmp_path, text)
-    assert [str(l) for l in spec.goal] == ["has(cup, b)", "at(b)"]
+    assert [str(lit) for lit in spec.goal] == ["has(cup, b)", "at(b)"]
     assert spec.initial == (Atom("at", ("a",)), Atom("has", ("cup", "a")))
-    assert [l.where.line for l in spec.goal] == [16, 17]
+    assert [lit.where.line for lit in spec.goal] == [16, 17]
 
 
 def test_comma_string_reports_the_column_of_each_atom(tmp_path):
@@ -218,4 +218,4 @@ def test_every_list_form_reads_the_same_literals(tmp_path_factory, atoms, form, 
         if literal not in expected:
             expected.append(literal)
     assert list(spec.goal) == expected
-    assert all(l.where.line >= 15 for l in spec.goal)
+    assert all(lit.where.line >= 15 for lit in spec.goal)

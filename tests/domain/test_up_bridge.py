@@ -61,7 +61,8 @@ def check_round_trip(spec, tmp_path):
     assert ground_view(ground(reread), back) == ground_view(ground(original))
     assert [back(s.name) for s in reread.skills] == [s.name for s in original.skills]
     types = up_type_names(original)
-    for before, after in zip(original.skills, reread.skills):  # the writer may rename params
+    # the writer may rename parameters
+    for before, after in zip(original.skills, reread.skills, strict=True):
         assert [types[p.type] for p in before.parameters] == [p.type for p in after.parameters]
     assert {(back(o.name), o.type) for o in reread.objects} == \
            {(o.name, types[o.type]) for o in original.objects}

@@ -90,7 +90,7 @@ def _compare(seed: int, size: int) -> None:
     script_seed = rng.random()
     ours, fresh_after_halt = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
     theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
-    for k, (mine, ref) in enumerate(zip(ours, theirs)):
+    for k, (mine, ref) in enumerate(zip(ours, theirs, strict=True)):
         assert mine == ref, f"seed {seed}, tick {k}: ours {mine} vs BT.CPP {ref}"
     assert fresh_after_halt, f"seed {seed}: halted memory differs from fresh memory"
 

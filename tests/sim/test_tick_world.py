@@ -92,7 +92,7 @@ def test_outcomes_per_failure_regime(failures, outcomes):
     for k, name in enumerate(outcomes):
         calls = []
 
-        def choose(i, n, k=k):
+        def choose(i, n, k=k, calls=calls):
             calls.append((i, n))
             return k
         out, world, _ = run(exe, TASK.initial, 2, choose if len(outcomes) > 1 else never)

@@ -137,8 +137,9 @@ def ppa_tree() -> Node:
     cond = lambda t: build.literal(SPEC, lit(t))  # noqa: E731
     return build.ppa(cond("object_at(box, goal)"), [(
         [build.ppa(cond("holding(box)"), [(
-            [build.ppa(cond("robot_at(origin)"), [([cond("robot_at(goal)")],
-                                                    build.action(SPEC, "MoveTo", ("goal", "origin")))]),
+            [build.ppa(cond("robot_at(origin)"),
+                       [([cond("robot_at(goal)")],
+                         build.action(SPEC, "MoveTo", ("goal", "origin")))]),
              cond("object_at(box, origin)"), cond("hand_empty")],
             build.action(SPEC, "Pick", ("box", "origin")))]),
          build.ppa(cond("robot_at(goal)"), [([cond("robot_at(origin)")],

@@ -3,8 +3,9 @@
 - `SHIPPED_YAML`: the YAML domains shipped in domains/ (sorted paths).
 - `PDDL_PAIRS`: the shipped classical PDDL (domain, problem) pairs.
 - `ALL_DOMAINS`: every shipped domain as the tuple of paths `load_domain` accepts.
-- `spec_path(name)`: a small example spec under tests/specs/ (hand-written trees: `TREES_DIR`, tests/trees/) (`two_rooms`, `unsolvable`,
-  `sussman`, `conflict`); `EXAMPLE_SPECS` lists their names.
+- `spec_path(name)`: a small example spec under tests/specs/ (`two_rooms`, `unsolvable`,
+  `sussman`, `conflict`); `EXAMPLE_SPECS` lists their names; hand-written trees are in
+  `TREES_DIR` (tests/trees/).
 - `world_states(task, ...)`, `goal_reachable(task, state)`: a plain breadth-first search over
   a `GroundTask`, independent of the library's own state-space code, for cross-checks.
 """

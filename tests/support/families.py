@@ -13,6 +13,7 @@ import argparse
 import random
 import sys
 from dataclasses import dataclass
+from itertools import pairwise
 from pathlib import Path
 
 PDDL_DIR = Path(__file__).resolve().parent.parent.parent / "domains" / "pddl"
@@ -55,7 +56,7 @@ def _tower_atoms(towers: list[list[str]]) -> list[str]:
     atoms = []
     for tower in towers:
         atoms.append(f"(ontable {tower[0]})")
-        atoms.extend(f"(on {upper} {lower})" for lower, upper in zip(tower, tower[1:]))
+        atoms.extend(f"(on {upper} {lower})" for lower, upper in pairwise(tower))
         atoms.append(f"(clear {tower[-1]})")
     return atoms
 

@@ -241,10 +241,11 @@ def test_complete_tree_converges_from_every_reachable_state(paths):
 # ---------------------------------------------------------------- determinism and readability
 
 def _xml_in_subprocess(paths: tuple[str, ...], seed: str) -> str:
-    code = ("import sys; from btsynth.domain.load import load_domain; from btsynth.task.ground import "
-            "ground; from btsynth.synth.backchain.expander import synthesize; from btsynth.bt.xml import "
-            "write_xml; sys.stdout.write(write_xml(synthesize(ground(load_domain(sys.argv[1:])))"
-            ".tree))")
+    code = ("import sys; from btsynth.domain.load import load_domain; "
+            "from btsynth.task.ground import ground; "
+            "from btsynth.synth.backchain.expander import synthesize; "
+            "from btsynth.bt.xml import write_xml; "
+            "sys.stdout.write(write_xml(synthesize(ground(load_domain(sys.argv[1:]))).tree))")
     run = subprocess.run([sys.executable, "-c", code, *paths], capture_output=True, text=True,
                          env={"PYTHONHASHSEED": seed, "PATH": ""}, check=True)
     return run.stdout

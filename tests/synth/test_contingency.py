@@ -60,7 +60,8 @@ def test_recovery_steps_reach_the_achieve_literals_from_every_trigger_state():
     (recharge,) = plan_recoveries(task, mutexes(task), Budget(100_000, None))
     assert recharge.name == "recharge"
     for robot_at in ("origin", "shelf", "goal", "charger"):
-        state = task.initial & ~task.bit(Atom("battery_ok")) & ~task.bit(Atom("robot_at", ("origin",)))
+        away = task.bit(Atom("battery_ok")) | task.bit(Atom("robot_at", ("origin",)))
+        state = task.initial & ~away
         state |= task.bit(Atom("robot_at", (robot_at,)))
         for _ in range(3):
             decision = recharge.decide(state)
@@ -71,8 +72,7 @@ def test_recovery_steps_reach_the_achieve_literals_from_every_trigger_state():
 
 
 def _low_battery(task):
-    return dataclasses.replace(task, initial=task.initial & ~task.bit(Atom("battery_ok")),
-                               index=None)
+    return dataclasses.replace(task, initial=task.initial & ~task.bit(Atom("battery_ok")))
 
 
 def test_mission_converges_after_a_recharge_first():

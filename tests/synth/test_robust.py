@@ -6,6 +6,7 @@ brute force; unrecoverable states reported, not failed; uncoverable states named
 from __future__ import annotations
 
 from dataclasses import replace
+from itertools import pairwise
 
 import pytest
 
@@ -144,7 +145,7 @@ def test_robust_tree_converges_under_the_declared_regime(robust_trees, paths, me
     assert [r.verdict for r in result.rounds[:-1]] == ["does_not_converge"] * \
         (len(result.rounds) - 1)
     assert result.rounds[-1].nodes == sum(1 for _ in result.synthesis.tree.walk())
-    for before, after in zip(result.rounds, result.rounds[1:]):
+    for before, after in pairwise(result.rounds):
         assert before.added > 0 and before.uncovered_worlds
         assert after.nodes == before.nodes + before.nodes_added
 
@@ -192,10 +193,10 @@ def test_from_all_region_of_attraction_is_every_recoverable_state(tmp_path, meth
     assert proof.states_considered == len(everything)
     assert proof.region_of_attraction == len(recoverable)
     for state in sorted(recoverable):
-        from_there = replace(task, initial=state, index=None)
+        from_there = replace(task, initial=state)
         assert verify(from_there, result.synthesis.tree, Regime("init")).converges
     for state in sorted(everything - recoverable):
-        from_there = replace(task, initial=state, index=None)
+        from_there = replace(task, initial=state)
         assert verify(from_there, result.synthesis.tree, Regime("init")).region_of_attraction == 0
 
 

@@ -157,7 +157,7 @@ def test_counterexamples_replay_step_by_step(spec_name, tree_name, regime, engin
         start = _world(task, steps[0].world)
         assert start in start_worlds(task, regime)
         replayed = replay(engine, task, start, steps)
-        for step, done in zip(steps, replayed):
+        for step, done in zip(steps, replayed, strict=True):
             assert _world(task, step.world) == done.world_before
             assert _world(task, step.world_after) == done.world_after
             assert step.status == done.status

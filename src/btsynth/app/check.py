@@ -311,7 +311,9 @@ def entry_regime(entry: TreeEntry, spec, file: str) -> tuple[Regime, tuple[str, 
 
 
 def weakenings(regime: Regime, domain: Regime) -> tuple[str, ...]:
-    """Each respect in which `regime` checks fewer runs than `domain`, e.g. 'disturbances none < declared'."""
+    """Each respect in which `regime` checks fewer runs than `domain`.
+
+    E.g. 'disturbances none < declared'."""
     names = {attribute: key for key, attribute in VERIFY_KEYS.items()}
     return tuple(f"{names[key]} {getattr(regime, key)} < {getattr(domain, key)}"
                  for key, ranks in REGIME_RANKS

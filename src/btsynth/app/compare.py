@@ -1,4 +1,5 @@
-"""`btsynth compare`: backward chaining, the planner's RLDC and the good-weather sequence, side by side.
+"""`btsynth compare`: backward chaining, the planner's RLDC and the good-weather sequence,
+side by side.
 
 For one domain, each method's tree is synthesized, measured (nodes, depth, conditions,
 actions), verified under four regimes (nominal, declared failures, declared disturbances,
@@ -14,6 +15,8 @@ import io
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
+from typing import TypeVar
 
 from btsynth.bt.nodes import BUILTINS, Category, Node, depth, size
 from btsynth.errors import BtsynthError, InputError, LimitReached, NoTreeError, ToolError
@@ -23,6 +26,8 @@ from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import CONVERGES, DOES_NOT_CONVERGE, verify
+
+_T = TypeVar("_T")
 
 Progress = Callable[[str], None]
 
@@ -320,26 +325,38 @@ def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
         rows.append(["tree", *("yes" if m.available else m.reason for m in methods)])
     if timings:
         row("synthesis seconds", lambda m: f"{m.synthesis_seconds:.3f}")
-    row("nodes", lambda m: str(m.figures.nodes))
-    row("depth", lambda m: str(m.figures.depth))
-    row("conditions", lambda m: str(m.figures.conditions))
-    row("actions", lambda m: str(m.figures.actions))
+    row("nodes", lambda m: str(_known(m.figures).nodes))
+    row("depth", lambda m: str(_known(m.figures).depth))
+    row("conditions", lambda m: str(_known(m.figures).conditions))
+    row("actions", lambda m: str(_known(m.figures).actions))
     mission, region = report.settings.mission_start, report.settings.region_start
     for regime in REGIMES:
         row(f"verdict ({regime.name}, from {mission})",
-            lambda m, r=regime.name: _verdict_cell(m.regime(r)))
+            partial(_regime_cell, _verdict_cell, regime.name))
     for regime in REGIMES:
         row(f"region of attraction ({regime.name}, from {region})",
-            lambda m, r=regime.name: _roa_cell(m.regime(r)))
+            partial(_regime_cell, _roa_cell, regime.name))
     for regime in REGIMES:
         row(f"worst-case ticks ({regime.name}, from {mission})",
-            lambda m, r=regime.name: _ticks_cell(m.regime(r)))
+            partial(_regime_cell, _ticks_cell, regime.name))
     sim = SIMULATION_REGIME.name
     row(f"mean ticks to goal ({sim}, Monte-Carlo from {mission})",
         lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success")
     row(f"success rate ({sim}, Monte-Carlo from {mission})",
-        lambda m: f"{100 * m.success_rate:.1f}%")
+        lambda m: f"{100 * _known(m.success_rate):.1f}%")
     return rows
+
+
+def _regime_cell(cell: Callable[[RegimeResult | None], str], regime: str,
+                 method: MethodReport) -> str:
+    return cell(method.regime(regime))
+
+
+def _known(value: _T | None) -> _T:
+    """A figure of an available method (the table asks only those for theirs)."""
+    if value is None:
+        raise ValueError("a figure of an available method is missing")
+    return value
 
 
 def _heading(report: CompareReport) -> str:
@@ -357,8 +374,9 @@ def as_text(report: CompareReport) -> str:
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     lines = [_heading(report), ""]
     for index, cells in enumerate(rows):
-        lines.append("  ".join(c.ljust(w) if i == 0 else c.rjust(w)
-                               for i, (c, w) in enumerate(zip(cells, widths))).rstrip())
+        padded = (c.ljust(w) if i == 0 else c.rjust(w)
+                  for i, (c, w) in enumerate(zip(cells, widths, strict=True)))
+        lines.append("  ".join(padded).rstrip())
         if index == 0:
             lines.append("  ".join("-" * w for w in widths))
     return "\n".join(lines) + "\n"
@@ -401,7 +419,7 @@ def plot_png(report: CompareReport) -> bytes:
             offsets = [g + (index - (len(methods) - 1) / 2) * width for g in range(len(groups))]
             values = _roa_percentages(method) + [_percent(method.success_rate)]
             bars = roa_axes.bar(offsets, [v or 0 for v in values], width, label=method.title)
-            for bar, value in zip(bars, values):
+            for bar, value in zip(bars, values, strict=True):
                 label = "no tree" if not method.available else (
                     "-" if value is None else f"{value:.0f}")
                 roa_axes.annotate(label,
@@ -410,8 +428,8 @@ def plot_png(report: CompareReport) -> bytes:
         roa_axes.set_xticks(range(len(groups)), groups)
         roa_axes.set_ylim(0, 110)
         roa_axes.set_ylabel("% of world states considered / of runs")
-        roa_axes.set_title(f"Region of attraction per regime (from {report.settings.region_start}), "
-                           "and Monte-Carlo success")
+        roa_axes.set_title("Region of attraction per regime "
+                           f"(from {report.settings.region_start}), and Monte-Carlo success")
 
         measures = ("nodes", "conditions", "actions", "depth")
         for index, method in enumerate(methods):

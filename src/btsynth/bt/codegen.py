@@ -23,8 +23,9 @@ Only reading a slot and resetting it to 0 differ between the two (`Generator.get
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 DENSE_LIMIT = 64  # measured: below this many slots, a dense tuple is copied faster
 
@@ -71,7 +72,7 @@ def is_dense(slots: int) -> bool:
 class Generator:
     """The namespace of one tree's generated functions."""
 
-    def __init__(self, dense: bool, constants: dict[str, object], lazy: bool = True) -> None:
+    def __init__(self, dense: bool, constants: Mapping[str, object], lazy: bool = True) -> None:
         self.dense = dense
         self.lazy = lazy  # compile each function on its first call (see `define`)
         self.namespace: dict[str, object] = dict(constants)
@@ -131,7 +132,7 @@ class Generator:
         namespace = self.namespace
 
         def compile_on_first_call(*args):
-            function = namespace[name]
+            function: Any = namespace[name]
             if function is compile_on_first_call:
                 exec(compile(source, f"<tree {name}>", "exec"), namespace)
                 function = namespace[name]
@@ -140,7 +141,7 @@ class Generator:
         namespace[name] = compile_on_first_call
         if eager or not self.lazy:
             exec(compile(source, f"<tree {name}>", "exec"), namespace)
-        function = namespace[name]
+        function: Callable = namespace[name]  # type: ignore[assignment]  # exec defined it
         self.names[id(function)] = name
         return function, f"{name}({params})"
 

@@ -38,7 +38,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
@@ -47,8 +47,8 @@ from btsynth.errors import InputError
 RUNNING, SUCCESS, FAILURE = 1, 2, 3
 _STATUSES = tuple(Status)  # int status -> Status
 
-TickFn = Callable[[object, object], int]  # (mutable memory, context) -> status
-HaltFn = Callable[[object, object], None]
+TickFn = Callable[[Any, Any], int]  # (mutable memory, context) -> status
+HaltFn = Callable[[Any, Any], None]
 
 
 # A pure test of the world state (context attribute `world`): SUCCESS iff
@@ -189,8 +189,11 @@ def leaf_halt(slot: int, index: int, dense: bool) -> HaltFn:
     return halt
 
 
-def _haltable(kid: Compiled) -> bool:
-    return kid.slot is not None and kid.halt is not None
+def _halt_entry(kid: Compiled) -> tuple[int, HaltFn] | None:
+    """(slot, halt) of a child that can be RUNNING; None for one that never runs."""
+    if kid.slot is None or kid.halt is None:
+        return None
+    return kid.slot, kid.halt
 
 
 # Halting is rarer than ticking, so halt functions are plain closures (generating them
@@ -199,7 +202,7 @@ def _haltable(kid: Compiled) -> bool:
 def _halt_all(kids: tuple[Compiled, ...], slot: int, gen: Generator) -> HaltFn:
     """Reset the node and halt, in child order, every RUNNING child."""
     dense = gen.dense
-    runnable = tuple((k.slot, k.halt) for k in kids if _haltable(k))
+    runnable = tuple(e for e in map(_halt_entry, kids) if e is not None)
 
     def halt(m, c) -> None:
         if dense:
@@ -217,7 +220,7 @@ def _halt_indexed(kids: tuple[Compiled, ...], slot: int, gen: Generator,
     """Halt for nodes with at most one RUNNING child, whose index is memory[slot] >> 1;
     `keep_place` keeps that index (SequenceWithMemory), else the node is reset."""
     dense = gen.dense
-    halts = tuple((k.slot, k.halt) if _haltable(k) else None for k in kids)
+    halts = tuple(map(_halt_entry, kids))
     n = len(halts)
 
     def halt(m, c) -> None:
@@ -238,7 +241,7 @@ def _halt_unfinished(kids: tuple[Compiled, ...], gen: Generator):
     """`halt(m, c, unfinished)`: halt, in child order, the RUNNING children among the
     `unfinished` bit set (Parallel)."""
     dense = gen.dense
-    halts = tuple((k.slot, k.halt) if _haltable(k) else None for k in kids)
+    halts = tuple(map(_halt_entry, kids))
 
     def halt(m, c, unfinished: int) -> None:
         while unfinished:
@@ -254,6 +257,8 @@ def _int_port(node: Node, key: str) -> int:
     default = dict(BUILTINS[node.kind][1])[key]
     raw = node.port(key, default)
     try:
+        if raw is None:
+            raise TypeError(key)
         return int(raw)
     except (TypeError, ValueError):
         raise InputError(f"{node.kind} {node.name or ''}: port {key} must be an integer, "
@@ -399,7 +404,8 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
     need_failure = _threshold(node, "failure_count", n)
     full = (1 << n) - 1
     degenerate = need_success == 0 or need_failure == 0  # completes after the first child
-    unfinished = gen.name(_halt_unfinished(kids, gen), "_punf")
+    unfinished_of = _halt_unfinished(kids, gen)
+    unfinished = gen.name(unfinished_of, "_punf")
     halt_unfinished = f"{unfinished}(m, c, {full} & ~(succeeded | failed))"
     succeed = [f"if ns >= {need_success}:",
                f"    {gen.clear(slot)}",
@@ -428,7 +434,6 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
             body += ["        " + line for line in fail]
     body += [f"m[{slot}] = 1 | (succeeded << 1) | (failed << {n + 1})", f"return {RUNNING}"]
     tick, expr = gen.define("_par", body)
-    unfinished_of = gen.namespace[unfinished]
     dense = gen.dense
 
     def halt(m, c) -> None:
@@ -580,10 +585,10 @@ _STATELESS = {
 class Program:
     root: Compiled
     slots: int
+    layout: MemoryLayout
+    entry: Callable  # (memory, context) -> (status, memory'): one whole tick
+    status_entry: Callable  # the same, with the status as a `Status`
     source: str = ""  # the generated functions (for reading and debugging)
-    layout: MemoryLayout | None = None
-    entry: Callable | None = None  # (memory, context) -> (status, memory'): one whole tick
-    status_entry: Callable | None = None  # the same, with the status as a `Status`
 
     @property
     def initial_memory(self):
@@ -657,5 +662,5 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None)
 
     root = build(tree)
     layout = MemoryLayout(allocate.count, gen.dense)
-    return Program(root, allocate.count, gen.source, layout, gen.entry(root),
-                   gen.entry(root, _STATUSES))
+    return Program(root, allocate.count, layout, gen.entry(root), gen.entry(root, _STATUSES),
+                   gen.source)

@@ -200,11 +200,11 @@ def _pack(m: _Measured, breadth_of, gap: float) -> _Packed:
         return _Packed((), (), ((-half, half),))
     contours = [k.contour for k in kids]
     left, right = _pack_from_left(contours, gap), _pack_from_right(contours, gap)
-    positions = [(a + b) / 2 for a, b in zip(left, right)]
+    positions = [(a + b) / 2 for a, b in zip(left, right, strict=True)]
     centre = (positions[0] + positions[-1]) / 2
     offsets = tuple(p - centre for p in positions)
     below: Contour = ()
-    for offset, kid in zip(offsets, kids):
+    for offset, kid in zip(offsets, kids, strict=True):
         below = _union(below, _shifted(kid.contour, offset))
     return _Packed(offsets, kids, ((-half, half),) + below)
 
@@ -227,7 +227,7 @@ def _flatten(m: _Measured, packed: _Packed, breadth: float, level: int,
              place, out: list, edges: list) -> int:
     index = len(out)
     out.append(place(m, breadth, level))
-    for kid_m, kid_p, offset in zip(m.children, packed.children, packed.offsets):
+    for kid_m, kid_p, offset in zip(m.children, packed.children, packed.offsets, strict=True):
         child = _flatten(kid_m, kid_p, breadth + offset, level + 1, place, out, edges)
         edges.append((index, child))
     return index

@@ -21,11 +21,9 @@ DECORATORS = ("Inverter", "ForceSuccess", "ForceFailure", "RetryUntilSuccessful"
 LOOP_COUNTS = ("-1", "1", "2", "3")
 
 
-def _parallel_ports(rng: random.Random, n: int) -> dict[str, str]:
-    def threshold() -> str:
-        value = rng.randint(1, n)
-        return str(value if rng.random() < 0.6 else value - n - 1)  # negative: n + 1 + x
-    return {"success_count": threshold(), "failure_count": threshold()}
+def _parallel_threshold(rng: random.Random, n: int) -> str:
+    value = rng.randint(1, n)
+    return str(value if rng.random() < 0.6 else value - n - 1)  # negative: n + 1 + x
 
 
 class _Generator:
@@ -45,7 +43,7 @@ class _Generator:
 
     def split(self, budget: int, parts: int) -> list[int]:
         cuts = sorted(self.rng.sample(range(1, budget), parts - 1))
-        return [b - a for a, b in zip([0] + cuts, cuts + [budget])]
+        return [b - a for a, b in zip([0] + cuts, cuts + [budget], strict=True)]
 
     def tree(self, budget: int) -> Node:
         rng = self.rng
@@ -67,7 +65,9 @@ class _Generator:
         children = [self.tree(b) for b in self.split(budget - 1, parts)]
         kind = rng.choice(CONTROLS)
         if kind == "Parallel":
-            return control(kind, *children, **_parallel_ports(rng, len(children)))
+            success = _parallel_threshold(rng, len(children))
+            failure = _parallel_threshold(rng, len(children))
+            return control(kind, *children, success_count=success, failure_count=failure)
         return control(kind, *children)
 
 

@@ -15,8 +15,10 @@ from __future__ import annotations
 
 import io
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from btsynth.bt.layout import AUTO, FONT_SIZE, Box, Layout, layout
 from btsynth.bt.nodes import Node
@@ -156,8 +158,8 @@ def _patch(box: Box, linewidth: float):
     from matplotlib.patches import Ellipse, FancyBboxPatch
 
     fill, stroke, dashed = STYLE[box.shape]
-    style = dict(facecolor=fill, edgecolor=stroke, linewidth=linewidth, zorder=2,
-                 linestyle="--" if dashed else "-")
+    style: dict[str, Any] = dict(facecolor=fill, edgecolor=stroke, linewidth=linewidth,
+                                 zorder=2, linestyle="--" if dashed else "-")
     if box.shape in ("condition", "negation"):
         return Ellipse((box.x, box.y), box.width, box.height, **style)
     pad = {"decorator": 8, "control": 2}.get(box.shape, 0.5)
@@ -214,7 +216,8 @@ def _png_file(lay: Layout) -> tuple[bytes, tuple[str, ...]]:
     return png_of_layout(lay, size), png_notes(lay, size)
 
 
-RENDERERS = {".svg": _svg_file, ".png": _png_file}
+Renderer = Callable[[Layout], tuple[str | bytes, tuple[str, ...]]]
+RENDERERS: dict[str, Renderer] = {".svg": _svg_file, ".png": _png_file}
 
 
 def render(tree: Node, output: str, inputs: tuple[str, ...] = (),

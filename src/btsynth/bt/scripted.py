@@ -81,8 +81,8 @@ class ScriptedExecutable:
     leaves: tuple[Node, ...]
     initial_memory: Memory
     root: Compiled
-    layout: MemoryLayout | None = None
-    entry: Callable | None = None  # generated: (memory, context) -> (Status, memory')
+    layout: MemoryLayout
+    entry: Callable  # generated: (memory, context) -> (Status, memory')
 
     def tick(self, memory: Memory, script: Script, log: list | None = None
              ) -> tuple[Status, Memory]:

@@ -41,7 +41,9 @@ def literal_texts(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...
 def _rejoin(pieces: list[tuple[str, Where]], what: str) -> tuple[tuple[str, Where], ...]:
     joined: list[tuple[str, Where]] = []
     current: list[str] = []
-    start: Where | None = None
+    if not pieces:
+        return ()
+    start = pieces[0][1]
     depth = 0
     for text, where in pieces:
         if not current:
@@ -72,7 +74,7 @@ def _split_string(node: YNode) -> tuple[tuple[str, Where], ...]:
     one_line = node.where.line == node.end_line
     base = node.where.column + (1 if node.quoted else 0)
     pieces = []
-    for begin, end in zip(starts, ends):
+    for begin, end in zip(starts, ends, strict=True):
         piece = text[begin:end]
         if not piece.strip():
             raise InputError(f"expected an atom between commas, found nothing in '{text}'",

@@ -38,9 +38,9 @@ class Instance:
 
 def static_predicates(spec: Spec) -> frozenset[str]:
     """Predicates that no skill, failure outcome or disturbance changes."""
-    changed = {l.atom.predicate for s in spec.skills for l in s.effects}
-    changed |= {l.atom.predicate for s in spec.skills for f in s.failures for l in f.effects}
-    changed |= {l.atom.predicate for d in spec.disturbances for l in d.effects}
+    changed = {lit.atom.predicate for s in spec.skills for lit in s.effects}
+    changed |= {lit.atom.predicate for s in spec.skills for f in s.failures for lit in f.effects}
+    changed |= {lit.atom.predicate for d in spec.disturbances for lit in d.effects}
     return frozenset(p.name for p in spec.predicates) - changed
 
 
@@ -79,16 +79,17 @@ def _instances(order, name, parameters: tuple[Parameter, ...], preconditions, ef
             decided.append(literal)
         else:
             fluent_pre.append(literal)
-    checks = [[] for _ in range(len(names) + 1)]  # checks[k]: decidable once k params bound
+    checks: list[list[Literal]] = [[] for _ in range(len(names) + 1)]  # checks[k]: decidable
+    # once k parameters are bound
     for literal in decided:
         bound_at = max((names.index(a) + 1 for a in literal.atom.args if a in names), default=0)
         checks[bound_at].append(literal)
     domains = [vocabulary.objects_of(p.type) for p in parameters]
-    found = []
+    found: list[Instance] = []
     for binding in _bindings(names, domains, checks, initial):
         if len(found) == MAX_INSTANCES:
             raise _too_many(name, parameters, domains)
-        pre = [(_ground(l.atom, binding), l.positive) for l in fluent_pre]
+        pre = [(_ground(lit.atom, binding), lit.positive) for lit in fluent_pre]
         pos = tuple(sorted({a for a, positive in pre if positive}))
         neg = tuple(sorted({a for a, positive in pre if not positive}))
         if set(pos) & set(neg):
@@ -103,7 +104,7 @@ def _too_many(name: str, parameters: tuple[Parameter, ...], domains) -> LimitRea
     bindings = 1
     for domain in domains:
         bindings *= len(domain)
-    sizes = " x ".join(f"{len(d)} {p.type}" for p, d in zip(parameters, domains))
+    sizes = " x ".join(f"{len(d)} {p.type}" for p, d in zip(parameters, domains, strict=True))
     return LimitReached(f"grounding limit reached: '{name}' has more than {MAX_INSTANCES}"
                         f" ground instances ({bindings} bindings: {sizes}); use fewer objects"
                         f" or static preconditions that rule bindings out")
@@ -112,7 +113,7 @@ def _too_many(name: str, parameters: tuple[Parameter, ...], domains) -> LimitRea
 def _bindings(names, domains, checks, initial):
     """Depth-first enumeration of parameter bindings, checking decided literals early."""
     binding: dict[str, str] = {}
-    if not all(_holds(l, binding, initial) for l in checks[0]):
+    if not all(_holds(lit, binding, initial) for lit in checks[0]):
         return
 
     def extend(depth: int):
@@ -121,7 +122,7 @@ def _bindings(names, domains, checks, initial):
             return
         for obj in domains[depth]:
             binding[names[depth]] = obj
-            if all(_holds(l, binding, initial) for l in checks[depth + 1]):
+            if all(_holds(lit, binding, initial) for lit in checks[depth + 1]):
                 yield from extend(depth + 1)
         binding.pop(names[depth], None)
 
@@ -144,6 +145,6 @@ def _ground(atom: Atom, binding: dict[str, str]) -> Atom:
 def _effects(effects: tuple[Literal, ...], binding: dict[str, str]) -> GroundEffects:
     """Ground add and delete lists; when two parameters alias one object and an atom is both
     added and deleted, the add wins (PDDL semantics: deletes first, then adds)."""
-    add = {_ground(l.atom, binding) for l in effects if l.positive}
-    delete = {_ground(l.atom, binding) for l in effects if not l.positive} - add
+    add = {_ground(lit.atom, binding) for lit in effects if lit.positive}
+    delete = {_ground(lit.atom, binding) for lit in effects if not lit.positive} - add
     return GroundEffects(tuple(sorted(add)), tuple(sorted(delete)))

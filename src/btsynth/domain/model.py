@@ -62,7 +62,8 @@ class Predicate:
 
 @dataclass(frozen=True)
 class FailureMode:
-    """A declared outcome of a skill besides success: the skill returns FAILURE with these effects."""
+    """A declared outcome of a skill besides success: the skill returns FAILURE with these
+    effects."""
 
     name: str
     effects: tuple[Literal, ...] = ()

@@ -11,7 +11,7 @@ from unified_planning.io import PDDLWriter
 
 from btsynth.domain.model import Spec
 from btsynth.domain.up_bridge import to_problem
-from btsynth.errors import InputError
+from btsynth.errors import InputError, ToolError
 from btsynth.io import write_atomic_all
 
 
@@ -25,7 +25,10 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
         writer = PDDLWriter(to_problem(spec))
         domain_text, problem_text = writer.get_domain(), writer.get_problem()
     domain_text = _sorted_constants(domain_text)
-    written = re.search(r"\(domain (\S+)-domain\)", domain_text).group(1)
+    header = re.search(r"\(domain (\S+)-domain\)", domain_text)
+    if header is None:
+        raise ToolError("unified-planning wrote a PDDL domain without the expected header")
+    written = header.group(1)
     domain_name = spec.domain.lower()
     problem_name = (spec.problem or spec.domain).lower()
     domain_text = domain_text.replace(f"(domain {written}-domain)", f"(domain {domain_name})", 1)
@@ -64,5 +67,5 @@ def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tup
                 raise InputError(f"output {path} is also an input; refusing to overwrite it",
                                  path)
     target.mkdir(parents=True, exist_ok=True)
-    write_atomic_all(zip(paths, (domain_text, problem_text)), inputs)
+    write_atomic_all(zip(paths, (domain_text, problem_text), strict=True), inputs)
     return paths

@@ -191,7 +191,7 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     goal = tuple(_literals(g, source, where("goal", "")) for g in problem.goals)
     return Spec(domain=domain or problem.name, source=source, types=types, objects=objects,
                 predicates=predicates, skills=skills, initial=initial,
-                goal=tuple(l for part in goal for l in part), problem=problem.name)
+                goal=tuple(lit for part in goal for lit in part), problem=problem.name)
 
 
 def _predicate(fluent: Fluent, where: Where | None, source: str) -> Predicate:
@@ -212,7 +212,7 @@ def _skill(action, where: Where | None, source: str) -> Skill:
     if shadowed:
         raise InputError(f"action '{action.name}' has a parameter and a constant both named"
                          f" '{sorted(shadowed)[0]}'; rename the parameter", source, line)
-    pre = tuple(l for c in action.preconditions for l in _literals(c, source, where))
+    pre = tuple(lit for c in action.preconditions for lit in _literals(c, source, where))
     effects = []
     for effect in action.effects:
         if effect.is_conditional():
@@ -226,7 +226,7 @@ def _skill(action, where: Where | None, source: str) -> Skill:
                              f" '{action.name}' has '{effect}'", source, line)
         effects.append(Literal(_atom(effect.fluent, source, where), effect.value.is_true(),
                                where=where))
-    added = {l.atom for l in effects if l.positive}
+    added = {lit.atom for lit in effects if lit.positive}
     for literal in effects:
         if not literal.positive and literal.atom in added:
             raise InputError(f"the effects of action '{action.name}' both add and delete"
@@ -237,7 +237,7 @@ def _skill(action, where: Where | None, source: str) -> Skill:
 def _literals(expression: FNode, source: str, where: Where | None) -> tuple[Literal, ...]:
     """A conjunction of literals, flattened."""
     if expression.is_and():
-        return tuple(l for arg in expression.args for l in _literals(arg, source, where))
+        return tuple(lit for arg in expression.args for lit in _literals(arg, source, where))
     if expression.is_true():
         return ()
     positive = True

@@ -89,7 +89,7 @@ class Vocabulary:
             raise InputError(f"wrong arity in '{literal}' ({what}): {predicate.name} takes"
                              f" {len(predicate.parameters)} argument(s)"
                              f" ({_signature(predicate)}), found {len(atom.args)}", *_at(where))
-        for arg, formal in zip(atom.args, predicate.parameters):
+        for arg, formal in zip(atom.args, predicate.parameters, strict=True):
             actual = self._argument_type(arg, parameters, literal, what)
             if not self.is_subtype(actual, formal.type):
                 raise InputError(f"argument '{arg}' of '{literal}' ({what}) has type '{actual}';"

@@ -75,8 +75,8 @@ def integer(node: YNode, what: str, minimum: int) -> int:
 
 def number(node: YNode, what: str, minimum: float, maximum: float | None = None) -> float:
     value = node.value
-    bad = node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
-    if bad or value < minimum or (maximum is not None and value > maximum) or value != value:
+    if (node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
+            or value < minimum or (maximum is not None and value > maximum) or value != value):
         bound = f"between {minimum:g} and {maximum:g}" if maximum is not None \
             else f">= {minimum:g}"
         raise fail(node, f"expected a number {bound} for {what}, found {node.describe()}")

@@ -41,15 +41,15 @@ def load_yaml(path: str) -> Spec:
     if "pddl" in root.keys():
         return _load_over_pddl(root, path)
     f.check_keys(root, TOP_KEYS, REQUIRED_KEYS, "the spec")
-    domain = f.name(root.get("domain"), "domain")
+    domain = f.name(root.at("domain"), "domain")
     types = read_types(root.get("types"), root.get("objects"))
     objects = read_objects(root.get("objects"), types)
-    predicates = read_predicates(root.get("predicates"), Vocabulary(types, objects, ()))
+    predicates = read_predicates(root.at("predicates"), Vocabulary(types, objects, ()))
     vocabulary = Vocabulary(types, objects, predicates)
     return Spec(
         domain=domain, source=path, types=types, objects=objects, predicates=predicates,
-        skills=read_skills(root.get("skills"), vocabulary),
-        initial=read_initial(root.get("initial"), vocabulary),
+        skills=read_skills(root.at("skills"), vocabulary),
+        initial=read_initial(root.at("initial"), vocabulary),
         goal=read_ground_literals(root.get("goal"), "goal", vocabulary, required=True),
         contingencies=read_contingencies(root.get("contingencies"), vocabulary),
         disturbances=read_disturbances(root.get("disturbances"), vocabulary),
@@ -69,14 +69,15 @@ def _load_over_pddl(root: YNode, path: str) -> Spec:
     contingencies and disturbances written over the PDDL names."""
     f.check_keys(root, PDDL_MODE_KEYS, ("pddl",), "a spec with 'pddl:' (types, objects,"
                  " predicates' parameters, initial and goal come from the PDDL files)")
-    files = f.expect_mapping(root.get("pddl"), "pddl")
+    files = f.expect_mapping(root.at("pddl"), "pddl")
     f.check_keys(files, ("domain", "problem"), ("domain", "problem"), "pddl")
     here = Path(path).parent
-    base = load_pddl(str(here / f.text(files.get("domain"), "pddl: domain")),
-                     str(here / f.text(files.get("problem"), "pddl: problem")))
-    if root.get("domain") is not None and f.text(root.get("domain"), "domain") != base.domain:
-        raise f.fail(root.get("domain"), f"domain '{f.text(root.get('domain'), 'domain')}'"
-                                         f" does not match the PDDL domain '{base.domain}'")
+    base = load_pddl(str(here / f.text(files.at("domain"), "pddl: domain")),
+                     str(here / f.text(files.at("problem"), "pddl: problem")))
+    domain = root.get("domain")
+    if domain is not None and f.text(domain, "domain") != base.domain:
+        raise f.fail(domain, f"domain '{f.text(domain, 'domain')}'"
+                             f" does not match the PDDL domain '{base.domain}'")
     vocabulary = Vocabulary(base.types, base.objects, _predicates_over(root, base))
     return dataclasses.replace(
         base, source=path, predicates=vocabulary.predicates,
@@ -96,7 +97,7 @@ def _predicates_over(root: YNode, base: Spec):
                                    f" {', '.join(p.name for p in base.predicates)}")
         f.expect_mapping(body, f"predicate '{key}'")
         f.check_keys(body, ("node_id",), ("node_id",), f"predicate '{key}' (over PDDL)")
-        overrides[key.lower()] = f.text(body.get("node_id"), f"the node_id of '{key}'")
+        overrides[key.lower()] = f.text(body.at("node_id"), f"the node_id of '{key}'")
     return tuple(dataclasses.replace(p, node_id=overrides.get(p.name, p.node_id))
                  for p in base.predicates)
 

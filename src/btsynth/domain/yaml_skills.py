@@ -52,13 +52,13 @@ def read_annotations(body: YNode, what: str, params: tuple[Parameter, ...],
     """duration, cost, failures and node_id of a skill, as Skill keyword arguments."""
     fields: dict = {}
     if body.get("duration") is not None:
-        fields["duration"] = f.integer(body.get("duration"), f"the duration of {what}", 0)
+        fields["duration"] = f.integer(body.at("duration"), f"the duration of {what}", 0)
     if body.get("cost") is not None:
-        fields["cost"] = f.number(body.get("cost"), f"the cost of {what}", 0.0)
+        fields["cost"] = f.number(body.at("cost"), f"the cost of {what}", 0.0)
     if body.get("failures") is not None:
-        fields["failures"] = read_failures(body.get("failures"), what, params, vocabulary)
+        fields["failures"] = read_failures(body.at("failures"), what, params, vocabulary)
     if body.get("node_id") is not None:
-        fields["node_id"] = f.text(body.get("node_id"), f"the node_id of {what}")
+        fields["node_id"] = f.text(body.at("node_id"), f"the node_id of {what}")
     return fields
 
 
@@ -72,12 +72,12 @@ def read_failures(node: YNode, what: str, params: tuple[Parameter, ...],
             continue
         f.expect_mapping(item, f"a failure of {what}")
         f.check_keys(item, FAILURE_KEYS, ("name",), f"a failure of {what}")
-        name = f.name(item.get("name"), f"failure of {what}")
+        name = f.name(item.at("name"), f"failure of {what}")
         failure_what = f"failure '{name}' of {what}"
         effects = read_effects(item.get("effects"), f"the effects of {failure_what}", params,
                                vocabulary, item.where)
         probability = None if item.get("probability") is None else \
-            f.number(item.get("probability"), f"the probability of {failure_what}", 0.0, 1.0)
+            f.number(item.at("probability"), f"the probability of {failure_what}", 0.0, 1.0)
         failures.append(FailureMode(name, effects, probability, where=item.where))
     _check_unique_names(failures, f"failure of {what}")
     return tuple(failures)
@@ -95,7 +95,7 @@ def read_effects(node: YNode | None, what: str, params: tuple[Parameter, ...],
                  vocabulary: Vocabulary, owner: Where) -> tuple[Literal, ...]:
     """Effects; adding and deleting the same atom is an error at the owner's line."""
     effects = read_lifted(node, what, params, vocabulary, allow_equality=False)
-    added = {l.atom for l in effects if l.positive}
+    added = {lit.atom for lit in effects if lit.positive}
     for literal in effects:
         if not literal.positive and literal.atom in added:
             raise InputError(f"{what} both add and delete '{literal.atom}'",
@@ -139,7 +139,7 @@ def _named_items(node: YNode | None, what: str):
         f.expect_mapping(item, f"an entry of {what}")
         if item.get("name") is None:
             raise f.fail(item, f"missing required key 'name' in an entry of {what}")
-        yield item, f.name(item.get("name"), f"entry of {what}"), item.where
+        yield item, f.name(item.at("name"), f"entry of {what}"), item.where
 
 
 def _check_unique_names(items, what: str) -> None:
@@ -158,11 +158,11 @@ def read_verify(node: YNode | None) -> VerifyRegime | None:
     f.check_keys(node, VERIFY_KEYS, (), "verify")
     fields = {}
     if node.get("from") is not None:
-        fields["start"] = f.choice(node.get("from"), "verify: from", ("init", "all"))
+        fields["start"] = f.choice(node.at("from"), "verify: from", ("init", "all"))
     if node.get("failures") is not None:
-        fields["failures"] = f.choice(node.get("failures"), "verify: failures",
+        fields["failures"] = f.choice(node.at("failures"), "verify: failures",
                                       ("none", "declared", "any"))
     if node.get("disturbances") is not None:
-        fields["disturbances"] = f.choice(node.get("disturbances"), "verify: disturbances",
+        fields["disturbances"] = f.choice(node.at("disturbances"), "verify: disturbances",
                                           ("none", "declared"))
     return VerifyRegime(**fields)

@@ -47,6 +47,13 @@ class YNode:
                 return value
         return None
 
+    def at(self, key: str) -> YNode:
+        """The value under `key`, which the caller has checked is present (`check_keys`)."""
+        value = self.get(key)
+        if value is None:
+            raise KeyError(key)
+        return value
+
     def key_node(self, key: str) -> YNode | None:
         for k, node, _ in self.entries:
             if k == key:
@@ -95,9 +102,10 @@ def _check_nesting(text: str, file: str) -> None:
             if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
                 depth += 1
                 if depth > MAX_NESTING:
+                    mark = event.start_mark
                     raise InputError(f"expected lists and mappings nested at most {MAX_NESTING}"
                                      f" deep, found deeper nesting", file,
-                                     event.start_mark.line + 1)
+                                     mark.line + 1 if mark is not None else None)
             elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
                 depth -= 1
     except yaml.YAMLError:
@@ -122,6 +130,8 @@ def _convert(node: yaml.Node, file: str, constructor: yaml.SafeLoader,
         items = tuple(_convert(item, file, constructor, inner) for item in node.value)
         return YNode(SEQUENCE, where, items=items, flow=bool(node.flow_style),
                      end_line=end[0], end_column=end[1])
+    if not isinstance(node, yaml.MappingNode):  # PyYAML composes only these three kinds
+        raise TypeError(f"unexpected YAML node {node!r}")
     entries = []
     seen: dict[str, int] = {}
     for key_node, value_node in node.value:

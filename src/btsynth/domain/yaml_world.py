@@ -79,12 +79,13 @@ def read_predicates(node: YNode, vocabulary: Vocabulary) -> tuple[Predicate, ...
     for key, key_node, value in f.expect_mapping(node, "predicates").entries:
         check_name(key, "predicate", key_node.where)
         what = f"predicate '{key}'"
-        body, node_id = value, node_id_of(key)
+        body: YNode | None = value
+        node_id = node_id_of(key)
         if value.kind == MAPPING and value.entries and \
                 all(k in _PREDICATE_LONG_KEYS for k in value.keys()):
             body = value.get("parameters")
             if value.get("node_id") is not None:
-                node_id = f.text(value.get("node_id"), f"the node_id of {what}")
+                node_id = f.text(value.at("node_id"), f"the node_id of {what}")
         params = f.parameters(body, what, vocabulary.check_type)
         predicates.append(Predicate(key, params, node_id, where=key_node.where))
     return tuple(predicates)
@@ -95,9 +96,10 @@ def read_initial(node: YNode, vocabulary: Vocabulary) -> tuple[Atom, ...]:
     for literal in parse_literals(node, "initial"):
         vocabulary.check_literal(literal, (), "initial", allow_equality=False)
         if not literal.positive:
+            where = literal.where
             raise InputError(f"expected only true atoms in initial (the closed world makes"
                              f" every other atom false), found '{literal}'",
-                             literal.where.file, literal.where.line)
+                             where.file if where else None, where.line if where else None)
         atoms.add(literal.atom)
     return tuple(sorted(atoms))
 
@@ -127,7 +129,7 @@ def unique(literals: tuple[Literal, ...]) -> tuple[Literal, ...]:
 
 
 def _check_consistent(literals: tuple[Literal, ...], what: str) -> None:
-    positive = {l.atom for l in literals if l.positive}
+    positive = {lit.atom for lit in literals if lit.positive}
     for literal in literals:
         if not literal.positive and literal.atom in positive:
             raise InputError(f"{what} asks for both '{literal.atom}' and '{literal}'",

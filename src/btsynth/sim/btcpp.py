@@ -12,6 +12,7 @@ exactly the one of the tree file.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
@@ -113,13 +114,17 @@ def btcpp_xml(tree: Node) -> tuple[str, tuple[Node, ...]]:
     return text, tuple(leaves)
 
 
+def _no_draw(weights: Sequence[float]) -> int:
+    raise RuntimeError("an outcome was drawn outside a tick")
+
+
 class _World:
     """The mutable world of one BehaviorTree.CPP run, seen by the leaf callbacks."""
 
     def __init__(self, task: GroundTask):
         self.task = task
         self.state = task.initial
-        self.draw: Draw | None = None
+        self.draw: Draw = _no_draw  # set by each tick
         self.events: list[str] = []
         self.progress: dict[int, int] = {}  # leaf index -> ticks spent RUNNING so far
 
@@ -134,7 +139,7 @@ class BtcppEngine:
         try:
             import behaviortreepy
         except ImportError as error:  # pragma: no cover - the package is a test dependency
-            raise ToolError(f"--engine btcpp needs the behaviortreepy package: {error}")
+            raise ToolError(f"--engine btcpp needs the behaviortreepy package: {error}") from error
         self.bt = behaviortreepy
         self.task = task
         self.xml, nodes = btcpp_xml(tree)
@@ -161,7 +166,7 @@ class _BtcppSession:
         try:
             self.tree = factory.create_tree_from_text(engine.xml)
         except RuntimeError as error:
-            raise ToolError(f"BehaviorTree.CPP refused the tree: {error}")
+            raise ToolError(f"BehaviorTree.CPP refused the tree: {error}") from error
         self.running: dict[int, str] = {}
 
     def _condition(self, leaf: ConditionLeaf):
@@ -182,15 +187,16 @@ class _BtcppSession:
         def complete():
             session.running.pop(index, None)
             world.progress.pop(index, None)
-            if not ready():
+            skill = leaf.skill
+            if skill is None or not skill.applicable(world.state):
                 world.events.append(f"{leaf.name}: {EVENT_WORDS['fail_complete']}")
                 return bt.NodeStatus.FAILURE
             k = world.draw(leaf.weights) if len(leaf.outcomes) > 1 else 0
             world.events.append(f"{leaf.name}: {leaf.outcomes[k]}")
             if k == 0:
-                world.state = leaf.skill.apply(world.state)
+                world.state = skill.apply(world.state)
                 return bt.NodeStatus.SUCCESS
-            failure = leaf.skill.failures[k - 1] if k - 1 < len(leaf.skill.failures) else None
+            failure = skill.failures[k - 1] if k - 1 < len(skill.failures) else None
             if failure is not None:
                 world.state = failure.apply(world.state)
             return bt.NodeStatus.FAILURE

@@ -346,6 +346,16 @@ class ReplayedStep:
     world_after: int
 
 
+def _drawing_from(pending: list[int]) -> Callable[[Sequence[float]], int]:
+    """An outcome draw that hands out the recorded choices `pending` in order (consuming them)."""
+
+    def scripted(weights: Sequence[float]) -> int:
+        if not pending:
+            raise ValueError("the engine drew more outcomes than the run recorded")
+        return pending.pop(0)
+    return scripted
+
+
 def replay(engine: Engine, task: GroundTask, start: int, steps) -> tuple[ReplayedStep, ...]:
     """Re-enact a recorded run (e.g. a verifier counterexample) in an engine.
 
@@ -361,13 +371,7 @@ def replay(engine: Engine, task: GroundTask, start: int, steps) -> tuple[Replaye
             replayed.append(ReplayedStep(world, "", after))
         else:
             pending = list(step.choices)
-
-            def scripted(weights: Sequence[float]) -> int:
-                if not pending:
-                    raise ValueError("the engine drew more outcomes than the run recorded")
-                return pending.pop(0)
-
-            status, after, _, _ = session.tick(world, scripted)
+            status, after, _, _ = session.tick(world, _drawing_from(pending))
             if pending:
                 raise ValueError("the engine drew fewer outcomes than the run recorded")
             replayed.append(ReplayedStep(world, Status(status).name, after))

@@ -210,10 +210,10 @@ class Executable:
     actions: tuple[ActionInfo, ...]
     initial_memory: Memory
     root: Compiled
-    slots: int = 0  # memory slots of the tree
-    layout: MemoryLayout | None = None
-    entry: Callable | None = None  # generated: (memory, context) -> (status, memory')
-    status_entry: Callable | None = None  # the same, with the status as a `Status`
+    slots: int  # memory slots of the tree
+    layout: MemoryLayout
+    entry: Callable  # generated: (memory, context) -> (status, memory')
+    status_entry: Callable  # the same, with the status as a `Status`
 
     def tick(self, world: int, memory: Memory, choose: Choose,
              log: list | None = None) -> tuple[Status, int, Memory]:

@@ -17,8 +17,9 @@ Step = tuple[Sequence[Node], Node]  # (conditions checked first, the action)
 
 def _ports(parameters, args: Sequence[str], what: str) -> tuple[tuple[str, str], ...]:
     if len(parameters) != len(args):
-        raise ValueError(f"{what} takes {len(parameters)} arguments, got {len(args)}: {tuple(args)}")
-    return tuple((p.name, a) for p, a in zip(parameters, args))
+        raise ValueError(f"{what} takes {len(parameters)} arguments, "
+                         f"got {len(args)}: {tuple(args)}")
+    return tuple((p.name, a) for p, a in zip(parameters, args, strict=True))
 
 
 def condition(spec: Spec, atom: Atom, meta: Meta = ()) -> Node:

@@ -15,7 +15,8 @@ class Synthesis:
     method: str  # "backchain" | "planner" (shape in `details`)
     tree: Node
     seconds: float
-    details: tuple[tuple[str, str], ...] = field(default=())  # e.g. (("planner", "fast-downward"), ("plan_length", "4"))
+    # e.g. (("planner", "fast-downward"), ("plan_length", "4"))
+    details: tuple[tuple[str, str], ...] = field(default=())
 
 
 def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> Node:

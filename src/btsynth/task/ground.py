@@ -105,13 +105,12 @@ class GroundTask:
     disturbances: tuple[GroundDisturbance, ...] = ()
     contingencies: tuple[GroundContingency, ...] = ()
     goal_impossible: bool = False  # the goal needs a static atom with the wrong value
-    index: dict[Atom, int] = field(default=None, compare=False, hash=False)  # type: ignore[assignment]
+    index: dict[Atom, int] = field(init=False, compare=False, hash=False)  # atom -> bit number
     # counts along the way, for summaries: ("instantiated_skills", n), ("candidate_atoms", n), ...
     stats: tuple[tuple[str, int], ...] = ()
 
     def __post_init__(self) -> None:
-        if self.index is None:
-            object.__setattr__(self, "index", {a: i for i, a in enumerate(self.atoms)})
+        object.__setattr__(self, "index", {a: i for i, a in enumerate(self.atoms)})
 
     def bit(self, atom: Atom) -> int | bool:
         """The atom's bit mask if it is a fluent; else its constant truth value."""
@@ -208,15 +207,15 @@ def ground(spec: Spec) -> GroundTask:
 
 
 def _replace(task: GroundTask, **changes) -> GroundTask:
-    return dataclasses.replace(task, index=None, **changes)
+    return dataclasses.replace(task, **changes)
 
 
 def _check_lifted_effects(spec: Spec) -> None:
     for skill in spec.skills:
         for what, effects in [("effects", skill.effects)] + \
                 [(f"failure '{f.name}'", f.effects) for f in skill.failures]:
-            added = {l.atom for l in effects if l.positive}
-            both = sorted(l.atom for l in effects if not l.positive and l.atom in added)
+            added = {lit.atom for lit in effects if lit.positive}
+            both = sorted(lit.atom for lit in effects if not lit.positive and lit.atom in added)
             if both:
                 raise InputError(f"the {what} of skill '{skill.name}' both add and delete"
                                  f" '{both[0]}'", skill.where.file if skill.where else None,
@@ -238,9 +237,9 @@ class _AtomTable:
 
     def __init__(self, spec: Spec, instances: tuple[Instance, ...]):
         found: set[Atom] = set(spec.initial)
-        found |= {l.atom for l in spec.goal if l.atom.predicate != EQUALITY}
+        found |= {lit.atom for lit in spec.goal if lit.atom.predicate != EQUALITY}
         for c in spec.contingencies:
-            found |= {l.atom for l in c.when + c.achieve}
+            found |= {lit.atom for lit in c.when + c.achieve}
         for inst in instances:
             found.update(inst.pre_pos, inst.pre_neg)
             for effects in (inst.effects,) + inst.failures:
@@ -316,7 +315,7 @@ def _ground_skill(spec: Spec, inst: Instance, remap: _Remap) -> GroundSkill:
     skill = spec.skills[inst.order]
     add, delete = _outcome(inst.effects, remap)
     failures = tuple(GroundOutcome(mode.name, *_outcome(effects, remap), mode.probability)
-                     for mode, effects in zip(skill.failures, inst.failures))
+                     for mode, effects in zip(skill.failures, inst.failures, strict=True))
     return GroundSkill(skill.name, inst.args, remap.atoms(inst.pre_pos),
                        remap.atoms(inst.pre_neg), add, delete, skill.duration, skill.cost,
                        failures)
@@ -341,7 +340,7 @@ def _ground_contingencies(task: GroundTask) -> tuple[GroundContingency, ...]:
         if achieve is None:
             where = c.where
             raise InputError(f"contingency '{c.name}' can never achieve"
-                             f" {', '.join(str(l) for l in c.achieve)}: no skill makes it"
+                             f" {', '.join(str(lit) for lit in c.achieve)}: no skill makes it"
                              f" hold", where.file if where else None,
                              where.line if where else None)
         result.append(GroundContingency(c.name, when[0], when[1], achieve[0], achieve[1]))

@@ -148,7 +148,7 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
             if not good[p]:
                 good[p] = 1
                 stack.append(p)
-    recoverable_states = frozenset(state for state, g in zip(states, good) if g)
+    recoverable_states = frozenset(state for state, g in zip(states, good, strict=True) if g)
     states.sort()
     return StateSpace(tuple(states), recoverable_states)
 

@@ -52,7 +52,7 @@ def _skills(spec: Spec) -> list[str]:
 
 def _ground(task: GroundTask) -> list[str]:
     static = sorted(str(a) for a in task.static_true)
-    goal = "goal: " + ", ".join(str(l) for l in task.spec.goal)
+    goal = "goal: " + ", ".join(str(lit) for lit in task.spec.goal)
     if task.goal_impossible:
         goal += "  (UNREACHABLE: a goal atom can never take its goal value)"
     return [

@@ -70,7 +70,9 @@ def _choice_runs(run: Callable[[Callable[[int, int], int]], tuple], replay: _Rep
     choose = replay.choose
     results = []
     while True:
-        replay.made, replay.sizes = made, sizes = [], []
+        made: list[int] = []
+        sizes: list[int] = []
+        replay.made, replay.sizes = made, sizes
         result = run(choose)
         results.append((tuple(made), result))
         j = len(made) - 1
@@ -149,12 +151,12 @@ class ConfigGraph:
     def ticks(self, c: int):
         first = self.tick_first[c]
         return zip(self.tick_target[first:first + self.tick_count[c]],
-                   self.tick_label[first:first + self.tick_count[c]])
+                   self.tick_label[first:first + self.tick_count[c]], strict=True)
 
     def disturbances(self, c: int):
         first = self.dist_first[c]
         return zip(self.dist_target[first:first + self.dist_count[c]],
-                   self.dist_label[first:first + self.dist_count[c]])
+                   self.dist_label[first:first + self.dist_count[c]], strict=True)
 
 
 Entry = tuple[tuple[int, int, int, int], ...]  # per outcome: (label, status, flip, memory id)
@@ -272,14 +274,13 @@ class _Explorer:
         """The start configurations (world, fresh memory), in order, as the first
         configurations of the graph; returns the queue of their nodes (flag 0)."""
         worlds = list(start_worlds)
-        ids = dict.fromkeys(worlds)  # distinct worlds, in order of first appearance
+        # distinct worlds, in order of first appearance -> their config number
+        ids = {w: c for c, w in enumerate(dict.fromkeys(worlds))}
         n = len(ids)
         if n > self.limit:
             raise self._limit_reached()
         fresh = self.intern(self.fresh)
         shift = self.shift
-        for c, w in enumerate(ids):
-            ids[w] = c
         self.key_to_config.update((fresh << shift | w, c) for w, c in ids.items())
         self.world.extend(ids)
         self.memory_id.extend([fresh] * n)
@@ -330,10 +331,10 @@ class _Explorer:
                     w2 = w ^ flip
                     tick_label.append(label)
                     if status != RUNNING:
-                        key = (status, w2)
-                        t = terminal_ids.get(key)
+                        end = (status, w2)
+                        t = terminal_ids.get(end)
                         if t is None:  # a new terminal, first reached from this node
-                            t = terminal_ids[key] = len(terminal_ids)
+                            t = terminal_ids[end] = len(terminal_ids)
                             terminal_parent.append(node)
                             terminal_label.append(label)
                         tick_target.append(-1 - t)

@@ -28,7 +28,7 @@ import time
 from array import array
 from contextlib import contextmanager
 from dataclasses import dataclass
-from itertools import accumulate
+from itertools import accumulate, pairwise
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.sim.tick import compile_tree
@@ -192,11 +192,12 @@ def _collector_paused():
 # ---------------------------------------------------------------- analysis
 
 
-def _reverse(n: int, first: array, count: array, target: array) -> tuple[list, list]:
+def _reverse(n: int, first_array: array, count_array: array, target_array: array
+             ) -> tuple[list, list]:
     """Predecessor lists in CSR form for the configuration-to-configuration edges: the
     predecessors of c are preds[offsets[c]:offsets[c + 1]]. (Plain lists: element access
     is cheaper than on the graph's compact arrays, and these live only for the analysis.)"""
-    first, count, target = first.tolist(), count.tolist(), target.tolist()
+    first, count, target = first_array.tolist(), count_array.tolist(), target_array.tolist()
     degree = [0] * (n + 1)
     for t in target:
         if t >= 0:
@@ -269,7 +270,8 @@ def _tick_facts(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> _T
     kinds = _classify_terminals(task, graph, known)
     goal_terminals = frozenset(t for t, term in enumerate(graph.terminals)
                                if term.status == Status.SUCCESS and kinds[t] is None)
-    goal_sources, sources = [], {DEAD_END: [], FALSE_SUCCESS: []}
+    goal_sources: list[int] = []
+    sources: dict[str, list[int]] = {DEAD_END: [], FALSE_SUCCESS: []}
     tick_target = graph.tick_target.tolist()
     tick_first, tick_count = graph.tick_first.tolist(), graph.tick_count.tolist()
     for c in range(n):
@@ -471,7 +473,7 @@ def _path_to(graph: ConfigGraph, node: int) -> list[int]:
 
 def _replay_path(exe, task: GroundTask, graph: ConfigGraph, nodes: list[int]) -> list[Step]:
     steps = []
-    for parent, child in zip(nodes, nodes[1:]):
+    for parent, child in pairwise(nodes):
         pc = parent >> 1
         if child & 1:
             step, _, _ = describe_tick(exe, task, graph.world[pc],

@@ -25,6 +25,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from dataclasses import dataclass
+from functools import partial
 
 from btsynth.bt.nodes import depth, size
 from btsynth.errors import InputError, LimitReached, NoTreeError
@@ -255,7 +256,7 @@ def chain_atoms(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes
         return any(_alternatives(task, f, mutex) for f in failed)
 
     while True:
-        policy = with_recoveries(recoveries, lambda s, m=mission: ppa_tree.tick(m, s))
+        policy = with_recoveries(recoveries, partial(ppa_tree.tick, mission))
         violation = explore(task, policy, regime, budget, recoverable, expandable)
         if violation is None:
             return mission
@@ -397,7 +398,8 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
         steps, is_complete, robust = _by_regression(task, regime, budget, mutex, recoveries,
                                                     recoverable, complete)
         mission_node = regression.tree(task, regression.goal_condition(task), steps, failures)
-        how = "regression (complete)" if is_complete else "regression (chain from the initial state)"
+        how = ("regression (complete)" if is_complete
+               else "regression (chain from the initial state)")
         notes.append(("regression_steps", str(len(steps))))
     tree = with_contingencies(task, task.spec, mission_node,
                               recovery_builder(task, recoveries, failures))

@@ -69,7 +69,7 @@ def skill_preconditions(task: GroundTask, skill: GroundSkill) -> tuple[GLit, ...
     except KeyError:
         lifted = None
     if lifted is not None and len(lifted.parameters) == len(skill.args):
-        binding = {p.name: a for p, a in zip(lifted.parameters, skill.args)}
+        binding = {p.name: a for p, a in zip(lifted.parameters, skill.args, strict=True)}
         for lit in lifted.preconditions:
             if lit.atom.predicate == EQUALITY:
                 continue

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Union
 
 from btsynth.bt.nodes import Node
 from btsynth.synth import idioms as build
@@ -45,7 +44,7 @@ class Ppa:
     alts: tuple[Alt, ...]
 
 
-Sub = Union[Cond, Ppa]
+Sub = Cond | Ppa
 Mission = tuple[Sub, ...]
 
 SUCCESS, FAILURE, ACT = "success", "failure", "act"

@@ -94,7 +94,10 @@ def regress(task: GroundTask, c: Condition, k: int) -> Condition | None:
     return Condition(pos, neg)
 
 
-def _relevant_index(task: GroundTask) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
+_Index = tuple[tuple[int, ...], ...]
+
+
+def _relevant_index(task: GroundTask) -> tuple[_Index, _Index]:
     """Per atom: skills that make it true, and skills that make it false."""
     n = len(task.atoms)
     adders: list[list[int]] = [[] for _ in range(n)]
@@ -215,8 +218,8 @@ def step_node(task: GroundTask, step: Step, failures: str) -> Node:
     act = action_node(task, step.skill, failures)
     children = [conjunction_node(task, (lit,)) for lit in lits] + [act]
     name = f"{task.skills[step.skill].name} when {conjunction_text(task, lits)}"
-    return build.reactive_sequence(children, name=name,
-                                   meta=(("_leads_to", conjunction_text(task, step.leads_to.lits())),))
+    leads_to = conjunction_text(task, step.leads_to.lits())
+    return build.reactive_sequence(children, name=name, meta=(("_leads_to", leads_to),))
 
 
 def tree(task: GroundTask, goal: Condition, steps: tuple[Step, ...], failures: str,

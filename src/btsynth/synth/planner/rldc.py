@@ -36,7 +36,8 @@ Mask = tuple[int, int]  # (atoms that must be true, atoms that must be false)
 
 @dataclass(frozen=True)
 class ChainStep:
-    """One guarded step of an RLDC: run `skills` (one, or several in parallel) when `condition` holds."""
+    """One guarded step of an RLDC: run `skills` (one, or several in parallel) when `condition`
+    holds."""
 
     rank: int  # actions left to the goal after this step, plus one
     condition: Mask
@@ -80,7 +81,8 @@ def action_node(task: GroundTask, skill: GroundSkill, number: int) -> Node:
 
 
 def retried(act: Node) -> Node:
-    """`ForceSuccess(a)`: a failed action ends the step, and the next tick re-checks from the goal."""
+    """`ForceSuccess(a)`: a failed action ends the step, and the next tick re-checks from the
+    goal."""
     return control("ForceSuccess", act)
 
 
@@ -93,7 +95,8 @@ def chain_steps(steps: Sequence[GroundSkill], goal: Mask) -> tuple[ChainStep, ..
 
 
 def merge_chains(chains: Sequence[Sequence[ChainStep]]) -> tuple[ChainStep, ...]:
-    """Steps of several plans, by rank then plan order; a repeated (condition, skills) is kept once."""
+    """Steps of several plans, by rank then plan order; a repeated (condition, skills) is kept
+    once."""
     ordered = sorted(((step.rank, c, s) for c, chain in enumerate(chains)
                       for s, step in enumerate(chain)))
     seen: set[tuple] = set()
@@ -131,10 +134,13 @@ def _effects(skill: GroundSkill) -> Mask:
 
 
 def _parallel_step_node(task: GroundTask, step: ChainStep) -> Node:
-    """`ReactiveSequence(frame..., (eff(a) or pre(a))..., Parallel(ReactiveFallback(eff(a), a)...))`."""
+    """One parallel step of an RLDC:
+
+    `ReactiveSequence(frame..., (eff(a) or pre(a))..., Parallel(ReactiveFallback(eff(a), a)...))`.
+    """
     guards = list(condition_nodes(task, step.frame))
     branches = []
-    for skill, number in zip(step.skills, step.numbers):
+    for skill, number in zip(step.skills, step.numbers, strict=True):
         done = condition_nodes(task, _effects(skill))
         ready = condition_nodes(task, (skill.pre_pos, skill.pre_neg))
         act = retried(action_node(task, skill, number))

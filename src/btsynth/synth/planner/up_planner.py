@@ -219,7 +219,8 @@ def check_result(raw: RawPlan, timeout: float | None) -> None:
 
 
 def _name_map(up_names, spec_names) -> dict[str, str]:
-    """unified-planning name -> spec name: exact, else the unique match ignoring case and `-`/`_`."""
+    """unified-planning name -> spec name: exact, else the unique match ignoring case and
+    `-`/`_`."""
     def key(name: str) -> str:
         return name.lower().replace("-", "_")
 
@@ -290,7 +291,8 @@ def spec_from(task: GroundTask, start: int, goal: tuple[Literal, ...]) -> Spec:
 
 def plan(task: GroundTask, *, engine: str = DEFAULT_ENGINE, timeout: float | None = None,
          start: int | None = None, goal: tuple[Literal, ...] | None = None) -> Plan:
-    """A validated plan from `start` (default: the initial state) to `goal` (default: the spec's)."""
+    """A validated plan from `start` (default: the initial state) to `goal` (default: the
+    spec's)."""
     from btsynth.domain.up_bridge import to_problem
 
     start = task.initial if start is None else start

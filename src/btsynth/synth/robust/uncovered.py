@@ -1,10 +1,10 @@
 """Where a tree fails to converge: the recoverable situations robust synthesis must cover.
 
-The verifier (`btsynth.verify.verifier`) decides convergence and shows the shortest counterexample of
-each kind of violation. Counterexample-guided synthesis needs more: *every* world state from
-which the tree does not converge, so that one round can cover them all. This module explores
-the same closed loop (`btsynth.verify.explore`, the verifier's graph of configurations under the same
-regime and start set) and sorts its configurations:
+The verifier (`btsynth.verify.verifier`) decides convergence and shows the shortest
+counterexample of each kind of violation. Counterexample-guided synthesis needs more: *every*
+world state from which the tree does not converge, so that one round can cover them all. This
+module explores the same closed loop (`btsynth.verify.explore`, the verifier's graph of
+configurations under the same regime and start set) and sorts its configurations:
 
 - a **dead end** is a tick whose root returns FAILURE in a recoverable world state; the world
   it ends in is where the tree has nothing to do;
