@@ -6,8 +6,7 @@ from btsynth.bt.nodes import control
 from btsynth.bt.show import show_text
 from btsynth.synth import idioms as build
 from btsynth_cli.main import main
-from tests.bt.test_bt_fixtures import lit, pick_place_spec
-from tests.bt.test_xml import EXPECTED
+from tests.support.pick_place import PICK_PLACE_XML, lit, pick_place_spec
 
 SPEC = pick_place_spec()
 
@@ -25,7 +24,7 @@ def test_show_text_symbols_and_negation():
 
 def test_show_command(tmp_path, capsys):
     path = tmp_path / "t.xml"
-    path.write_text(EXPECTED)
+    path.write_text(PICK_PLACE_XML)
     assert main(["show", str(path)]) == 0
     out = capsys.readouterr().out
     assert out.splitlines() == ["R? ReactiveFallback", "  (robot_at(goal))",

@@ -13,14 +13,14 @@ from hypothesis import strategies as st
 
 from btsynth.bt.xml import read_xml
 from btsynth_cli.main import main
-from tests.cli.test_fuzz_mutations import (
+from tests.support.catalogue import REPO, spec_path
+from tests.support.mutations import (
     FUZZ_SETTINGS,
     XML_TOKENS,
     mutated_text,
     random_bytes,
     read_or_refuse,
 )
-from tests.support.catalogue import REPO, spec_path
 
 TREES = REPO / "tests" / "trees"
 GENERATED = REPO / "generated"

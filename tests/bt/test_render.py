@@ -11,8 +11,7 @@ from btsynth.bt.nodes import Category, Node, control
 from btsynth.bt.render import png_bytes, png_notes, png_of_layout, png_size, svg_text
 from btsynth.synth import idioms as build
 from btsynth_cli.main import main
-from tests.bt.test_bt_fixtures import lit, pick_place_spec
-from tests.bt.test_xml import EXPECTED
+from tests.support.pick_place import PICK_PLACE_XML, lit, pick_place_spec
 
 SPEC = pick_place_spec()
 SVG = "{http://www.w3.org/2000/svg}"
@@ -98,7 +97,7 @@ def test_png_over_the_pixel_cap_is_scaled_down_and_says_so(monkeypatch):
 
 def test_render_command_writes_svg_and_png(tmp_path, capsys):
     source = tmp_path / "t.xml"
-    source.write_text(EXPECTED)
+    source.write_text(PICK_PLACE_XML)
     assert main(["render", str(source), "-o", str(tmp_path / "t.svg")]) == 0
     assert "MoveTo(origin, goal)" in _node_labels((tmp_path / "t.svg").read_text())
     assert main(["render", str(source), "-o", str(tmp_path / "t.png")]) == 0
@@ -108,12 +107,12 @@ def test_render_command_writes_svg_and_png(tmp_path, capsys):
     assert "must end in .svg or .png" in capsys.readouterr().err
     assert not (tmp_path / "t.gif").exists()
     assert main(["render", str(source), "-o", str(source)]) == 2  # never over an input
-    assert source.read_text() == EXPECTED
+    assert source.read_text() == PICK_PLACE_XML
 
 
 def test_render_command_layout_flag(tmp_path, capsys):
     source = tmp_path / "t.xml"
-    source.write_text(EXPECTED)
+    source.write_text(PICK_PLACE_XML)
     outputs = {}
     for choice in ("auto", "top-down", "left-right"):
         target = tmp_path / f"{choice}.svg"
@@ -128,7 +127,7 @@ def test_render_command_layout_flag(tmp_path, capsys):
 def test_render_command_reports_a_reduced_png(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(pictures, "MAX_PNG_MEGAPIXELS", 0.05)
     source = tmp_path / "t.xml"
-    source.write_text(EXPECTED)
+    source.write_text(PICK_PLACE_XML)
     assert main(["render", str(source), "-o", str(tmp_path / "t.png")]) == 0
     err = capsys.readouterr().err
     assert err.startswith("btsynth: picture of ") and "exceeds the PNG limit" in err

@@ -18,8 +18,8 @@ from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.randtree import name_leaves, random_tree
 from btsynth.bt.scripted import compile_scripted
 from btsynth.sim.tick import compile_tree
-from tests.sim.test_tick_differential import Scripts, our_run, reference_run
-from tests.verify.test_explore_memo import random_task, world_leaves
+from tests.support.random_tasks import random_task, world_leaves
+from tests.support.scripted_runs import Scripts, our_run, reference_run
 
 pytest.importorskip("behaviortreepy")
 

@@ -12,7 +12,7 @@ from btsynth.bt.xml import read_xml, read_xml_text, write_xml
 from btsynth.domain.model import Atom
 from btsynth.errors import InputError
 from btsynth.synth import idioms as build
-from tests.bt.test_bt_fixtures import lit, pick_place_spec
+from tests.support.pick_place import PICK_PLACE_XML, lit, pick_place_spec
 
 SPEC = pick_place_spec()
 
@@ -24,44 +24,14 @@ def small_tree() -> Node:
                               build.literal(SPEC, lit("not holding(box)"))], move)])
 
 
-EXPECTED = """<?xml version="1.0" encoding="UTF-8"?>
-<root BTCPP_format="4" main_tree_to_execute="MainTree">
-  <BehaviorTree ID="MainTree">
-    <ReactiveFallback>
-      <RobotAt l="goal" name="robot_at(goal)"/>
-      <ReactiveSequence>
-        <RobotAt l="origin" name="robot_at(origin)"/>
-        <Inverter name="not holding(box)">
-          <Holding o="box" name="holding(box)"/>
-        </Inverter>
-        <MoveTo from="origin" to="goal" name="MoveTo(origin, goal)" _skill="MoveTo" _goal="robot_at(goal)"/>
-      </ReactiveSequence>
-    </ReactiveFallback>
-  </BehaviorTree>
-  <TreeNodesModel>
-    <Condition ID="Holding">
-      <input_port name="o" type="std::string"/>
-    </Condition>
-    <Action ID="MoveTo">
-      <input_port name="from" type="std::string"/>
-      <input_port name="to" type="std::string"/>
-    </Action>
-    <Condition ID="RobotAt">
-      <input_port name="l" type="std::string"/>
-    </Condition>
-  </TreeNodesModel>
-</root>
-"""  # noqa: E501 (the expected XML, verbatim)
-
-
 def test_writer_output_is_exactly_the_convention():
-    assert write_xml(small_tree()) == EXPECTED
+    assert write_xml(small_tree()) == PICK_PLACE_XML
 
 
 def test_round_trip_both_ways():
     tree = small_tree()
     assert read_xml_text(write_xml(tree)) == tree
-    assert write_xml(read_xml_text(EXPECTED)) == EXPECTED
+    assert write_xml(read_xml_text(PICK_PLACE_XML)) == PICK_PLACE_XML
 
 
 @pytest.mark.parametrize("seed", range(40))
@@ -118,7 +88,7 @@ def test_hand_written_explicit_form_and_subtrees():
 
 def test_read_xml_from_a_file(tmp_path):
     path = tmp_path / "t.xml"
-    path.write_text(EXPECTED)
+    path.write_text(PICK_PLACE_XML)
     assert read_xml(path) == small_tree()
     with pytest.raises(InputError, match="cannot read"):
         read_xml(tmp_path / "missing.xml")

@@ -10,7 +10,7 @@ from btsynth.task.regime import Regime
 from btsynth.verify.verifier import verify
 from btsynth_cli.main import main
 from tests.support.catalogue import DOMAINS_DIR, load_task
-from tests.synth.test_robust import FRAGILE, STRANDED
+from tests.support.spec_examples import FRAGILE, STRANDED
 
 PICK_PLACE = str(DOMAINS_DIR / "pick_place.yaml")
 

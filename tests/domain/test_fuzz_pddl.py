@@ -10,14 +10,14 @@ from hypothesis import strategies as st
 from btsynth.domain.load import load_domain
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
-from tests.cli.test_fuzz_mutations import (
+from tests.support.catalogue import PDDL_PAIRS
+from tests.support.mutations import (
     FUZZ_SETTINGS,
     PDDL_TOKENS,
     mutated_text,
     random_bytes,
     read_or_refuse,
 )
-from tests.support.catalogue import PDDL_PAIRS
 
 PAIRS = [(d.read_text(encoding="utf-8"), p.read_text(encoding="utf-8")) for d, p in PDDL_PAIRS]
 

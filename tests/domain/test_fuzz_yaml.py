@@ -12,7 +12,8 @@ from hypothesis import strategies as st
 from btsynth.domain.load import load_domain
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
-from tests.cli.test_fuzz_mutations import (
+from tests.support.catalogue import EXAMPLE_SPECS, PDDL_DIR, SHIPPED_YAML, spec_path
+from tests.support.mutations import (
     FUZZ_SETTINGS,
     YAML_TOKENS,
     check_input_error,
@@ -20,7 +21,6 @@ from tests.cli.test_fuzz_mutations import (
     random_bytes,
     read_or_refuse,
 )
-from tests.support.catalogue import EXAMPLE_SPECS, PDDL_DIR, SHIPPED_YAML, spec_path
 
 BASES = sorted({p.name: p.read_text(encoding="utf-8") for p in
                 list(SHIPPED_YAML) + [spec_path(n) for n in EXAMPLE_SPECS]}.items())

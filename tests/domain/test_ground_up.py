@@ -12,7 +12,6 @@ over UP's ground actions must be one of our kept ground skills.
 
 from __future__ import annotations
 
-import dataclasses
 import warnings
 from collections import deque
 
@@ -27,14 +26,7 @@ from btsynth.domain.model import Spec
 from btsynth.domain.up_bridge import to_problem
 from btsynth.task.ground import ground
 from tests.support.catalogue import ALL_DOMAINS, domain_id
-from tests.support.spec_examples import blocksworld_yaml
-
-
-def plain(spec: Spec) -> Spec:
-    """The spec without what PDDL cannot say: failure outcomes and disturbances."""
-    return dataclasses.replace(spec, disturbances=(), contingencies=(),
-                               skills=tuple(dataclasses.replace(s, failures=())
-                                            for s in spec.skills))
+from tests.support.spec_examples import blocksworld_yaml, plain
 
 
 def up_grounding(spec: Spec):

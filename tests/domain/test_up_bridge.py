@@ -16,9 +16,8 @@ from btsynth.domain.up_bridge import ALLOWED_FEATURES, to_problem, up_type_names
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
 from btsynth_cli.main import main
-from tests.domain.test_ground_up import plain
 from tests.support.catalogue import ALL_DOMAINS, domain_id, pddl_pair
-from tests.support.spec_examples import PICK_AND_PLACE
+from tests.support.spec_examples import PICK_AND_PLACE, plain
 
 
 def written(spec, directory):

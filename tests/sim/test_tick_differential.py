@@ -6,80 +6,15 @@ import random
 
 import pytest
 
-from btsynth.bt.nodes import Category, Node, Status, control
+from btsynth.bt.nodes import Category, Node, control
 from btsynth.bt.randtree import name_leaves, random_tree
 from btsynth.bt.scripted import compile_scripted
+from tests.support.scripted_runs import Scripts, our_run, reference_run
 
 btcpp = pytest.importorskip("behaviortreepy")
-from btsynth.sim.reference import ReferenceTree  # noqa: E402
 
 TREES = 520
 TICKS = 8
-SCRIPT_LENGTH = 7
-
-
-class Scripts:
-    """Per-leaf cyclic status scripts; each engine consumes its own copy."""
-
-    def __init__(self, rng: random.Random, leaves):
-        self.table = []
-        for leaf in leaves:
-            choices = ((Status.SUCCESS, Status.FAILURE) if leaf.category is Category.CONDITION
-                       else (Status.RUNNING, Status.RUNNING, Status.SUCCESS, Status.FAILURE))
-            self.table.append([rng.choice(choices) for _ in range(SCRIPT_LENGTH)])
-        self.position = [0] * len(self.table)
-
-    def __call__(self, index: int) -> Status:
-        k = self.position[index]
-        self.position[index] = k + 1
-        return self.table[index][k % SCRIPT_LENGTH]
-
-
-def reference_run(tree, scripts: Scripts, ticks: int):
-    events: list = []
-
-    def condition(i):
-        events.append(("tick", i))
-        return scripts(i)
-
-    def start(i):
-        events.append(("start", i))
-        return scripts(i)
-
-    def running(i):
-        events.append(("running", i))
-        return scripts(i)
-
-    reference = ReferenceTree(tree, condition, start, running,
-                              lambda i: events.append(("halt", i)))
-    trace = []
-    for _ in range(ticks):
-        status = reference.tick()
-        trace.append((status, tuple(events)))
-        events.clear()
-    reference.halt()
-    trace.append(("halt", tuple(events)))
-    return trace
-
-
-def our_run(tree, scripts: Scripts, ticks: int, dense: bool | None = None):
-    """(trace of our engine, whether halting reset the memory or only a
-    SequenceWithMemory could keep it); `dense`: the memory layout, default by tree size."""
-    exe = compile_scripted(tree, dense=dense)
-    memory = exe.initial_memory
-    trace = []
-    for _ in range(ticks):
-        log: list = []
-        status, memory = exe.tick(memory, scripts, log)
-        trace.append((status, tuple(log)))
-    log = []
-    memory = exe.halt(memory, log)
-    trace.append(("halt", tuple(log)))
-    return trace, memory == exe.initial_memory or _only_sequence_with_memory(tree)
-
-
-def _only_sequence_with_memory(tree) -> bool:
-    return any(n.kind == "SequenceWithMemory" for n in tree.walk())
 
 
 def _compare(seed: int, size: int) -> None:

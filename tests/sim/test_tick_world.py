@@ -8,7 +8,7 @@ from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.errors import InputError
 from btsynth.sim.tick import compile_tree
 from btsynth.synth import idioms as build
-from tests.bt.test_bt_fixtures import lit, pick_place_spec, pick_place_task, state
+from tests.support.pick_place import lit, pick_place_spec, pick_place_task, state
 
 SPEC = pick_place_spec()
 TASK = pick_place_task()

@@ -15,7 +15,7 @@ from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.bt.randtree import ACTION_KIND, CONDITION_KIND, random_tree
 from btsynth.sim.tick import compile_tree
 from btsynth.synth import idioms as build
-from tests.bt.test_bt_fixtures import lit, pick_place_spec, pick_place_task
+from tests.support.pick_place import lit, pick_place_spec, pick_place_task
 
 pytest.importorskip("behaviortreepy")
 from btsynth.sim.reference import ReferenceTree  # noqa: E402

@@ -1,4 +1,7 @@
 """Spec texts shared by the foundation tests (spec loaders, grounding, UP bridge)."""
+import dataclasses
+
+from btsynth.domain.model import Spec
 
 # DESIGN §2's example, exactly as written there.
 DESIGN_EXAMPLE = """\
@@ -110,4 +113,93 @@ skills:
     effects: [holding(x), clear(y), not clear(x), not handempty, not on(x, y)]
 initial: [{', '.join(initial)}]
 goal: [{', '.join(goal)}]
+"""
+
+
+def plain(spec: Spec) -> Spec:
+    """The spec without what PDDL cannot say: failure outcomes and disturbances."""
+    return dataclasses.replace(spec, disturbances=(), contingencies=(),
+                               skills=tuple(dataclasses.replace(s, failures=())
+                                            for s in spec.skills))
+
+
+# A vase is fetched from the shelf; if it slips from the gripper it breaks, and nothing can
+# bring it back: every state after that is unrecoverable.
+FRAGILE = """\
+domain: fragile_delivery
+types: [location, object]
+objects:
+  location: [shelf, table]
+  object: [vase]
+predicates:
+  robot_at: {l: location}
+  object_at: {o: object, l: location}
+  holding: {o: object}
+  hand_empty: {}
+  path: {from: location, to: location}
+skills:
+  MoveTo:
+    parameters: {from: location, to: location}
+    preconditions: [robot_at(from), path(from, to)]
+    effects: [robot_at(to), not robot_at(from)]
+  Pick:
+    parameters: {o: object, l: location}
+    preconditions: [robot_at(l), object_at(o, l), hand_empty]
+    effects: [holding(o), not object_at(o, l), not hand_empty]
+    failures:
+      - name: grasp_missed
+        effects: []
+  Place:
+    parameters: {o: object, l: location}
+    preconditions: [robot_at(l), holding(o)]
+    effects: [object_at(o, l), hand_empty, not holding(o)]
+initial: [robot_at(table), object_at(vase, shelf), hand_empty, path(shelf, table),
+          path(table, shelf)]
+goal: [object_at(vase, table)]
+disturbances:
+  - name: vase_slips_and_breaks
+    parameters: {o: object}
+    preconditions: [holding(o)]
+    effects: [not holding(o), hand_empty]
+verify: {from: init, failures: declared, disturbances: declared}
+"""
+
+
+# The robot must reach the dock. A low battery triggers a recharge at the charger, behind a
+# door that a disturbance may close for good: with a low battery and a closed door the goal is
+# still reachable (driving needs no battery), but the recovery can never achieve battery_ok.
+STRANDED = """\
+domain: stranded
+predicates:
+  at_home: {}
+  at_dock: {}
+  at_charger: {}
+  battery_ok: {}
+  door_open: {}
+skills:
+  GoDock:
+    preconditions: [at_home]
+    effects: [at_dock, not at_home]
+  GoCharger:
+    preconditions: [at_home, door_open]
+    effects: [at_charger, not at_home]
+  GoHome:
+    preconditions: [at_charger]
+    effects: [at_home, not at_charger]
+  Charge:
+    preconditions: [at_charger]
+    effects: [battery_ok]
+initial: [at_home, battery_ok, door_open]
+goal: [at_dock]
+contingencies:
+  - name: recharge
+    when: [not battery_ok]
+    achieve: [battery_ok]
+disturbances:
+  - name: battery_drains
+    preconditions: [battery_ok]
+    effects: [not battery_ok]
+  - name: door_jams
+    preconditions: [door_open]
+    effects: [not door_open]
 """

@@ -7,7 +7,7 @@ import pytest
 from btsynth.bt.nodes import Category
 from btsynth.domain.model import Atom
 from btsynth.synth import idioms as build
-from tests.bt.test_bt_fixtures import lit, pick_place_spec
+from tests.support.pick_place import lit, pick_place_spec
 
 SPEC = pick_place_spec()
 

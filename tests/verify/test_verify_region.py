@@ -15,7 +15,7 @@ from btsynth.task.statespace import Recoverability, state_space
 from btsynth.verify.explore import explore
 from btsynth.verify.verifier import _bad_starts_by_config, _bad_starts_by_node, _tick_facts
 from tests.support.catalogue import ALL_DOMAINS, domain_id
-from tests.verify.test_explore_memo import N_ATOMS, random_task, world_leaves
+from tests.support.random_tasks import N_ATOMS, random_task, world_leaves
 
 
 def bad_configurations(graph, facts, rec: Recoverability) -> set[int]:

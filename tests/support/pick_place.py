@@ -1,5 +1,5 @@
-"""A small pick-and-place spec and ground task built by hand (no loader, no grounder),
-shared by the behavior-tree tests; the tests here check that the fixture is consistent."""
+"""A small pick-and-place spec and ground task built by hand (no loader, no grounder), and
+the XML of a small tree over it, shared by the behavior-tree, engine and synthesis tests."""
 
 from __future__ import annotations
 
@@ -68,7 +68,11 @@ def pick_place_spec() -> Spec:
 ATOMS = tuple(lit(t).atom for t in ("robot_at(origin)", "robot_at(goal)",
                                     "object_at(box, origin)", "object_at(box, goal)",
                                     "holding(box)", "hand_empty"))
+
+
 STATIC_TRUE = frozenset({Atom("battery_ok")})
+
+
 GROUND_SKILLS = (("MoveTo", ("origin", "goal")), ("MoveTo", ("goal", "origin")),
                  ("Pick", ("box", "origin")), ("Pick", ("box", "goal")),
                  ("Place", ("box", "origin")), ("Place", ("box", "goal")))
@@ -109,11 +113,32 @@ def state(task: GroundTask, *atoms: str) -> int:
     return sum(task.bit(lit(a).atom) for a in atoms)
 
 
-def test_fixture_task_is_consistent():
-    task = pick_place_task()
-    assert task.describe(task.initial) == "robot_at(origin), object_at(box, origin), hand_empty"
-    move = task.skill("MoveTo", ("origin", "goal"))
-    assert move.applicable(task.initial)
-    assert task.holds(Atom("robot_at", ("goal",)), move.apply(task.initial))
-    assert task.bit(Atom("battery_ok")) is True
-    assert task.skill("MoveTo", ("origin", "origin")) is None
+# The XML `write_xml` gives for the small tree of tests/bt/test_xml.py (`small_tree`).
+PICK_PLACE_XML = """<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <RobotAt l="goal" name="robot_at(goal)"/>
+      <ReactiveSequence>
+        <RobotAt l="origin" name="robot_at(origin)"/>
+        <Inverter name="not holding(box)">
+          <Holding o="box" name="holding(box)"/>
+        </Inverter>
+        <MoveTo from="origin" to="goal" name="MoveTo(origin, goal)" _skill="MoveTo" _goal="robot_at(goal)"/>
+      </ReactiveSequence>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Condition ID="Holding">
+      <input_port name="o" type="std::string"/>
+    </Condition>
+    <Action ID="MoveTo">
+      <input_port name="from" type="std::string"/>
+      <input_port name="to" type="std::string"/>
+    </Action>
+    <Condition ID="RobotAt">
+      <input_port name="l" type="std::string"/>
+    </Condition>
+  </TreeNodesModel>
+</root>
+"""  # noqa: E501 (the expected XML, verbatim)
