@@ -12,7 +12,7 @@ repos:
         types: [python]
       - id: mypy
         name: mypy
-        entry: python -m mypy src cli
+        entry: python -m mypy
         language: system
         pass_filenames: false
         types: [python]
