@@ -5,9 +5,10 @@ callbacks implement the leaves with the world model of DESIGN §5 (conditions re
 state; an action of duration d returns RUNNING on d ticks and completes on the next, failing
 with no effect when its preconditions do not hold at start or at completion; a halted action
 loses its progress). `behaviortreepy` registers Python nodes without ports, so the tree is
-re-emitted for BehaviorTree.CPP with one registered node ID per leaf (`Leaf<i>`, bound to the
-ground atom or skill that leaf stands for) and SubTrees inlined; the control structure is
-exactly the one of the tree file.
+re-emitted for BehaviorTree.CPP with one registered node ID per leaf (`<kind>_<i>`, e.g.
+`MoveTo_6`, bound to the ground atom or skill that leaf stands for; Groot2 shows it with the
+file's node name) and SubTrees inlined; the control structure is exactly the one of the tree
+file.
 """
 
 from __future__ import annotations
@@ -78,8 +79,14 @@ def _collect(node: Node, leaves: list[Node]) -> None:
         _collect(child, leaves)
 
 
+def leaf_id(node: Node, index: int) -> str:
+    """The node ID BehaviorTree.CPP knows domain leaf `index` (pre-order) by."""
+    return f"{node.kind}_{index}"
+
+
 def btcpp_xml(tree: Node) -> tuple[str, tuple[Node, ...]]:
-    """The tree as BehaviorTree.CPP XML with leaf i renamed `Leaf<i>` (pre-order)."""
+    """The tree as BehaviorTree.CPP XML with domain leaf i renamed `leaf_id(leaf, i)`
+    (pre-order), and the leaves in that order."""
     leaves: list[Node] = []
     _collect(tree, leaves)
     counter = iter(range(len(leaves)))
@@ -96,7 +103,7 @@ def btcpp_xml(tree: Node) -> tuple[str, tuple[Node, ...]]:
             tag = node.kind
         else:
             attributes = ""
-            tag = f"Leaf{next(counter)}"
+            tag = leaf_id(node, next(counter))
         if node.name:
             attributes += f" name={quoteattr(node.name)}"
         if not node.children:
@@ -143,6 +150,7 @@ class BtcppEngine:
         self.bt = behaviortreepy
         self.task = task
         self.xml, nodes = btcpp_xml(tree)
+        self.ids = tuple(leaf_id(node, i) for i, node in enumerate(nodes))
         self.leaves = tuple(resolve_leaf(task.spec, task, n, regime, probabilities)
                             for n in nodes)
 
@@ -159,10 +167,10 @@ class _BtcppSession:
         factory = bt.BehaviorTreeFactory()
         for i, leaf in enumerate(engine.leaves):
             if isinstance(leaf, ConditionLeaf):
-                factory.register_simple_condition(f"Leaf{i}", self._condition(leaf))
+                factory.register_simple_condition(engine.ids[i], self._condition(leaf))
             else:
                 start, running, halted = self._action(i, leaf)
-                factory.register_simple_stateful_action(f"Leaf{i}", start, running, halted)
+                factory.register_simple_stateful_action(engine.ids[i], start, running, halted)
         try:
             self.tree = factory.create_tree_from_text(engine.xml)
         except RuntimeError as error:

@@ -2,9 +2,9 @@
 
 The leaves call a `skills.Binding` (the symbolic world, or a user's skills module). The tree
 file is never rewritten: BehaviorTree.CPP gets the text `btcpp.btcpp_xml` derives from it
-(the same control structure and node names, each leaf registered under its own ID because
-Python nodes have no ports) and every leaf's port values, read from the file, are passed to
-its skill or predicate as arguments.
+(the same control structure and node names, each leaf registered under an ID of its own,
+`btcpp.leaf_id`, because Python nodes have no ports), and every leaf's port values, read
+from the file, are passed to its skill or predicate as arguments.
 
 The runtime monitor compares, after each tick, what the condition functions report with
 what the spec predicts, and reports each difference as a `Drift`:
@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from btsynth.bt.nodes import Category, Node
 from btsynth.domain.model import EQUALITY, Atom, Predicate, Skill
 from btsynth.errors import InputError, SkillError, ToolError
-from btsynth.sim.btcpp import btcpp_xml
+from btsynth.sim.btcpp import btcpp_xml, leaf_id
 from btsynth.sim.skills import FAILURE, RUNNING, STATUSES, SUCCESS, Binding
 from btsynth.task.ground import GroundSkill, GroundTask
 
@@ -138,6 +138,7 @@ class _Runner:
         self.to_cpp = {RUNNING: bt.NodeStatus.RUNNING, SUCCESS: bt.NodeStatus.SUCCESS,
                        FAILURE: bt.NodeStatus.FAILURE}
         self.xml, nodes = btcpp_xml(tree)
+        self.ids = tuple(leaf_id(node, i) for i, node in enumerate(nodes))
         self.leaves = tuple(_leaf(task, n) for n in nodes)
         self.functions = {p.name: binding.condition(p) for p in needed(task, tree)[0]}
         self.instances: dict[int, object] = {}
@@ -159,10 +160,10 @@ class _Runner:
         factory = self.bt.BehaviorTreeFactory()
         for index, leaf in enumerate(self.leaves):
             if isinstance(leaf, _ConditionLeaf):
-                factory.register_simple_condition(f"Leaf{index}", self._condition(leaf))
+                factory.register_simple_condition(self.ids[index], self._condition(leaf))
             else:
-                factory.register_simple_stateful_action(f"Leaf{index}", *self._action(index,
-                                                                                      leaf))
+                factory.register_simple_stateful_action(self.ids[index],
+                                                        *self._action(index, leaf))
         return factory
 
     # ------------------------------------------------------------ calling the binding
