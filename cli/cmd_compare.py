@@ -8,7 +8,7 @@ import sys
 from btsynth.app import compare as comparison
 from btsynth.domain.load import load_domain
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth.io import write_atomic
+from btsynth.io import check_output, write_atomic
 from btsynth.task.ground import ground
 
 
@@ -43,6 +43,9 @@ def _check_outputs(args) -> None:
         raise InputError(f"--plot: expected a .png file name, found {args.plot}")
     if args.runs < 1:
         raise InputError(f"--runs: expected at least 1 run, found {args.runs}")
+    for path in (args.json, args.markdown, args.plot):
+        if path:
+            check_output(path, tuple(args.domain))
 
 
 def run(args) -> int:

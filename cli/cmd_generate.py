@@ -42,7 +42,8 @@ def register(sub) -> None:
                              "verify: block, else declared)")
     robust.add_argument("--max-rounds", type=int, metavar="N", default=None,
                         help="robust: extension rounds allowed (default 20)")
-    p.add_argument("-o", "--output", required=True, metavar="TREE.xml")
+    p.add_argument("-o", "--output", required=True, metavar="TREE.xml",
+                   help="the tree to write; - writes it to standard output")
     p.set_defaults(run=run)
 
 
@@ -73,14 +74,16 @@ def _run_robust(task, request) -> Synthesis:
 
 
 def run(args) -> int:
+    import sys
+
     from btsynth.bt.xml import write_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output, write_atomic
+    from btsynth.io import STDIO, check_output, write_atomic
     from btsynth.synth.generate import Request, generate, summary
     from btsynth.task.ground import ground
 
     _check_robust_flags(args)
-    refuse_input_as_output(args.output, tuple(args.domain))
+    check_output(args.output, tuple(args.domain))
     spec = load_domain(args.domain)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
@@ -90,5 +93,5 @@ def run(args) -> int:
                       max_nodes=args.max_nodes)
     result = _run_robust(task, request) if args.robust else generate(task, request)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
-    print(summary(result))
+    print(summary(result), file=sys.stderr if args.output == STDIO else sys.stdout)
     return EXIT_OK

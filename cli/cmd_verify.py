@@ -71,7 +71,7 @@ def format_verification(result) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import write_atomic
+    from btsynth.io import check_output, write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
     from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
@@ -81,6 +81,8 @@ def run(args) -> int:
         else DEFAULT_MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
+    if args.json:
+        check_output(args.json, tuple(args.paths))
     spec = load_domain(domain)
     task = ground(spec)
     tree = read_xml(tree_path)

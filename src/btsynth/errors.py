@@ -12,6 +12,17 @@ EXIT_BAD_INPUT = 2
 EXIT_TOOL_FAILED = 3
 
 
+EXCERPT_CHARACTERS = 60  # of a value quoted in a message: a message stays one short line
+
+
+def excerpt(text: str, limit: int = EXCERPT_CHARACTERS) -> str:
+    """`text` for quoting in a message: its first line, cut at `limit` characters ('...'
+    says it was cut), so an error never pastes a whole file."""
+    first = text.strip().split("\n", 1)[0]
+    cut = first if len(first) <= limit else first[:limit].rstrip()
+    return cut + ("..." if cut != text.strip() else "")
+
+
 class BtsynthError(Exception):
     """Base of every error btsynth reports to a user."""
 

@@ -120,7 +120,7 @@ def test_read_xml_from_a_file(tmp_path):
     path = tmp_path / "t.xml"
     path.write_text(EXPECTED)
     assert read_xml(path) == small_tree()
-    with pytest.raises(InputError, match="cannot read"):
+    with pytest.raises(InputError, match="no such file"):
         read_xml(tmp_path / "missing.xml")
 
 

@@ -111,18 +111,26 @@ def test_node_id_of_a_builtin_is_refused(tmp_path):
     assert_error(tmp_path, text, 9, "built-in")
 
 
-@pytest.mark.parametrize("value", ["-1", "1.5", "fast", "true"])
+@pytest.mark.parametrize("value", ["-1", "1.5", "fast", "true", "1000001", "9" * 30,
+                                   "9" * 4300])
 def test_bad_duration(tmp_path, value):
     text = SMALL.replace("    preconditions: [at(x)]", f"    duration: {value}\n"
                                                       "    preconditions: [at(x)]")
-    assert_error(tmp_path, text, 12, "expected an integer >= 0 for the duration of skill 'Go'")
+    assert_error(tmp_path, text, 12, "expected a whole number between 0 and 1,000,000 for the "
+                                     "duration of skill 'Go'")
 
 
-@pytest.mark.parametrize("value", ["-0.5", "cheap", "[1]"])
+@pytest.mark.parametrize("value", ["-0.5", "cheap", "[1]", ".inf", "-.inf", ".nan", "1e400",
+                                   "1e10", "9" * 4300])
 def test_bad_cost(tmp_path, value):
+    """Infinite, NaN, overflowing and 4,300-digit costs are refused at their line (a
+    4,300-digit integer is beyond Python's integer-string conversion limit)."""
     text = SMALL.replace("    preconditions: [at(x)]", f"    cost: {value}\n"
                                                       "    preconditions: [at(x)]")
-    assert_error(tmp_path, text, 12, "expected a number >= 0 for the cost of skill 'Go'")
+    path, error = error_of(tmp_path, text)
+    assert (error.file, error.line) == (path, 12), str(error)
+    assert "expected a number between 0 and 1e+09 for the cost of skill 'Go'" in error.message
+    assert len(error.message) < 200  # the value is quoted cut short, not pasted whole
 
 
 def test_empty_file(tmp_path):

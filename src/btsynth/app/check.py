@@ -44,6 +44,7 @@ Compare reports hold synthesis timings, so they are never diffed.
 from __future__ import annotations
 
 import difflib
+import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -54,8 +55,9 @@ from btsynth.app.compare import Recipe, as_markdown, compare, synthesize
 from btsynth.bt.render import svg_text
 from btsynth.bt.xml import read_xml, write_xml
 from btsynth.domain.load import load_domain
+from btsynth.domain.source import read_text
 from btsynth.errors import InputError, LimitReached, NoTreeError
-from btsynth.io import write_atomic
+from btsynth.io import check_output, write_atomic
 from btsynth.task.ground import GroundTask, ground
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import CONVERGES, Verification, verify
@@ -258,7 +260,7 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
                          f"(see `btsynth check --help`), found none", str(file))
     reader = _Reader(str(file))
     try:
-        root = yaml.compose(file.read_text(encoding="utf-8"))
+        root = yaml.compose(read_text(str(file)))
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         raise InputError(f"not valid YAML: {getattr(error, 'problem', error)}", str(file),
@@ -271,7 +273,6 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
     reports = tuple(_read_report(reader, n)
                     for n in reader.sequence(items["reports"], "reports")) \
         if "reports" in items else ()
-    _refuse_duplicates(reader, trees, reports)
     if domains_root is not None:
         root_dir = Path(domains_root)
     elif "domains" in items:
@@ -280,18 +281,77 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
         root_dir = directory
     if not root_dir.is_dir():
         raise InputError(f"domains root {root_dir} is not a directory", str(file))
-    return Manifest(directory, file, root_dir, trees, reports)
+    manifest = Manifest(directory, file, root_dir, trees, reports)
+    check_outputs(manifest)
+    return manifest
 
 
-def _refuse_duplicates(reader: _Reader, trees, reports) -> None:
-    seen: dict[str, int] = {}
-    outputs = [(t.tree, t.line) for t in trees] + [(t.picture, t.line) for t in trees if t.picture]
-    outputs += [(r.report, r.line) for r in reports]
-    for name, line in outputs:
-        if name in seen:
-            raise InputError(f"'{name}' is listed twice (first on line {seen[name]})",
-                             reader.file, line)
-        seen[name] = line
+# --------------------------------------------------------------------------- outputs
+
+def manifest_inputs(manifest: Manifest) -> tuple[tuple[Path, str, int], ...]:
+    """(path, what it is, manifest line) of every file the manifest reads and `--update`
+    must never write: the manifest, every domain file, every hand-written tree."""
+    inputs = [(manifest.file, "the manifest", 1)]
+    for entry in (*manifest.trees, *manifest.reports):
+        inputs += [(Path(p), "a domain file", entry.line)
+                   for p in manifest.domain_paths(entry.domain)]
+    inputs += [(manifest.tree_path(t), "a hand-written tree", t.line)
+               for t in manifest.trees if t.hand_written]
+    return tuple(inputs)
+
+
+def manifest_outputs(manifest: Manifest) -> tuple[tuple[str, str, int], ...]:
+    """(name in the directory, what it is, manifest line) of every file `--update` writes:
+    generated trees, pictures, reports."""
+    outputs = [(t.tree, "generated tree", t.line) for t in manifest.trees if t.generate]
+    outputs += [(t.picture, "picture", t.line) for t in manifest.trees if t.picture]
+    outputs += [(r.report, "report", r.line) for r in manifest.reports]
+    return tuple(outputs)
+
+
+def _identity(path: Path) -> tuple:
+    """Equal for two paths that name the same file: through links, `..`, `./`."""
+    try:
+        status = path.stat()
+    except OSError:
+        return ("path", os.path.realpath(path))
+    return ("file", status.st_dev, status.st_ino)
+
+
+def _listed_twice(name: str, first: str, line: int) -> str:
+    same = "" if first == name else f" as '{first}', the same file"
+    return f"'{name}' is listed twice (first on line {line}{same})"
+
+
+def check_outputs(manifest: Manifest) -> None:
+    """Refuse, before any work, a manifest whose outputs could overwrite something it reads
+    or each other: an output that is an input (the same file by any path), two entries
+    naming the same output (a tree listed twice counts too), an output that cannot be
+    written (a directory, a file name too long for the file system)."""
+    file = str(manifest.file)
+    inputs = {_identity(path): (path, what, line)
+              for path, what, line in manifest_inputs(manifest)}
+    seen: dict[tuple, tuple[str, int]] = {}
+    for tree in manifest.trees:  # a tree, generated or not, is listed once
+        key = _identity(manifest.tree_path(tree))
+        if key in seen:
+            raise InputError(_listed_twice(tree.tree, *seen[key]), file, tree.line)
+        seen[key] = (tree.tree, tree.line)
+    written: dict[tuple, tuple[str, int]] = {}
+    for name, what, line in manifest_outputs(manifest):
+        path = manifest.directory / name
+        key = _identity(path)
+        if key in inputs:
+            source, source_what, _ = inputs[key]
+            raise InputError(f"{what} '{name}' is also an input ({source_what}, {source}); "
+                             f"refusing a manifest that would overwrite it", file, line)
+        if key in written or (what != "generated tree" and key in seen):
+            raise InputError(_listed_twice(name, *(written.get(key) or seen[key])), file, line)
+        written[key] = (name, line)
+        try:
+            check_output(path)
+        except InputError as error:
+            raise InputError(f"{what} '{name}': {error.message}", file, line) from None
 
 
 # --------------------------------------------------------------------------- regimes
@@ -550,5 +610,5 @@ def update(manifest: Manifest, progress: Callable[[str], None] = lambda m: None
 def _write(manifest: Manifest, name: str, data: str | bytes, written: list[str]) -> None:
     target = manifest.directory / name
     target.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(target, data)
+    write_atomic(target, data, inputs=tuple(path for path, _, _ in manifest_inputs(manifest)))
     written.append(name)

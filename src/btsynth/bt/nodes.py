@@ -10,7 +10,7 @@ BehaviorTree.CPP ignores.
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 
 class Status(enum.IntEnum):
@@ -58,6 +58,8 @@ class Node:
     ports: tuple[tuple[str, str], ...] = ()
     name: str | None = None
     meta: tuple[tuple[str, str], ...] = ()
+    # where the node was read (its XML element's line); not part of what a node is
+    line: int | None = field(default=None, compare=False)
 
     @property
     def is_leaf(self) -> bool:

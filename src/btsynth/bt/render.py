@@ -21,7 +21,7 @@ from pathlib import Path
 from btsynth.bt.layout import AUTO, FONT_SIZE, Box, Layout, layout
 from btsynth.bt.nodes import Node
 from btsynth.errors import InputError
-from btsynth.io import refuse_input_as_output, write_atomic
+from btsynth.io import check_output, write_atomic
 
 FONT = "DejaVu Sans, Arial, Helvetica, sans-serif"
 STYLE = {  # shape -> (fill, stroke, dashed)
@@ -185,11 +185,12 @@ def png_of_layout(lay: Layout, size: PngSize) -> bytes:
         axes.add_patch(_patch(box, 1.5 * points))
         if box.label:
             axes.text(box.x, box.y, box.label, ha="center", va="center",
-                      fontsize=FONT_SIZE * points, zorder=3,
+                      fontsize=FONT_SIZE * points, zorder=3, parse_math=False, usetex=False,
                       fontweight="bold" if box.shape == "control" else "normal")
     for entry in lay.legend:
         axes.text(entry.text_x, entry.sample.y, entry.text, ha="left", va="center",
-                  fontsize=FONT_SIZE * points, color=LEGEND_COLOUR, zorder=3)
+                  fontsize=FONT_SIZE * points, color=LEGEND_COLOUR, zorder=3,
+                  parse_math=False, usetex=False)  # names drawn as written, `$` included
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=PNG_DPI, facecolor="white",
                    metadata={"Software": None})
@@ -226,7 +227,7 @@ def render(tree: Node, output: str, inputs: tuple[str, ...] = (),
     if renderer is None:
         raise InputError(f"output must end in .svg or .png, found {suffix or 'no suffix'!r}",
                          output)
-    refuse_input_as_output(output, inputs)  # before the work, not only at the write
+    check_output(output, inputs)  # before the work, not only at the write
     data, notes = renderer(layout(tree, orientation))
     write_atomic(output, data, inputs)
     return notes

@@ -16,12 +16,14 @@ from lxml import etree
 from btsynth.bt.control import MAX_DEPTH
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.errors import InputError
+from btsynth.io import read_input
 
 _EXPLICIT_TAGS = {"Action": Category.ACTION, "Condition": Category.CONDITION,
                   "Control": Category.CONTROL, "Decorator": Category.DECORATOR}
 _MODEL_CATEGORIES = {"Action": Category.ACTION, "Condition": Category.CONDITION}
 _PORT_TAGS = ("input_port", "output_port", "inout_port")
 _INTEGER_PORTS = frozenset({"success_count", "failure_count", "num_attempts", "num_cycles"})
+MAX_TREE_NODES = 1_000_000  # nodes of the tree once every SubTree reference is expanded
 
 
 @dataclass(frozen=True)
@@ -156,7 +158,7 @@ class _Reader:
             raise self.error(element, f"control node {kind} must have at least one child")
         if category is Category.ACTION and children:
             raise self.error(element, f"{kind} is a leaf; found {len(children)} children")
-        return Node(kind, category, children, tuple(ports), name, meta)
+        return Node(kind, category, children, tuple(ports), name, meta, element.sourceline)
 
     def domain(self, element, kind: str, declared: _Declared, skip) -> Node:
         if _elements(element):
@@ -177,7 +179,7 @@ class _Reader:
             raise self.error(element, f"{kind} is declared as a {declared.category.value}, "
                                       f"used as <{tag}>")
         ordered = tuple((k, given[k]) for k in declared.ports)
-        return Node(kind, declared.category, (), ordered, name, meta)
+        return Node(kind, declared.category, (), ordered, name, meta, element.sourceline)
 
     def subtree(self, element, active, level: int) -> Node:
         if _elements(element):
@@ -188,7 +190,8 @@ class _Reader:
             raise self.error(element, "SubTree needs an ID attribute")
         _, meta, name = _split_attributes(element, ("ID",))
         body = self.tree(tree_id, element, active, level + 1)
-        return Node("SubTree", Category.SUBTREE, (body,), (("ID", tree_id),), name, meta)
+        return Node("SubTree", Category.SUBTREE, (body,), (("ID", tree_id),), name, meta,
+                    element.sourceline)
 
 
 def _parse(text: str | bytes, filename: str):
@@ -233,15 +236,79 @@ def read_xml_text(text: str | bytes, filename: str = "<string>") -> Node:
             raise _error(filename, root, f"{len(trees)} BehaviorTrees and no "
                                          f"main_tree_to_execute attribute on <root>")
         main = next(iter(trees))
-    reader = _Reader(_Document(filename, trees, _read_models(filename, root)))
-    return reader.tree(main, root, ())
+    document = _Document(filename, trees, _read_models(filename, root))
+    _check_expansion(document, main, root)
+    return _Reader(document).tree(main, root, ())
+
+
+@dataclass(frozen=True)
+class _Body:
+    """One BehaviorTree definition before SubTree expansion."""
+
+    size: int  # its own elements, SubTree references included
+    depth: int  # its own nesting levels (its root node is level 1)
+    references: tuple[tuple[object, str, int], ...]  # (SubTree element, ID, its level)
+
+
+def _body(element) -> _Body:
+    size, depth, references = 0, 0, []
+    stack = [(child, 1) for child in _elements(element)]
+    while stack:
+        node, level = stack.pop()
+        size += 1
+        depth = max(depth, level)
+        kind = node.get("ID") if node.tag in _EXPLICIT_TAGS else node.tag
+        if kind == "SubTree" or node.tag == "SubTree":
+            references.append((node, node.get("ID") or "", level))
+        stack.extend((child, level + 1) for child in _elements(node))
+    return _Body(size, depth, tuple(references))
+
+
+def _check_expansion(document: _Document, main: str, root) -> None:
+    """Refuse a tree whose SubTree expansion is larger than MAX_TREE_NODES nodes or deeper
+    than MAX_DEPTH levels, before expanding it: each definition's expanded size and depth are
+    counted once, from the definitions it refers to (time proportional to the file, however
+    often a definition is referred to). A reference to a missing tree or a cycle is left to
+    the reader, which names it."""
+    expanded: dict[str, tuple[int, int]] = {}  # ID -> (expanded size, expanded depth)
+    bodies: dict[str, _Body] = {}
+    stack: list[tuple[str, object]] = [(main, root)]
+    open_ids: set[str] = set()
+    while stack:
+        tree_id, where = stack[-1]
+        if tree_id in expanded or tree_id not in document.trees:
+            stack.pop()
+            continue
+        body = bodies.get(tree_id)
+        if body is None:
+            body = bodies[tree_id] = _body(document.trees[tree_id])
+        pending = [(ref, element) for element, ref, _ in body.references
+                   if ref not in expanded and ref in document.trees]
+        if tree_id not in open_ids and pending:
+            open_ids.add(tree_id)
+            for ref, element in pending:
+                if ref in open_ids:
+                    return  # a cycle: the reader reports it with the chain of IDs
+                stack.append((ref, element))
+            continue
+        stack.pop()
+        open_ids.discard(tree_id)
+        size, depth = body.size, body.depth
+        for element, ref, level in body.references:
+            ref_size, ref_depth = expanded.get(ref, (0, 0))
+            size = min(size + ref_size, MAX_TREE_NODES + 1)
+            depth = max(depth, level + ref_depth)
+        expanded[tree_id] = (size, depth)
+        if size > MAX_TREE_NODES:
+            raise _error(document.filename, document.trees[tree_id],
+                         f"BehaviorTree {tree_id} expands to more than {MAX_TREE_NODES:,} "
+                         f"nodes through its SubTree references (the size limit of a tree)")
+        if depth > MAX_DEPTH:
+            raise _error(document.filename, document.trees[tree_id],
+                         f"BehaviorTree {tree_id} is nested deeper than {MAX_DEPTH} levels "
+                         f"once its SubTree references are expanded")
 
 
 def read_xml(path) -> Node:
     """Read a tree file; a missing or unreadable file is an InputError."""
-    try:
-        with open(path, "rb") as handle:
-            data = handle.read()
-    except OSError as error:
-        raise InputError(f"cannot read tree file: {error.strerror}", str(path)) from None
-    return read_xml_text(data, str(path))
+    return read_xml_text(read_input(path), str(path))

@@ -11,7 +11,7 @@ import re
 
 from btsynth.domain.model import EQUALITY, Atom, Literal, Where
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, YNode
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 _LITERAL = re.compile(
     r"\s*(?P<not>not\s+)?"
@@ -88,7 +88,7 @@ def parse_literal(text: str, where: Where) -> Literal:
     match = _LITERAL.fullmatch(text)
     if match is None:
         raise InputError(f"expected an atom like 'name(arg, ...)' or 'not name(...)',"
-                         f" found '{text}'", where.file, where.line, where.column)
+                         f" found '{excerpt(text)}'", where.file, where.line, where.column)
     name, args_text = match.group("name"), match.group("args")
     args: tuple[str, ...] = ()
     if args_text is not None and args_text.strip():
@@ -96,7 +96,7 @@ def parse_literal(text: str, where: Where) -> Literal:
         for arg in args:
             if _ARG.fullmatch(arg) is None:
                 raise InputError(f"expected a parameter or object name as argument of"
-                                 f" '{name}', found '{arg}' in '{text}'",
+                                 f" '{name}', found '{excerpt(arg)}' in '{excerpt(text)}'",
                                  where.file, where.line, where.column)
     if name == EQUALITY and len(args) != 2:
         raise InputError(f"expected two arguments to '=', found {len(args)} in '{text}'",

@@ -6,7 +6,7 @@ import re
 
 from btsynth.bt.nodes import BUILTINS
 from btsynth.domain.model import Where
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 NAME = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*")
 NODE_ID = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -31,7 +31,7 @@ def check_name(text: str, what: str, where: Where | None) -> str:
     """`text` if it is a valid name (a letter, then letters, digits, `_` or `-`)."""
     if not is_name(text):
         raise InputError(f"expected a {what} name (a letter, then letters, digits, '_' or '-'),"
-                         f" found '{text}'", where.file if where else None,
+                         f" found '{excerpt(text)}'", where.file if where else None,
                          where.line if where else None)
     return text
 
@@ -45,7 +45,7 @@ def check_node_id(node_id: str, owner: str, where: Where | None) -> str:
     file, line = (where.file, where.line) if where else (None, None)
     if NODE_ID.fullmatch(node_id) is None:
         raise InputError(f"expected a node ID for {owner} (letters, digits, '_'; not starting"
-                         f" with a digit), found '{node_id}'", file, line)
+                         f" with a digit), found '{excerpt(node_id)}'", file, line)
     if node_id in RESERVED_NODE_IDS:
         raise InputError(f"node ID '{node_id}' of {owner} is a BehaviorTree.CPP built-in node;"
                          f" give it another one with node_id:", file, line)

@@ -12,7 +12,7 @@ from unified_planning.io import PDDLWriter
 from btsynth.domain.model import Spec
 from btsynth.domain.up_bridge import to_problem
 from btsynth.errors import InputError
-from btsynth.io import write_atomic_all
+from btsynth.io import check_output, write_atomic_all
 
 
 def pddl_texts(spec: Spec) -> tuple[str, str]:
@@ -59,10 +59,7 @@ def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tup
     domain_text, problem_text = pddl_texts(spec)
     paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
     for path in paths:  # refuse before writing anything: no half-written export
-        for source in inputs:
-            if Path(path).exists() and Path(source).exists() and os.path.samefile(path, source):
-                raise InputError(f"output {path} is also an input; refusing to overwrite it",
-                                 path)
+        check_output(path, inputs)
     target.mkdir(parents=True, exist_ok=True)
     write_atomic_all(zip(paths, (domain_text, problem_text)), inputs)
     return paths

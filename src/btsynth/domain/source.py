@@ -2,22 +2,14 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from btsynth.errors import InputError
+from btsynth.io import read_input
 
 
 def read_text(path: str) -> str:
-    """The file's text (UTF-8), or an InputError saying why it cannot be read as a spec."""
-    file = Path(path)
-    if not file.exists():
-        raise InputError("no such file", path)
-    if file.is_dir():
-        raise InputError("expected a file, found a directory", path)
-    try:
-        data = file.read_bytes()
-    except OSError as error:
-        raise InputError(f"cannot read the file: {error.strerror}", path) from None
+    """The file's text (UTF-8), or an InputError saying why it cannot be read as a spec
+    (missing, not a regular file, larger than the input size limit, not UTF-8 text)."""
+    data = read_input(path)
     if b"\x00" in data:
         line = data[:data.index(b"\x00")].count(b"\n") + 1
         raise InputError("expected a text file, found binary data (a NUL byte)", path, line)

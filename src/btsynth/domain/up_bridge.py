@@ -32,7 +32,7 @@ from btsynth.domain.model import (
     Where,
 )
 from btsynth.domain.names import node_id_of
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 ALLOWED_FEATURES = frozenset({"ACTION_BASED", "FLAT_TYPING", "HIERARCHICAL_TYPING",
                               "NEGATIVE_CONDITIONS", "EQUALITIES"})
@@ -223,7 +223,7 @@ def _skill(action, where: Where | None, source: str) -> Skill:
                              f" '{action.name}')", source, line)
         if not effect.is_assignment() or not effect.value.is_bool_constant():
             raise InputError(f"only add and delete effects are supported; action"
-                             f" '{action.name}' has '{effect}'", source, line)
+                             f" '{action.name}' has '{excerpt(str(effect))}'", source, line)
         effects.append(Literal(_atom(effect.fluent, source, where), effect.value.is_true(),
                                where=where))
     added = {l.atom for l in effects if l.positive}
@@ -248,7 +248,7 @@ def _literals(expression: FNode, source: str, where: Where | None) -> tuple[Lite
     elif expression.is_fluent_exp():
         atom = _atom(expression, source, where)
     else:
-        raise InputError(f"expected a conjunction of literals, found '{expression}'"
+        raise InputError(f"expected a conjunction of literals, found '{excerpt(str(expression))}'"
                          f" (disjunctions, quantifiers and nested formulas are not supported)",
                          source, where.line if where else None)
     return (Literal(atom, positive, where=where),)
@@ -264,7 +264,7 @@ def _argument(expression: FNode, source: str, where: Where | None) -> str:
         return expression.parameter().name
     if expression.is_object_exp():
         return expression.object().name
-    raise InputError(f"expected a parameter or an object as argument, found '{expression}'",
+    raise InputError(f"expected a parameter or an object as argument, found '{excerpt(str(expression))}'",
                      source, where.line if where else None)
 
 

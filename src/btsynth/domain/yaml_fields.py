@@ -5,7 +5,7 @@ from __future__ import annotations
 from btsynth.domain.model import Parameter, Where
 from btsynth.domain.names import check_name
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, SEQUENCE, YNode
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 
 def fail(node: YNode, message: str) -> InputError:
@@ -65,28 +65,30 @@ def names(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...]:
     return tuple((name(item, what), item.where) for item in list_or_empty(node, what))
 
 
-def integer(node: YNode, what: str, minimum: int) -> int:
+def integer(node: YNode, what: str, minimum: int, maximum: int) -> int:
     value = node.value
     if node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, int) \
-            or value < minimum:
-        raise fail(node, f"expected an integer >= {minimum} for {what}, found {node.describe()}")
+            or not minimum <= value <= maximum:
+        raise fail(node, f"expected a whole number between {minimum:,} and {maximum:,} for "
+                         f"{what}, found {node.describe()}")
     return value
 
 
-def number(node: YNode, what: str, minimum: float, maximum: float | None = None) -> float:
+def number(node: YNode, what: str, minimum: float, maximum: float) -> float:
+    """A finite number in [minimum, maximum] (never .inf, .nan or a number too large for a
+    float)."""
     value = node.value
     bad = node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
-    if bad or value < minimum or (maximum is not None and value > maximum) or value != value:
-        bound = f"between {minimum:g} and {maximum:g}" if maximum is not None \
-            else f">= {minimum:g}"
-        raise fail(node, f"expected a number {bound} for {what}, found {node.describe()}")
+    if bad or not minimum <= value <= maximum:  # NaN compares false: refused too
+        raise fail(node, f"expected a number between {minimum:g} and {maximum:g} for {what}, "
+                         f"found {node.describe()}")
     return float(value)
 
 
 def choice(node: YNode, what: str, options: tuple[str, ...]) -> str:
     value = text(node, what)
     if value not in options:
-        raise fail(node, f"expected one of {', '.join(options)} for {what}, found '{value}'")
+        raise fail(node, f"expected one of {', '.join(options)} for {what}, found '{excerpt(value)}'")
     return value
 
 

@@ -19,7 +19,7 @@ from btsynth.domain.yaml_skills import (
     read_skills,
     read_verify,
 )
-from btsynth.domain.yaml_tree import YNode, parse_yaml
+from btsynth.domain.yaml_tree import MAPPING, YNode, parse_yaml
 from btsynth.domain.yaml_world import (
     read_ground_literals,
     read_initial,
@@ -61,6 +61,9 @@ def _root(path: str) -> YNode:
     if root is None:
         raise InputError(f"empty file: expected a mapping with the keys"
                          f" {', '.join(REQUIRED_KEYS)}", path, 1)
+    if root.kind != MAPPING and root.raw.lstrip().startswith("<"):
+        raise f.fail(root, "expected a YAML spec, found XML (a behavior tree given where the "
+                           "domain goes?)")
     return f.expect_mapping(root, "the spec (the top level of the file)")
 
 

@@ -23,6 +23,8 @@ from btsynth.errors import InputError
 
 SKILL_KEYS = ("parameters", "preconditions", "effects", "duration", "cost", "failures", "node_id")
 OVERLAY_SKILL_KEYS = ("duration", "cost", "failures", "node_id")
+MAX_DURATION = 1_000_000  # ticks a skill may run
+MAX_COST = 1e9  # of one skill; plan costs add up skills' costs
 FAILURE_KEYS = ("name", "effects", "probability")
 DISTURBANCE_KEYS = ("name", "parameters", "preconditions", "effects", "probability")
 CONTINGENCY_KEYS = ("name", "when", "achieve")
@@ -52,9 +54,10 @@ def read_annotations(body: YNode, what: str, params: tuple[Parameter, ...],
     """duration, cost, failures and node_id of a skill, as Skill keyword arguments."""
     fields: dict = {}
     if body.get("duration") is not None:
-        fields["duration"] = f.integer(body.get("duration"), f"the duration of {what}", 0)
+        fields["duration"] = f.integer(body.get("duration"), f"the duration of {what}", 0,
+                                       MAX_DURATION)
     if body.get("cost") is not None:
-        fields["cost"] = f.number(body.get("cost"), f"the cost of {what}", 0.0)
+        fields["cost"] = f.number(body.get("cost"), f"the cost of {what}", 0.0, MAX_COST)
     if body.get("failures") is not None:
         fields["failures"] = read_failures(body.get("failures"), what, params, vocabulary)
     if body.get("node_id") is not None:

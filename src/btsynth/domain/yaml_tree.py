@@ -14,10 +14,11 @@ from dataclasses import dataclass
 import yaml
 
 from btsynth.domain.model import Where
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 SCALAR, SEQUENCE, MAPPING = "scalar", "sequence", "mapping"
 MAX_NESTING = 100  # lists and mappings within each other; a spec needs about 6
+MAX_NODES = 1_000_000  # scalars, lists and mappings once aliases are expanded
 _NULL_TAG = "tag:yaml.org,2002:null"
 
 
@@ -61,7 +62,7 @@ class YNode:
             return "a list"
         if self.is_null:
             return "nothing"
-        return f"'{self.raw}'"
+        return f"'{excerpt(self.raw)}'"
 
 
 def parse_yaml(text: str, file: str) -> YNode | None:
@@ -88,18 +89,48 @@ def parse_yaml(text: str, file: str) -> YNode | None:
 
 def _check_nesting(text: str, file: str) -> None:
     """Refuse lists and mappings nested deeper than MAX_NESTING (PyYAML's composer, and the
-    conversion below, recurse once per level). PyYAML's event parser does not recurse."""
+    conversion below, recurse once per level), and a document whose aliases expand it to more
+    than MAX_NODES nodes (a "billion laughs": each alias stands for a whole copy of its
+    anchor). Counted on PyYAML's event stream, which does not recurse and does not expand
+    aliases: each anchor's expanded size is known when it closes, so the count takes time
+    proportional to the file."""
     depth = 0
+    total = 0
+    anchored: dict[str, int] = {}  # anchor -> expanded size of the node it names
+    open_sizes: list[tuple[str | None, int]] = []  # (anchor, size so far) per open collection
     try:
         for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            size = 0
             if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
                 depth += 1
                 if depth > MAX_NESTING:
                     raise InputError(f"expected lists and mappings nested at most {MAX_NESTING}"
                                      f" deep, found deeper nesting", file,
                                      event.start_mark.line + 1)
+                open_sizes.append((event.anchor, 1))
+                total += 1
             elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
                 depth -= 1
+                anchor, size = open_sizes.pop()
+                if anchor is not None:
+                    anchored[anchor] = size
+            elif isinstance(event, yaml.ScalarEvent):
+                size = 1
+                total += 1
+                if event.anchor is not None:
+                    anchored[event.anchor] = 1
+            elif isinstance(event, yaml.AliasEvent):
+                size = anchored.get(event.anchor, 0)
+                total += size
+            if open_sizes and size:
+                anchor, inner = open_sizes[-1]
+                open_sizes[-1] = (anchor, min(inner + size, MAX_NODES + 1))
+            if total > MAX_NODES:
+                what = "its aliases expand it to" if isinstance(event, yaml.AliasEvent) \
+                    else "it has"
+                raise InputError(f"expected a document of at most {MAX_NODES:,} YAML nodes, "
+                                 f"but {what} more (the size limit of a spec)", file,
+                                 event.start_mark.line + 1)
     except yaml.YAMLError:
         return  # a syntax error: `yaml.compose` reports it, with its line, next
 
@@ -148,5 +179,5 @@ def _scalar_value(node: yaml.ScalarNode, constructor: yaml.SafeLoader) -> object
         return None
     try:
         return constructor.construct_object(node)
-    except yaml.YAMLError:
+    except (yaml.YAMLError, ValueError):  # ValueError: an integer of more than 4,300 digits
         return node.value

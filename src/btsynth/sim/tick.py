@@ -74,7 +74,7 @@ def _args(node: Node, parameters, what: str, source: str | None) -> tuple[str, .
     given = tuple(k for k, _ in node.ports)
     if given != expected:
         raise InputError(f"node {node.kind} ({what}) needs ports ({', '.join(expected)}) "
-                         f"in this order, found ({', '.join(given)})", source)
+                         f"in this order, found ({', '.join(given)})", source, node.line)
     return tuple(v for _, v in node.ports)
 
 
@@ -93,7 +93,8 @@ class _WorldBinding:
         for value in args:
             if value not in self.objects:
                 raise InputError(f"node {node.kind} {node.name or ''}: {value!r} is not an "
-                                 f"object of domain {self.task.spec.domain}", self.source)
+                                 f"object of domain {self.task.spec.domain}", self.source,
+                                 node.line)
 
     def leaf(self, node: Node, allocate, gen: Generator) -> Compiled:
         if node.category is Category.CONDITION:
@@ -104,7 +105,7 @@ class _WorldBinding:
         predicate = self.predicates.get(node.kind)
         if predicate is None:
             raise InputError(f"condition {node.kind} is not a predicate node of domain "
-                             f"{self.task.spec.domain}", self.source)
+                             f"{self.task.spec.domain}", self.source, node.line)
         args = _args(node, predicate.parameters, f"predicate {predicate.name}", self.source)
         self._check_objects(node, args)
         bit = self.task.bit(Atom(predicate.name, args))
@@ -116,7 +117,7 @@ class _WorldBinding:
         skill = self.skills.get(node.kind)
         if skill is None:
             raise InputError(f"action {node.kind} is not a skill node of domain "
-                             f"{self.task.spec.domain}", self.source)
+                             f"{self.task.spec.domain}", self.source, node.line)
         args = _args(node, skill.parameters, f"skill {skill.name}", self.source)
         self._check_objects(node, args)
         ground = self.task.skill(skill.name, args)
