@@ -79,7 +79,7 @@ def run(args) -> int:
     from btsynth.bt.xml import write_xml
     from btsynth.domain.load import load_domain
     from btsynth.io import STDIO, check_output, write_atomic
-    from btsynth.synth.generate import Request, generate, summary
+    from btsynth.synth.generate import Request, generate, notes, summary
     from btsynth.task.ground import ground
 
     _check_robust_flags(args)
@@ -94,4 +94,6 @@ def run(args) -> int:
     result = _run_robust(task, request) if args.robust else generate(task, request)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
     print(summary(result), file=sys.stderr if args.output == STDIO else sys.stdout)
+    for note in notes(task):
+        print(f"btsynth: note: {note}", file=sys.stderr)
     return EXIT_OK

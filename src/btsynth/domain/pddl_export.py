@@ -24,7 +24,7 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
         domain_text, problem_text = writer.get_domain(), writer.get_problem()
-    domain_text = _sorted_constants(domain_text)
+    domain_text = _with_empty_effects(_sorted_constants(domain_text))
     written = re.search(r"\(domain (\S+)-domain\)", domain_text).group(1)
     domain_name = spec.domain.lower()
     problem_name = (spec.problem or spec.domain).lower()
@@ -34,6 +34,32 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
     problem_text = problem_text.replace(f"(:domain {written}-domain)",
                                         f"(:domain {domain_name})", 1)
     return domain_text, problem_text
+
+
+def _with_empty_effects(domain_text: str) -> str:
+    """An action without effects written with `:effect (and)`: the writer leaves the
+    `:effect` out, which PDDL requires (planners refuse the file)."""
+    lines = domain_text.split("\n")
+    result: list[str] = []
+    block: list[str] = []
+
+    def close_block() -> None:
+        if block and not any(line.startswith("  :effect") for line in block):
+            block[-1] = block[-1][:-1] + "\n  :effect (and))"
+        result.extend(block)
+        block.clear()
+
+    for line in lines:
+        if line.startswith(" (:action "):
+            close_block()
+            block.append(line)
+        elif block and line.startswith("  :"):
+            block.append(line)
+        else:
+            close_block()
+            result.append(line)
+    close_block()
+    return "\n".join(result)
 
 
 _CONSTANTS_BLOCK = re.compile(r"\(:constants\n(.*?)\n \)\n", re.S)

@@ -51,6 +51,7 @@ _FEATURE_PATTERNS = {
     "CONTINUOUS_TIME": r"\(\s*:durative-action\b", "DISCRETE_TIME": r"\(\s*:durative-action\b",
     "ACTIONS_COST": r"\(\s*:metric\b", "PLAN_LENGTH": r"\(\s*:metric\b",
     "FINAL_VALUE": r"\(\s*:metric\b", "MAKESPAN": r"\(\s*:metric\b",
+    "TIMED_EFFECTS": r"\(\s*at\s+[0-9.]", "TIMED_GOALS": r"\(\s*at\s+[0-9.]",
 }
 
 
@@ -61,18 +62,23 @@ def load_pddl(domain_path: str, problem_path: str) -> Spec:
     _check_nesting(problem_text, problem_path)
     _check_requirements(domain_text, domain_path)
     domain = _domain_name(domain_text, domain_path)
-    _check_problem_domain(problem_text, problem_path, domain)
+    _check_type_hierarchy(domain_text, domain_path)
     reader = PDDLReader(planning_environment())
-    _parse(reader, domain_path, domain_text)  # a domain error is reported in the domain file
+    # the domain's own errors first, then whether the problem is for this domain at all
+    _parse(reader, domain_path, domain_text)
+    _check_problem_domain(problem_text, problem_path, domain)
     problem = _parse(reader, problem_path, domain_text, problem_text)
 
     def locate(kind: str, name: str) -> Where | None:
         return _locate(kind, name, domain_path, domain_text, problem_path, problem_text)
 
-    def locate_feature(feature: str) -> int | None:
+    def locate_feature(feature: str) -> Where | None:
         pattern = _FEATURE_PATTERNS.get(feature)
-        match = re.search(pattern, domain_text) if pattern else None
-        return line_of(domain_text, match.start()) if match else None
+        for path, text in ((domain_path, domain_text), (problem_path, problem_text)):
+            match = re.search(pattern, text) if pattern else None
+            if match:
+                return Where(path, line_of(text, match.start()))
+        return None
 
     return from_problem(problem, problem_path, domain=domain, locate=locate,
                         locate_feature=locate_feature)
@@ -108,6 +114,47 @@ def _check_requirements(text: str, file: str) -> None:
             if requirement not in SUPPORTED_REQUIREMENTS:
                 raise InputError(f"unknown PDDL requirement '{requirement}'; expected some of"
                                  f" {', '.join(SUPPORTED_REQUIREMENTS)}", file, line)
+
+
+def _declared_types(text: str) -> list[tuple[str, str, int]]:
+    """(type, parent, line) of each `(:types a b - parent ...)` declaration; `object` is the
+    parent of a type written without one."""
+    block = re.search(r"\(\s*:types\b([^()]*)", text)
+    if block is None:
+        return []
+    tokens = [(m.group(0), line_of(text, block.start(1) + m.start()))
+              for m in re.finditer(r"[^\s()]+", block.group(1))]
+    declared: list[tuple[str, str, int]] = []
+    waiting: list[tuple[str, int]] = []
+    index = 0
+    while index < len(tokens):
+        token, line = tokens[index]
+        if token == "-" and index + 1 < len(tokens):
+            parent = tokens[index + 1][0]
+            declared += [(name, parent, where) for name, where in waiting]
+            waiting, index = [], index + 2
+            continue
+        waiting.append((token, line))
+        index += 1
+    return declared + [(name, "object", where) for name, where in waiting]
+
+
+def _check_type_hierarchy(text: str, file: str) -> None:
+    """Refuse a cycle among the declared types (`a - b`, `b - a`): unified-planning's reader
+    recurses along it for ever."""
+    parents: dict[str, tuple[str, int]] = {}
+    for name, parent, line in _declared_types(text):
+        parents.setdefault(name, (parent, line))
+    for start in parents:
+        chain = [start]
+        while chain[-1] in parents and len(chain) <= len(parents):
+            parent = parents[chain[-1]][0]
+            if parent in chain:
+                cycle = chain[chain.index(parent):] + [parent]
+                raise InputError(f"the type hierarchy has a cycle: {' - '.join(cycle)} (each "
+                                 f"type declared a subtype of the next)", file,
+                                 parents[parent][1])
+            chain.append(parent)
 
 
 def _domain_name(text: str, file: str) -> str:

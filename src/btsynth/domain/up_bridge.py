@@ -154,6 +154,11 @@ def _expression(literal: Literal, params, objects, fluents, env) -> FNode:
 # ---------------------------------------------------------------- UP Problem -> Spec
 
 
+# features unified-planning adds along with another one (time, along with timed initial
+# literals or durative actions): the other one is what the user wrote and is named first
+IMPLIED_FEATURES = frozenset({"CONTINUOUS_TIME", "DISCRETE_TIME"})
+
+
 def not_supported(feature: str) -> str:
     """`numeric fluents are not supported`, `contingent planning is not supported`."""
     singular = feature.split(" (")[0].endswith(("ing", "ADL"))
@@ -163,13 +168,15 @@ def not_supported(feature: str) -> str:
 def check_kind(problem: Problem, file: str, locate_feature=None) -> None:
     """Refuse, by name, every problem feature outside STRIPS + typing + negation + equality."""
     refused = sorted(set(problem.kind.features) - ALLOWED_FEATURES,
-                     key=lambda feature: (feature not in FEATURE_NAMES, feature))
+                     key=lambda feature: (feature not in FEATURE_NAMES,
+                                          feature in IMPLIED_FEATURES, feature))
     if refused:
         feature = refused[0]
         name = FEATURE_NAMES.get(feature, feature.lower().replace("_", " "))
         where = locate_feature(feature) if locate_feature else None
         raise InputError(f"{not_supported(name)} (btsynth reads STRIPS with :typing,"
-                         f" :negative-preconditions, :equality and constants)", file, where)
+                         f" :negative-preconditions, :equality and constants)",
+                         where.file if where else file, where.line if where else None)
 
 
 def from_problem(problem: Problem, source: str, domain: str | None = None, locate=None,
@@ -177,7 +184,7 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     """A UP problem as a Spec.
 
     `locate(kind, name)` -> Where | None gives items (kind "action", "predicate", "goal")
-    their file position; `locate_feature(feature)` -> line | None places a refused feature.
+    their file position; `locate_feature(feature)` -> Where | None places a refused feature.
     """
     check_kind(problem, source, locate_feature)
     where = locate or (lambda kind, name: None)
@@ -189,6 +196,10 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     initial = tuple(sorted(_atom(k, source, None) for k, v in
                            problem.explicit_initial_values.items() if v.is_true()))
     goal = tuple(_literals(g, source, where("goal", "")) for g in problem.goals)
+    if not any(goal):
+        place = where("goal", "")
+        raise InputError("expected at least one literal in the goal, found none",
+                         place.file if place else source, place.line if place else None)
     return Spec(domain=domain or problem.name, source=source, types=types, objects=objects,
                 predicates=predicates, skills=skills, initial=initial,
                 goal=tuple(l for part in goal for l in part), problem=problem.name)

@@ -283,6 +283,14 @@ METHODS: dict[str, Callable[[GroundTask, Request], Synthesis]] = {
 }
 
 
+def notes(task: GroundTask) -> tuple[str, ...]:
+    """What a user should know about a tree synthesized for `task`, beyond its summary."""
+    from btsynth.synth.backchain.contingency import never_triggered
+
+    return tuple(f"contingency '{name}' never triggers (its condition can never hold): the "
+                 f"tree has no branch for it" for name in never_triggered(task))
+
+
 def generate(task: GroundTask, request: Request = Request()) -> Synthesis:
     """Synthesize a tree for the task with the requested method."""
     method = METHODS.get(request.method)

@@ -46,12 +46,14 @@ def _trigger_node(spec: Spec, when: Sequence[Literal], name: str) -> Node:
 
 
 def with_contingencies(task: GroundTask, spec: Spec, mission: Node, recover: Recover) -> Node:
-    """The mission with every contingency of the spec to its left, in spec order."""
-    del task  # part of the shared signature; the spec's literals are all that is needed here
-    if not spec.contingencies:
+    """The mission with every contingency of the spec to its left, in spec order; one whose
+    trigger can never hold (absent from the ground task) has no branch."""
+    active = {c.name for c in task.contingencies}
+    contingencies = [c for c in spec.contingencies if c.name in active]
+    if not contingencies:
         return mission
     branches = []
-    for contingency in spec.contingencies:
+    for contingency in contingencies:
         recovery = recover(tuple(contingency.achieve))
         meta = (("_contingency", contingency.name),)
         if not contingency.when:  # always on: the recovery always goes first
@@ -61,6 +63,12 @@ def with_contingencies(task: GroundTask, spec: Spec, mission: Node, recover: Rec
         branches.append(build.reactive_fallback(_guarded(guard, recovery),
                                                 name=f"contingency {contingency.name}", meta=meta))
     return build.reactive_sequence(branches + [mission], name="mission with contingencies")
+
+
+def never_triggered(task: GroundTask) -> tuple[str, ...]:
+    """The spec's contingencies whose trigger can never hold: no tree has a branch for them."""
+    active = {c.name for c in task.contingencies}
+    return tuple(c.name for c in task.spec.contingencies if c.name not in active)
 
 
 def _guarded(guard: Node, recovery: Node) -> list[Node]:

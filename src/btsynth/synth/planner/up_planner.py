@@ -288,6 +288,14 @@ def spec_from(task: GroundTask, start: int, goal: tuple[Literal, ...]) -> Spec:
     return dataclasses.replace(spec, initial=tuple(sorted(initial)), goal=tuple(goal))
 
 
+def without_no_ops(spec: Spec) -> Spec:
+    """The spec without skills that change nothing: no plan needs one, and PDDL planners
+    refuse an action without an effect."""
+    if all(skill.effects for skill in spec.skills):
+        return spec
+    return dataclasses.replace(spec, skills=tuple(s for s in spec.skills if s.effects))
+
+
 def plan(task: GroundTask, *, engine: str = DEFAULT_ENGINE, timeout: float | None = None,
          start: int | None = None, goal: tuple[Literal, ...] | None = None) -> Plan:
     """A validated plan from `start` (default: the initial state) to `goal` (default: the spec's)."""
@@ -295,10 +303,9 @@ def plan(task: GroundTask, *, engine: str = DEFAULT_ENGINE, timeout: float | Non
 
     start = task.initial if start is None else start
     goal = task.spec.goal if goal is None else tuple(goal)
-    if start == task.initial and goal == task.spec.goal:
-        problem = to_problem(task.spec)
-    else:
-        problem = to_problem(spec_from(task, start, goal))
+    spec = task.spec if start == task.initial and goal == task.spec.goal \
+        else spec_from(task, start, goal)
+    problem = to_problem(without_no_ops(spec))
     raw = run_engine(problem, engine, timeout)
     check_result(raw, timeout)  # the planner, not our grounding, decides unsolvability
     steps = ground_steps(task, raw, start, goal_masks(task, goal))

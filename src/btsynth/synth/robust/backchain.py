@@ -67,7 +67,7 @@ def begin(task: GroundTask, request, regime) -> BackchainState:
 
 def _split(task: GroundTask, tree: Node) -> tuple[Node, tuple[Node, ...]]:
     """(mission, contingency branches) of a tree built by `contingency.with_contingencies`."""
-    n = len(task.spec.contingencies)
+    n = len(task.contingencies)  # the ones that can trigger have a branch
     if not n:
         return tree, ()
     if tree.kind != "ReactiveSequence" or len(tree.children) != n + 1:
