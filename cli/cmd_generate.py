@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 from btsynth.errors import EXIT_OK, InputError
 from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis
 from btsynth_cli.arguments import positive_float, positive_int
@@ -73,6 +75,12 @@ def _run_robust(task, request) -> Synthesis:
     return result.synthesis
 
 
+def _seconds_left(timeout: float | None, started: float) -> float | None:
+    """What reading and grounding the domain left of the command's budget (at least a
+    millisecond: a spent budget is the synthesis' limit to report)."""
+    return None if timeout is None else max(timeout - (time.monotonic() - started), 0.001)
+
+
 def run(args) -> int:
     import sys
 
@@ -82,13 +90,14 @@ def run(args) -> int:
     from btsynth.synth.generate import Request, generate, notes, summary
     from btsynth.task.ground import ground
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
     _check_robust_flags(args)
     check_output(args.output, tuple(args.domain))
     spec = load_domain(args.domain)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
-                      timeout=args.timeout, complete=args.complete, robust=args.robust,
-                      start=args.start, failures=args.failures,
+                      timeout=_seconds_left(args.timeout, started), complete=args.complete,
+                      robust=args.robust, start=args.start, failures=args.failures,
                       disturbances=args.disturbances, max_rounds=args.max_rounds,
                       max_nodes=args.max_nodes)
     result = _run_robust(task, request) if args.robust else generate(task, request)

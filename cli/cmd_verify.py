@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth_cli.arguments import positive_float
@@ -76,6 +77,7 @@ def run(args) -> int:
     from btsynth.task.regime import regime_for
     from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
     limit = args.max_configurations if args.max_configurations is not None \
         else DEFAULT_MAX_CONFIGURATIONS
@@ -87,8 +89,9 @@ def run(args) -> int:
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
+    left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
     result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
-                    timeout=args.timeout)
+                    timeout=left)
     if args.json:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))

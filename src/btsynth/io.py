@@ -245,7 +245,7 @@ def _temporary_prefix(name: str) -> str:
     enough for the file system when NAME itself is near the limit."""
     encoded = os.fsencode(name)
     if len(encoded) > 100:
-        name = os.fsdecode(encoded[:100]).rstrip("\udc80\udcff") or "output"
+        name = os.fsdecode(encoded[:100])  # a cut character round-trips as its bytes
     return f".{name}."
 
 

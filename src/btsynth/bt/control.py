@@ -36,13 +36,14 @@ see a tree's code).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
 from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
-from btsynth.errors import InputError
+from btsynth.errors import InputError, LimitReached
 
 RUNNING, SUCCESS, FAILURE = 1, 2, 3
 _STATUSES = tuple(Status)  # int status -> Status
@@ -634,16 +635,23 @@ def _deeper_than(tree: Node, limit: int) -> bool:
     return False
 
 
-def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None) -> Program:
+def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
+                    deadline: float | None = None) -> Program:
     """Compile `tree`'s control structure, with leaves from `binding`. `dense` chooses the
-    memory layout (default: dense for small trees, see `codegen`); both behave the same."""
+    memory layout (default: dense for small trees, see `codegen`); both behave the same.
+    LimitReached at `deadline` (time.monotonic()): a large tree takes seconds to compile."""
     if _deeper_than(tree, MAX_DEPTH):
         raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
     allocate = _SlotCounter()
     dense = is_dense(_expected_slots(tree)) if dense is None else dense
     gen = Generator(dense, _STATUS_MAPS, lazy=not _deeper_than(tree, LAZY_DEPTH))
+    built = [0]
 
     def build(node: Node) -> Compiled:
+        built[0] += 1
+        if deadline is not None and not built[0] & 0x3FF and time.monotonic() > deadline:
+            raise LimitReached(f"limit reached: the time allowed ran out while compiling the "
+                               f"tree (after {built[0]:,} of its nodes)")
         if node.kind not in BUILTINS:
             if node.children or node.category not in (Category.CONDITION, Category.ACTION):
                 raise InputError(f"unknown node kind {node.kind}")

@@ -294,7 +294,7 @@ def _check_expansion(document: _Document, main: str, root) -> None:
         stack.pop()
         open_ids.discard(tree_id)
         size, depth = body.size, body.depth
-        for element, ref, level in body.references:
+        for _, ref, level in body.references:
             ref_size, ref_depth = expanded.get(ref, (0, 0))
             size = min(size + ref_size, MAX_TREE_NODES + 1)
             depth = max(depth, level + ref_depth)

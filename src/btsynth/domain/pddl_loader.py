@@ -60,6 +60,7 @@ def load_pddl(domain_path: str, problem_path: str) -> Spec:
     problem_text = _without_comments(read_text(problem_path)).lower()
     _check_nesting(domain_text, domain_path)
     _check_nesting(problem_text, problem_path)
+    _check_size(domain_text, domain_path, problem_text, problem_path)
     _check_requirements(domain_text, domain_path)
     domain = _domain_name(domain_text, domain_path)
     _check_type_hierarchy(domain_text, domain_path)
@@ -99,6 +100,54 @@ def _check_nesting(text: str, file: str) -> None:
         if depth > MAX_NESTING:
             raise InputError(f"expected parentheses nested at most {MAX_NESTING} deep, found"
                              f" deeper nesting", file, line_of(text, match.start()))
+
+
+# unified-planning's reader takes seconds per thousand objects or facts: these limits refuse
+# a larger problem at once rather than after minutes and gigabytes
+MAX_OBJECTS = 5_000  # objects of the problem and constants of the domain
+MAX_INIT_FACTS = 5_000  # facts of the problem's (:init ...)
+
+
+def _section(text: str, keyword: str) -> tuple[int, str] | None:
+    """(offset, inner text) of the first `(KEYWORD ...)` section, up to its closing `)`."""
+    start = re.search(r"\(\s*" + re.escape(keyword) + r"\b", text)
+    if start is None:
+        return None
+    depth = 0
+    for match in re.compile(r"[()]").finditer(text, start.start()):
+        depth += 1 if match.group(0) == "(" else -1
+        if depth == 0:
+            return start.start(), text[start.end():match.start()]
+    return start.start(), text[start.end():]
+
+
+def _names_in(declarations: str) -> int:
+    """Names declared in `a b - type c - type` (each type after a dash is not a name)."""
+    tokens = re.findall(r"[^\s()]+", declarations)
+    return len(tokens) - 2 * tokens.count("-")
+
+
+def _check_size(domain_text: str, domain_path: str, problem_text: str,
+                problem_path: str) -> None:
+    """Refuse a problem with more than MAX_OBJECTS objects (constants included) or more than
+    MAX_INIT_FACTS initial facts, counted in the text before it is parsed."""
+    objects = 0
+    for text, path, keyword in ((domain_text, domain_path, ":constants"),
+                                (problem_text, problem_path, ":objects")):
+        section = _section(text, keyword)
+        if section is not None:
+            objects += _names_in(section[1])
+            if objects > MAX_OBJECTS:
+                raise InputError(f"more than {MAX_OBJECTS:,} objects (found {objects:,}): the "
+                                 f"reading limit on PDDL objects", path,
+                                 line_of(text, section[0]))
+    section = _section(problem_text, ":init")
+    if section is not None:
+        facts = len(re.findall(r"\(", section[1])) - len(re.findall(r"\(\s*not\b", section[1]))
+        if facts > MAX_INIT_FACTS:
+            raise InputError(f"more than {MAX_INIT_FACTS:,} initial facts (found about "
+                             f"{facts:,}): the reading limit on PDDL initial facts",
+                             problem_path, line_of(problem_text, section[0]))
 
 
 def _check_requirements(text: str, file: str) -> None:

@@ -275,7 +275,8 @@ def _argument(expression: FNode, source: str, where: Where | None) -> str:
         return expression.parameter().name
     if expression.is_object_exp():
         return expression.object().name
-    raise InputError(f"expected a parameter or an object as argument, found '{excerpt(str(expression))}'",
+    raise InputError(f"expected a parameter or an object as argument, "
+                     f"found '{excerpt(str(expression))}'",
                      source, where.line if where else None)
 
 

@@ -88,7 +88,8 @@ def number(node: YNode, what: str, minimum: float, maximum: float) -> float:
 def choice(node: YNode, what: str, options: tuple[str, ...]) -> str:
     value = text(node, what)
     if value not in options:
-        raise fail(node, f"expected one of {', '.join(options)} for {what}, found '{excerpt(value)}'")
+        raise fail(node, f"expected one of {', '.join(options)} for {what}, "
+                         f"found '{excerpt(value)}'")
     return value
 
 

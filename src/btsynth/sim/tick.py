@@ -265,7 +265,8 @@ def _no_choice(index: int, n: int) -> int:
 
 
 def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
-                 source: str | None = None, *, dense: bool | None = None) -> Executable:
+                 source: str | None = None, *, dense: bool | None = None,
+                 deadline: float | None = None) -> Executable:
     """Compile `tree` for ticking in `task`'s world (DESIGN §5).
 
     InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
@@ -277,7 +278,7 @@ def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
                          f"found {failures!r}")
     binding = _WorldBinding(task, failures, source)
     try:
-        program = compile_program(tree, binding, dense)
+        program = compile_program(tree, binding, dense, deadline)
     except InputError as error:
         if error.file is None and source is not None:
             raise InputError(error.message, source) from None

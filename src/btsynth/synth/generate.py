@@ -95,6 +95,18 @@ def neighbourhood(task: GroundTask, steps) -> tuple[int, ...]:
 
 # -- covering ------------------------------------------------------------------------------
 
+def _hopeful(task: GroundTask, states, deadline: Deadline) -> frozenset[int] | None:
+    """The recoverable states among and after `states`, to spare planner calls from the
+    others; None when that takes more than MAX_STATES states (the planner then decides each
+    state). Drawn from the budget: LimitReached when the deadline passes."""
+    try:
+        return recoverable(task, states, MAX_STATES, deadline.end)
+    except LimitReached:
+        if deadline.end is not None and time.monotonic() > deadline.end:
+            raise
+        return None
+
+
 def cover(task: GroundTask, target: tuple[Literal, ...], states, first: tuple[tuple, ...],
           options: PlannerOptions, deadline: Deadline) -> Covering:
     """Plans to `target` from every state in `states` not yet covered by a step of `first`."""
@@ -102,7 +114,7 @@ def cover(task: GroundTask, target: tuple[Literal, ...], states, first: tuple[tu
     plans = list(first)
     conditions = [step.condition for p in plans for step in rldc.chain_steps(p, mask)]
     calls = unrecoverable = 0
-    hopeful = recoverable(task, states) if tuple(target) == task.spec.goal else None
+    hopeful = _hopeful(task, states, deadline) if tuple(target) == task.spec.goal else None
     for state in sorted(states):
         if rldc.holds(mask, state) or any(rldc.holds(c, state) for c in conditions):
             continue

@@ -168,9 +168,11 @@ def reachable_states(task: GroundTask, failures: str = "none",
     return state_space(task, failures, disturbances).states
 
 
-def recoverable(task: GroundTask, states: Iterable[int]) -> frozenset[int]:
-    """Those of `states` (and of their successors) from which the skills can reach the goal."""
-    return state_space(task, "none", False, states).recoverable
+def recoverable(task: GroundTask, states: Iterable[int], max_states: int | None = None,
+                deadline: float | None = None) -> frozenset[int]:
+    """Those of `states` (and of their successors) from which the skills can reach the goal.
+    LimitReached beyond `max_states` states or at `deadline` (time.monotonic())."""
+    return state_space(task, "none", False, states, max_states, deadline).recoverable
 
 
 class Recoverability:
@@ -186,10 +188,11 @@ class Recoverability:
     """
 
     def __init__(self, task: GroundTask, space: StateSpace | None = None,
-                 max_states: int | None = None):
+                 max_states: int | None = None, deadline: float | None = None):
         self.task = task
         self.space = space
         self.max_states = max_states  # per search; LimitReached beyond it
+        self.deadline = deadline  # time.monotonic(); LimitReached after it
         self.space_states = frozenset(space.states) if space is not None else frozenset()
         self.successors = Successors(skill_moves(task))
         self.good: set[int] = set()
@@ -244,6 +247,8 @@ class Recoverability:
                     parent[nxt] = current
                     heapq.heappush(heap, (self._distance(nxt), pushed, nxt))
                     pushed += 1
+            if not pushed & 0xFFF:
+                _check_bounds(len(parent), None, self.deadline)
             if self.max_states is not None and pushed > self.max_states:
                 raise LimitReached(
                     f"limit reached: deciding whether ({task.describe(state)}) is "

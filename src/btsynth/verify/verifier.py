@@ -143,8 +143,10 @@ def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
     `max_configurations` configurations, or after `timeout` seconds (no verdict is claimed).
     """
     began = time.perf_counter()
-    exe = compile_tree(tree, task, regime.failures, source)
-    return verify_executable(exe, task, regime, max_configurations, began, timeout)
+    deadline = None if timeout is None else time.monotonic() + timeout
+    exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
+    left = None if deadline is None else deadline - time.monotonic()
+    return verify_executable(exe, task, regime, max_configurations, began, left)
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
@@ -161,10 +163,11 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
         if regime.start == "all":
             space = regime_space(task, regime, max_configurations, deadline)
             starts = space.states
-            recoverability = Recoverability(task, space, max_configurations)
+            recoverability = Recoverability(task, space, max_configurations, deadline)
         else:
             starts, recoverability = (task.initial,), Recoverability(task, None,
-                                                                     max_configurations)
+                                                                     max_configurations,
+                                                                     deadline)
         graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
                         deadline)
         result = _analyse(exe, task, regime, graph, recoverability)

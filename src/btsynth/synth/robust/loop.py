@@ -149,15 +149,22 @@ class _Loop:
             self.on_round(r)
 
 
+def _seconds_left(loop: _Loop) -> float | None:
+    """What is left of the one budget of the whole synthesis, for the verifier."""
+    return None if loop.deadline is None else loop.deadline - time.monotonic()
+
+
 def _round(loop: _Loop, number: int, tree: Node, began: float) -> tuple[Round, Verification]:
-    result = verify(loop.task, tree, loop.regime, loop.max_configurations)
+    result = verify(loop.task, tree, loop.regime, loop.max_configurations,
+                    timeout=_seconds_left(loop))
     return Round(number, size(tree), result.verdict, result.configurations,
                  result.region_of_attraction, result.states_considered,
                  seconds=time.perf_counter() - began), result
 
 
 def _situations(loop: _Loop, tree: Node, result: Verification) -> Situations:
-    situations = find_situations(loop.task, tree, loop.regime, loop.max_configurations)
+    situations = find_situations(loop.task, tree, loop.regime, loop.max_configurations,
+                                 loop.deadline)
     if situations.false_successes:
         raise NotCovered(_stop_message(
             loop.task, loop.label, "the tree returns SUCCESS while the goal does not hold, "

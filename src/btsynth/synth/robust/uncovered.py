@@ -30,7 +30,7 @@ from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import Recoverability
 from btsynth.verify.explore import ConfigGraph, explore
-from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, regime_space, start_worlds
+from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, regime_space
 
 
 @dataclass(frozen=True)
@@ -100,15 +100,20 @@ def _terminal_sources(task: GroundTask, graph: ConfigGraph, recoverable: Recover
 
 
 def find_situations(task: GroundTask, tree: Node, regime: Regime,
-                    max_configurations: int = DEFAULT_MAX_CONFIGURATIONS) -> Situations:
-    """Every recoverable situation of the closed loop from which `tree` does not converge."""
-    exe = compile_tree(tree, task, regime.failures)
+                    max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                    deadline: float | None = None) -> Situations:
+    """Every recoverable situation of the closed loop from which `tree` does not converge.
+    LimitReached at `deadline` (time.monotonic())."""
+    exe = compile_tree(tree, task, regime.failures, deadline=deadline)
     if regime.start == "all":
-        recoverable = Recoverability(task, regime_space(task, regime))
+        space = regime_space(task, regime, max_configurations, deadline)
+        recoverable = Recoverability(task, space, deadline=deadline)
+        starts = space.states
     else:
-        recoverable = Recoverability(task)
-    graph = explore(exe, task, start_worlds(task, regime), regime.with_disturbances,
-                    max_configurations)
+        recoverable = Recoverability(task, deadline=deadline)
+        starts = (task.initial,)
+    graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
+                    deadline)
     sources, terminal_worlds = _terminal_sources(task, graph, recoverable)
     preds = _tick_predecessors(graph)
     good = _backward(sources["goal"], preds)
