@@ -78,8 +78,8 @@ def number(node: YNode, what: str, minimum: float, maximum: float) -> float:
     """A finite number in [minimum, maximum] (never .inf, .nan or a number too large for a
     float)."""
     value = node.value
-    bad = node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
-    if bad or not minimum <= value <= maximum:  # NaN compares false: refused too
+    if (node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
+            or not minimum <= value <= maximum):  # NaN compares false: refused too
         raise fail(node, f"expected a number between {minimum:g} and {maximum:g} for {what}, "
                          f"found {node.describe()}")
     return float(value)
