@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth_cli.arguments import positive_float
@@ -74,24 +75,28 @@ def format_verification(result) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output, write_atomic
+    from btsynth.io import check_output, write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
     from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
     if args.btlog:
-        refuse_input_as_output(args.btlog, tuple(args.paths))
+        check_output(args.btlog, tuple(args.paths))
     limit = args.max_configurations if args.max_configurations is not None \
         else DEFAULT_MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
+    if args.json:
+        check_output(args.json, tuple(args.paths))
     spec = load_domain(domain)
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
+    left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
     result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
-                    timeout=args.timeout)
+                    timeout=left)
     if args.json:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))

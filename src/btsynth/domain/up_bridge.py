@@ -32,7 +32,7 @@ from btsynth.domain.model import (
     Where,
 )
 from btsynth.domain.names import node_id_of
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 ALLOWED_FEATURES = frozenset({"ACTION_BASED", "FLAT_TYPING", "HIERARCHICAL_TYPING",
                               "NEGATIVE_CONDITIONS", "EQUALITIES"})
@@ -154,6 +154,11 @@ def _expression(literal: Literal, params, objects, fluents, env) -> FNode:
 # ---------------------------------------------------------------- UP Problem -> Spec
 
 
+# features unified-planning adds along with another one (time, along with timed initial
+# literals or durative actions): the other one is what the user wrote and is named first
+IMPLIED_FEATURES = frozenset({"CONTINUOUS_TIME", "DISCRETE_TIME"})
+
+
 def not_supported(feature: str) -> str:
     """`numeric fluents are not supported`, `contingent planning is not supported`."""
     singular = feature.split(" (")[0].endswith(("ing", "ADL"))
@@ -163,13 +168,15 @@ def not_supported(feature: str) -> str:
 def check_kind(problem: Problem, file: str, locate_feature=None) -> None:
     """Refuse, by name, every problem feature outside STRIPS + typing + negation + equality."""
     refused = sorted(set(problem.kind.features) - ALLOWED_FEATURES,
-                     key=lambda feature: (feature not in FEATURE_NAMES, feature))
+                     key=lambda feature: (feature not in FEATURE_NAMES,
+                                          feature in IMPLIED_FEATURES, feature))
     if refused:
         feature = refused[0]
         name = FEATURE_NAMES.get(feature, feature.lower().replace("_", " "))
         where = locate_feature(feature) if locate_feature else None
         raise InputError(f"{not_supported(name)} (btsynth reads STRIPS with :typing,"
-                         f" :negative-preconditions, :equality and constants)", file, where)
+                         f" :negative-preconditions, :equality and constants)",
+                         where.file if where else file, where.line if where else None)
 
 
 def from_problem(problem: Problem, source: str, domain: str | None = None, locate=None,
@@ -177,7 +184,7 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     """A UP problem as a Spec.
 
     `locate(kind, name)` -> Where | None gives items (kind "action", "predicate", "goal")
-    their file position; `locate_feature(feature)` -> line | None places a refused feature.
+    their file position; `locate_feature(feature)` -> Where | None places a refused feature.
     """
     check_kind(problem, source, locate_feature)
     where = locate or (lambda kind, name: None)
@@ -189,6 +196,10 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     initial = tuple(sorted(_atom(k, source, None) for k, v in
                            problem.explicit_initial_values.items() if v.is_true()))
     goal = tuple(_literals(g, source, where("goal", "")) for g in problem.goals)
+    if not any(goal):
+        place = where("goal", "")
+        raise InputError("expected at least one literal in the goal, found none",
+                         place.file if place else source, place.line if place else None)
     return Spec(domain=domain or problem.name, source=source, types=types, objects=objects,
                 predicates=predicates, skills=skills, initial=initial,
                 goal=tuple(lit for part in goal for lit in part), problem=problem.name)
@@ -223,7 +234,7 @@ def _skill(action, where: Where | None, source: str) -> Skill:
                              f" '{action.name}')", source, line)
         if not effect.is_assignment() or not effect.value.is_bool_constant():
             raise InputError(f"only add and delete effects are supported; action"
-                             f" '{action.name}' has '{effect}'", source, line)
+                             f" '{action.name}' has '{excerpt(str(effect))}'", source, line)
         effects.append(Literal(_atom(effect.fluent, source, where), effect.value.is_true(),
                                where=where))
     added = {lit.atom for lit in effects if lit.positive}
@@ -248,7 +259,7 @@ def _literals(expression: FNode, source: str, where: Where | None) -> tuple[Lite
     elif expression.is_fluent_exp():
         atom = _atom(expression, source, where)
     else:
-        raise InputError(f"expected a conjunction of literals, found '{expression}'"
+        raise InputError(f"expected a conjunction of literals, found '{excerpt(str(expression))}'"
                          f" (disjunctions, quantifiers and nested formulas are not supported)",
                          source, where.line if where else None)
     return (Literal(atom, positive, where=where),)
@@ -264,7 +275,8 @@ def _argument(expression: FNode, source: str, where: Where | None) -> str:
         return expression.parameter().name
     if expression.is_object_exp():
         return expression.object().name
-    raise InputError(f"expected a parameter or an object as argument, found '{expression}'",
+    raise InputError(f"expected a parameter or an object as argument, "
+                     f"found '{excerpt(str(expression))}'",
                      source, where.line if where else None)
 
 
