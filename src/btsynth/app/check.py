@@ -292,7 +292,8 @@ def manifest_inputs(manifest: Manifest) -> tuple[tuple[Path, str, int], ...]:
     """(path, what it is, manifest line) of every file the manifest reads and `--update`
     must never write: the manifest, every domain file, every hand-written tree."""
     inputs = [(manifest.file, "the manifest", 1)]
-    for entry in (*manifest.trees, *manifest.reports):
+    entries: tuple[TreeEntry | ReportEntry, ...] = (*manifest.trees, *manifest.reports)
+    for entry in entries:
         inputs += [(Path(p), "a domain file", entry.line)
                    for p in manifest.domain_paths(entry.domain)]
     inputs += [(manifest.tree_path(t), "a hand-written tree", t.line)
