@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 from btsynth.errors import EXIT_OK, InputError
 from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis
 from btsynth_cli.arguments import add_task_argument, positive_float, positive_int, with_task
@@ -43,7 +45,8 @@ def register(sub) -> None:
                              "verify: block, else declared)")
     robust.add_argument("--max-rounds", type=int, metavar="N", default=None,
                         help="robust: extension rounds allowed (default 20)")
-    p.add_argument("-o", "--output", required=True, metavar="TREE.xml")
+    p.add_argument("-o", "--output", required=True, metavar="TREE.xml",
+                   help="the tree to write; - writes it to standard output")
     p.set_defaults(run=run)
 
 
@@ -73,23 +76,34 @@ def _run_robust(task, request) -> Synthesis:
     return result.synthesis
 
 
+def _seconds_left(timeout: float | None, started: float) -> float | None:
+    """What reading and grounding the domain left of the command's budget (at least a
+    millisecond: a spent budget is the synthesis' limit to report)."""
+    return None if timeout is None else max(timeout - (time.monotonic() - started), 0.001)
+
+
 def run(args) -> int:
+    import sys
+
     from btsynth.bt.xml import write_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output, write_atomic
-    from btsynth.synth.generate import Request, generate, summary
+    from btsynth.io import STDIO, check_output, write_atomic
+    from btsynth.synth.generate import Request, generate, notes, summary
     from btsynth.task.ground import ground
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
     _check_robust_flags(args)
-    refuse_input_as_output(args.output, tuple(args.domain))
+    check_output(args.output, tuple(args.domain))
     spec = with_task(load_domain(args.domain), args.task)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
-                      timeout=args.timeout, complete=args.complete, robust=args.robust,
-                      start=args.start, failures=args.failures,
+                      timeout=_seconds_left(args.timeout, started), complete=args.complete,
+                      robust=args.robust, start=args.start, failures=args.failures,
                       disturbances=args.disturbances, max_rounds=args.max_rounds,
                       max_nodes=args.max_nodes)
     result = _run_robust(task, request) if args.robust else generate(task, request)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
-    print(summary(result))
+    print(summary(result), file=sys.stderr if args.output == STDIO else sys.stdout)
+    for note in notes(task):
+        print(f"btsynth: note: {note}", file=sys.stderr)
     return EXIT_OK

@@ -86,7 +86,7 @@ def test_export_pddl_writes_forall_and_reads_it_back(tmp_path):
     text = (tmp_path / "pddl" / "domain.pddl").read_text()
     assert "(forall (" in text and "(not (= ?from ?to))" in text
     back = load_domain([domain, problem])
-    assert [str(l) for l in back.skill("go").effects if not l.positive] == ["not at(x, _)"]
+    assert [str(e) for e in back.skill("go").effects if not e.positive] == ["not at(x, _)"]
     assert ground_view(ground(back), False) == ground_view(ground(spec), False)
 
 

@@ -28,7 +28,7 @@ def spec_of(tmp_path, text: str):
 def test_tasks_are_read_in_order_with_their_goals(tmp_path):
     spec, _ = spec_of(tmp_path, SMALL + TASKS)
     assert [t.name for t in spec.tasks] == ["cup_in_b", "back_home"]
-    assert [str(l) for l in spec.tasks[1].goal] == ["at(a)", "has(cup, a)"]
+    assert [str(lit) for lit in spec.tasks[1].goal] == ["at(a)", "has(cup, a)"]
     chosen = select_task(spec, 2)
     assert chosen.goal == spec.tasks[1].goal and chosen.skills == spec.skills
 

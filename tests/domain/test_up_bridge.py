@@ -16,9 +16,8 @@ from btsynth.domain.up_bridge import ALLOWED_FEATURES, to_problem, up_type_names
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
 from btsynth_cli.main import main
-from tests.domain.test_ground_up import plain
 from tests.support.catalogue import ALL_DOMAINS, domain_id, pddl_pair
-from tests.support.spec_examples import PICK_AND_PLACE
+from tests.support.spec_examples import PICK_AND_PLACE, plain
 
 
 def written(spec, directory):
@@ -61,7 +60,8 @@ def check_round_trip(spec, tmp_path):
     assert ground_view(ground(reread), back) == ground_view(ground(original))
     assert [back(s.name) for s in reread.skills] == [s.name for s in original.skills]
     types = up_type_names(original)
-    for before, after in zip(original.skills, reread.skills):  # the writer may rename params
+    # the writer may rename parameters
+    for before, after in zip(original.skills, reread.skills, strict=True):
         assert [types[p.type] for p in before.parameters] == [p.type for p in after.parameters]
     assert {(back(o.name), o.type) for o in reread.objects} == \
            {(o.name, types[o.type]) for o in original.objects}

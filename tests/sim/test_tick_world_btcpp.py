@@ -15,7 +15,7 @@ from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.bt.randtree import ACTION_KIND, CONDITION_KIND, random_tree
 from btsynth.sim.tick import compile_tree
 from btsynth.synth import idioms as build
-from tests.bt.test_bt_fixtures import lit, pick_place_spec, pick_place_task
+from tests.support.pick_place import lit, pick_place_spec, pick_place_task
 
 pytest.importorskip("behaviortreepy")
 from btsynth.sim.reference import ReferenceTree  # noqa: E402
@@ -137,8 +137,9 @@ def ppa_tree() -> Node:
     cond = lambda t: build.literal(SPEC, lit(t))  # noqa: E731
     return build.ppa(cond("object_at(box, goal)"), [(
         [build.ppa(cond("holding(box)"), [(
-            [build.ppa(cond("robot_at(origin)"), [([cond("robot_at(goal)")],
-                                                    build.action(SPEC, "MoveTo", ("goal", "origin")))]),
+            [build.ppa(cond("robot_at(origin)"),
+                       [([cond("robot_at(goal)")],
+                         build.action(SPEC, "MoveTo", ("goal", "origin")))]),
              cond("object_at(box, origin)"), cond("hand_empty")],
             build.action(SPEC, "Pick", ("box", "origin")))]),
          build.ppa(cond("robot_at(goal)"), [([cond("robot_at(origin)")],

@@ -11,7 +11,7 @@ import re
 
 from btsynth.domain.model import ANY, EQUALITY, Atom, Literal, Where
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, YNode
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 _LITERAL = re.compile(
     r"\s*(?P<not>not\s+)?"
@@ -43,7 +43,9 @@ def literal_texts(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...
 def _rejoin(pieces: list[tuple[str, Where]], what: str) -> tuple[tuple[str, Where], ...]:
     joined: list[tuple[str, Where]] = []
     current: list[str] = []
-    start: Where | None = None
+    if not pieces:
+        return ()
+    start = pieces[0][1]
     depth = 0
     for text, where in pieces:
         if not current:
@@ -74,7 +76,7 @@ def _split_string(node: YNode) -> tuple[tuple[str, Where], ...]:
     one_line = node.where.line == node.end_line
     base = node.where.column + (1 if node.quoted else 0)
     pieces = []
-    for begin, end in zip(starts, ends):
+    for begin, end in zip(starts, ends, strict=True):
         piece = text[begin:end]
         if not piece.strip():
             raise InputError(f"expected an atom between commas, found nothing in '{text}'",
@@ -100,7 +102,7 @@ def parse_literal(text: str, where: Where) -> Literal:
     match = _LITERAL.fullmatch(text)
     if match is None:
         raise InputError(f"expected an atom like 'name(arg, ...)' or 'not name(...)',"
-                         f" found '{text}'", where.file, where.line, where.column)
+                         f" found '{excerpt(text)}'", where.file, where.line, where.column)
     name, args_text = match.group("name"), match.group("args")
     args: tuple[str, ...] = ()
     if args_text is not None and args_text.strip():
@@ -108,7 +110,7 @@ def parse_literal(text: str, where: Where) -> Literal:
         for arg in args:
             if arg != ANY and _ARG.fullmatch(arg) is None:
                 raise InputError(f"expected a parameter or object name as argument of"
-                                 f" '{name}', found '{arg}' in '{text}'",
+                                 f" '{name}', found '{excerpt(arg)}' in '{excerpt(text)}'",
                                  where.file, where.line, where.column)
     if name == EQUALITY and ANY in args:
         raise InputError(f"'_' is not allowed in an equality, found '{text}'",

@@ -29,7 +29,7 @@ def read_tasks(node: YNode | None, vocabulary: Vocabulary) -> tuple[Task, ...]:
     for item in f.list_or_empty(node, "tasks"):
         f.expect_mapping(item, "an entry of tasks")
         f.check_keys(item, TASK_KEYS, TASK_KEYS, "an entry of tasks")
-        name = f.name(item.get("name"), "task")
+        name = f.name(item.at("name"), "task")
         if name in first:
             raise InputError(f"task '{name}' declared twice (first at line {first[name]})",
                              item.where.file, item.where.line)

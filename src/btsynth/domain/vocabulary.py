@@ -96,7 +96,7 @@ class Vocabulary:
             raise InputError(f"wrong arity in '{literal}' ({what}): {predicate.name} takes"
                              f" {len(predicate.parameters)} argument(s)"
                              f" ({_signature(predicate)}), found {len(atom.args)}", *_at(where))
-        for arg, formal in zip(atom.args, predicate.parameters):
+        for arg, formal in zip(atom.args, predicate.parameters, strict=True):
             if arg == ANY:
                 continue
             actual = self._argument_type(arg, parameters, literal, what)

@@ -5,13 +5,15 @@ callbacks implement the leaves with the world model of DESIGN §5 (conditions re
 state; an action of duration d returns RUNNING on d ticks and completes on the next, failing
 with no effect when its preconditions do not hold at start or at completion; a halted action
 loses its progress). `behaviortreepy` registers Python nodes without ports, so the tree is
-re-emitted for BehaviorTree.CPP with one registered node ID per leaf (`Leaf<i>`, bound to the
-ground atom or skill that leaf stands for) and SubTrees inlined; the control structure is
-exactly the one of the tree file.
+re-emitted for BehaviorTree.CPP with one registered node ID per leaf (`<kind>_<i>`, e.g.
+`MoveTo_6`, bound to the ground atom or skill that leaf stands for; Groot2 shows it with the
+file's node name) and SubTrees inlined; the control structure is exactly the one of the tree
+file.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
@@ -77,8 +79,14 @@ def _collect(node: Node, leaves: list[Node]) -> None:
         _collect(child, leaves)
 
 
+def leaf_id(node: Node, index: int) -> str:
+    """The node ID BehaviorTree.CPP knows domain leaf `index` (pre-order) by."""
+    return f"{node.kind}_{index}"
+
+
 def btcpp_xml(tree: Node) -> tuple[str, tuple[Node, ...]]:
-    """The tree as BehaviorTree.CPP XML with leaf i renamed `Leaf<i>` (pre-order)."""
+    """The tree as BehaviorTree.CPP XML with domain leaf i renamed `leaf_id(leaf, i)`
+    (pre-order), and the leaves in that order."""
     leaves: list[Node] = []
     _collect(tree, leaves)
     counter = iter(range(len(leaves)))
@@ -95,7 +103,7 @@ def btcpp_xml(tree: Node) -> tuple[str, tuple[Node, ...]]:
             tag = node.kind
         else:
             attributes = ""
-            tag = f"Leaf{next(counter)}"
+            tag = leaf_id(node, next(counter))
         if node.name:
             attributes += f" name={quoteattr(node.name)}"
         if not node.children:
@@ -113,13 +121,17 @@ def btcpp_xml(tree: Node) -> tuple[str, tuple[Node, ...]]:
     return text, tuple(leaves)
 
 
+def _no_draw(weights: Sequence[float]) -> int:
+    raise RuntimeError("an outcome was drawn outside a tick")
+
+
 class _World:
     """The mutable world of one BehaviorTree.CPP run, seen by the leaf callbacks."""
 
     def __init__(self, task: GroundTask):
         self.task = task
         self.state = task.initial
-        self.draw: Draw | None = None
+        self.draw: Draw = _no_draw  # set by each tick
         self.events: list[str] = []
         self.progress: dict[int, int] = {}  # leaf index -> ticks spent RUNNING so far
 
@@ -134,10 +146,11 @@ class BtcppEngine:
         try:
             import behaviortreepy
         except ImportError as error:  # pragma: no cover - the package is a test dependency
-            raise ToolError(f"--engine btcpp needs the behaviortreepy package: {error}")
+            raise ToolError(f"--engine btcpp needs the behaviortreepy package: {error}") from error
         self.bt = behaviortreepy
         self.task = task
         self.xml, nodes = btcpp_xml(tree)
+        self.ids = tuple(leaf_id(node, i) for i, node in enumerate(nodes))
         self.leaves = tuple(resolve_leaf(task.spec, task, n, regime, probabilities)
                             for n in nodes)
 
@@ -154,14 +167,14 @@ class _BtcppSession:
         factory = bt.BehaviorTreeFactory()
         for i, leaf in enumerate(engine.leaves):
             if isinstance(leaf, ConditionLeaf):
-                factory.register_simple_condition(f"Leaf{i}", self._condition(leaf))
+                factory.register_simple_condition(engine.ids[i], self._condition(leaf))
             else:
                 start, running, halted = self._action(i, leaf)
-                factory.register_simple_stateful_action(f"Leaf{i}", start, running, halted)
+                factory.register_simple_stateful_action(engine.ids[i], start, running, halted)
         try:
             self.tree = factory.create_tree_from_text(engine.xml)
         except RuntimeError as error:
-            raise ToolError(f"BehaviorTree.CPP refused the tree: {error}")
+            raise ToolError(f"BehaviorTree.CPP refused the tree: {error}") from error
         self.running: dict[int, str] = {}
 
     def _condition(self, leaf: ConditionLeaf):
@@ -182,15 +195,16 @@ class _BtcppSession:
         def complete():
             session.running.pop(index, None)
             world.progress.pop(index, None)
-            if not ready():
+            skill = leaf.skill
+            if skill is None or not skill.applicable(world.state):
                 world.events.append(f"{leaf.name}: {EVENT_WORDS['fail_complete']}")
                 return bt.NodeStatus.FAILURE
             k = world.draw(leaf.weights) if len(leaf.outcomes) > 1 else 0
             world.events.append(f"{leaf.name}: {leaf.outcomes[k]}")
             if k == 0:
-                world.state = leaf.skill.apply(world.state)
+                world.state = skill.apply(world.state)
                 return bt.NodeStatus.SUCCESS
-            failure = leaf.skill.failures[k - 1] if k - 1 < len(leaf.skill.failures) else None
+            failure = skill.failures[k - 1] if k - 1 < len(skill.failures) else None
             if failure is not None:
                 world.state = failure.apply(world.state)
             return bt.NodeStatus.FAILURE

@@ -116,12 +116,12 @@ class WorldAnalysis:
                     best[a] = k
         supports: list[frozenset[int] | None] = [None] * len(self.atoms)
         for i in sorted(range(len(self.atoms)), key=lambda i: (costs[i], i)):
+            chosen = best[i]
             if costs[i] == 0:
                 supports[i] = frozenset()
-            elif costs[i] < INF and best[i] is not None:
-                k = best[i]
-                found: set[int] = {k}
-                for p in self._pre[k]:
+            elif costs[i] < INF and chosen is not None:
+                found: set[int] = {chosen}
+                for p in self._pre[chosen]:
                     found |= supports[p] or frozenset()
                 supports[i] = frozenset(found)
         return tuple(supports)

@@ -25,6 +25,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from dataclasses import dataclass
+from functools import partial
 
 from btsynth.bt.nodes import depth, size
 from btsynth.errors import InputError, LimitReached, NoTreeError
@@ -260,7 +261,7 @@ def chain_atoms(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes
         return any(_alternatives(task, f, mutex, analysis) for f in failed)
 
     while True:
-        policy = with_recoveries(recoveries, lambda s, m=mission: ppa_tree.tick(m, s))
+        policy = with_recoveries(recoveries, partial(ppa_tree.tick, mission))
         violation = explore(task, policy, regime, budget, recoverable, expandable)
         if violation is None:
             return mission
@@ -271,8 +272,8 @@ def chain_atoms(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes
         budget.spend(ppa_tree.size(mission))
 
 
-def _most_promising(task: GroundTask, mission: Mission, violation: Violation,
-                    mutex: Mutexes, analysis: WorldAnalysis) -> tuple[Failed, tuple[Alt, ...]] | None:
+def _most_promising(task: GroundTask, mission: Mission, violation: Violation, mutex: Mutexes,
+                    analysis: WorldAnalysis) -> tuple[Failed, tuple[Alt, ...]] | None:
     """The failed condition to expand: the one whose enclosing alternatives look cheapest to
     run from the failing state (sum of skill cost plus h_add of the preconditions), first in
     tick order on ties. Expanding the first failure alone (plain PA-BT) may chase a
@@ -354,7 +355,8 @@ def nominal_cost(task: GroundTask, policy: Policy) -> float:
 
 def _by_regression(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes,
                    recoveries: tuple[Recovery, ...], recoverable: _Recoverability,
-                   chain: regression.Regression | None) -> tuple[tuple[regression.Step, ...], bool, bool]:
+                   chain: regression.Regression | None
+                   ) -> tuple[tuple[regression.Step, ...], bool, bool]:
     """Regression steps: the cheapest chain from the initial state when it withstands the
     regime, else every step (complete). Returns the steps, whether they are complete, whether
     they withstand the regime."""
@@ -446,7 +448,7 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
             try:
                 mission = chain_atoms(task, regime, budget, mutex, recoveries, recoverable,
                                       world)
-                policy = with_recoveries(recoveries, lambda s, m=mission: ppa_tree.tick(m, s))
+                policy = with_recoveries(recoveries, _ppa_policy(mission))
                 nominal = nominal_cost(task, policy)
                 if nominal <= cheapest or not _withstands(task, regime, budget, recoverable,
                                                          recoveries, chain):
@@ -465,7 +467,8 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
         steps, is_complete, robust = _by_regression(task, regime, budget, mutex, recoveries,
                                                     recoverable, chain)
         mission_node = regression.tree(task, regression.goal_condition(task), steps, failures)
-        how = "regression (complete)" if is_complete else "regression (chain from the initial state)"
+        how = ("regression (complete)" if is_complete
+               else "regression (chain from the initial state)")
         notes.append(("regression_steps", str(len(steps))))
         if not is_complete:
             costs = (("nominal_cost", f"{chain_cost(task, steps):g}"),) + costs
@@ -475,6 +478,12 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
                ("failures", failures), ("disturbances", disturbances),
                ("nodes", str(size(tree))), ("depth", str(depth(tree)))) + costs + tuple(notes)
     return Synthesis("backchain", tree, time.perf_counter() - started, details)
+
+
+def _ppa_policy(mission: Mission) -> Policy:
+    def decide(state: int) -> Tick:
+        return ppa_tree.tick(mission, state)
+    return decide
 
 
 def _withstands(task: GroundTask, regime: Regime, budget: Budget, recoverable: _Recoverability,

@@ -113,7 +113,10 @@ def _still_consistent(mutex: Mutexes, c: Condition, c2: Condition,
     return True
 
 
-def _relevant_index(task: GroundTask) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
+_Index = tuple[tuple[int, ...], ...]
+
+
+def _relevant_index(task: GroundTask) -> tuple[_Index, _Index]:
     """Per atom: skills that make it true, and skills that make it false."""
     n = len(task.atoms)
     adders: list[list[int]] = [[] for _ in range(n)]
@@ -174,7 +177,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
         costs = analysis.costs_from(start) if analysis is not None \
             else relaxed_costs(task, start)
     weight = 1.0 if cheapest else HEURISTIC_WEIGHT
-    ff = (analysis or WorldAnalysis(task)) if cheapest and start is not None else None
+    ff = (analysis or WorldAnalysis(task)) if cheapest else None
     closed = _Closed()
     best_g: dict[Condition, float] = {goal: 0.0}
     parent: dict[Condition, tuple[Condition, int]] = {}
@@ -208,7 +211,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
             if g2 >= best_g.get(c2, INF):
                 continue
             h = 0.0
-            if costs is not None:
+            if costs is not None and start is not None:
                 h = conjunction_cost(costs, c2.pos) if ff is None \
                     else ff.relaxed_plan_cost(start, c2.pos)
                 if h == INF:
@@ -254,8 +257,8 @@ def step_node(task: GroundTask, step: Step, failures: str) -> Node:
     act = action_node(task, step.skill, failures)
     children = [conjunction_node(task, (lit,)) for lit in lits] + [act]
     name = f"{task.skills[step.skill].name} when {conjunction_text(task, lits)}"
-    return build.reactive_sequence(children, name=name,
-                                   meta=(("_leads_to", conjunction_text(task, step.leads_to.lits())),))
+    leads_to = conjunction_text(task, step.leads_to.lits())
+    return build.reactive_sequence(children, name=name, meta=(("_leads_to", leads_to),))
 
 
 def tree(task: GroundTask, goal: Condition, steps: tuple[Step, ...], failures: str,
