@@ -75,6 +75,10 @@ UNREACHABLE = "goal unreachable from the initial state (proven)"
 # Atom-level chaining ranks alternatives by a delete relaxation over every ground skill in
 # each state it expands; above this many ground skills it is not tried.
 ATOM_LEVEL_SKILLS = 1000
+# Search nodes for the cheapest chain (A* without a weight can need far more than the weighted
+# search): few where atom-level chaining is tried (the chain only checks the PPA tree's cost),
+# many where the chain is the tree.
+CHEAPEST_CHAIN_NODES = {"with atom level": 5_000, "chain only": 50_000}
 
 
 @dataclass(frozen=True)
@@ -320,19 +324,30 @@ def _regression_policy(steps: tuple[regression.Step, ...], goal: regression.Cond
 
 
 def cheapest_chain(task: GroundTask, mutex: Mutexes, budget: Budget,
-                   analysis: WorldAnalysis) -> regression.Regression:
+                   analysis: WorldAnalysis) -> regression.Regression | None:
     """The cheapest regression chain from the initial state (A*, FF estimate): first over the
     skills relevant to the goal (`relevance.py`), then, when they do not reach the initial
-    state, over every skill. Its `covers_start` is False only when the goal is unreachable."""
+    state, over every skill. Its `covers_start` is False only when the goal is unreachable.
+    None when CHEAPEST_CHAIN_NODES search nodes do not suffice; the nodes spent count against
+    `budget`."""
     goal = regression.goal_condition(task)
-    relevant = relevant_skills(task, analysis)
-    if len(relevant) < len(task.skills):
-        found = regression.search(task, goal, mutex, budget, start=task.initial,
-                                  analysis=analysis, cheapest=True, skills=relevant)
-        if found.covers_start:
-            return found
-    return regression.search(task, goal, mutex, budget, start=task.initial, analysis=analysis,
-                             cheapest=True)
+    role = "with atom level" if len(task.skills) <= ATOM_LEVEL_SKILLS else "chain only"
+    own = Budget(CHEAPEST_CHAIN_NODES[role], budget.timeout)
+    try:
+        relevant = relevant_skills(task, analysis)
+        if len(relevant) < len(task.skills):
+            found = regression.search(task, goal, mutex, own, start=task.initial,
+                                      analysis=analysis, cheapest=True, skills=relevant)
+            if found.covers_start:
+                return found
+        return regression.search(task, goal, mutex, own, start=task.initial,
+                                 analysis=analysis, cheapest=True)
+    except LimitReached:
+        if own.spent <= own.max_nodes:
+            raise  # the timeout, not the node count: the caller's limit
+        return None
+    finally:
+        budget.spend(min(own.spent, own.max_nodes))
 
 
 def chain_cost(task: GroundTask, steps: tuple[regression.Step, ...]) -> float:
@@ -355,7 +370,7 @@ def nominal_cost(task: GroundTask, policy: Policy) -> float:
 
 def _by_regression(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes,
                    recoveries: tuple[Recovery, ...], recoverable: _Recoverability,
-                   chain: regression.Regression | None
+                   chain: regression.Regression | None, complete: bool
                    ) -> tuple[tuple[regression.Step, ...], bool, bool]:
     """Regression steps: the cheapest chain from the initial state when it withstands the
     regime, else every step (complete). Returns the steps, whether they are complete, whether
@@ -365,6 +380,14 @@ def _by_regression(task: GroundTask, regime: Regime, budget: Budget, mutex: Mute
         policy = with_recoveries(recoveries, _regression_policy(chain.steps, goal))
         if explore(task, policy, regime, budget, recoverable) is None:
             return chain.steps, False, True
+    elif not complete:  # no cheapest chain within its node limit: the weighted search's
+        found = regression.search(task, goal, mutex, budget, start=task.initial)
+        if not found.covers_start:
+            raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
+                              f"{found.expanded} conditions without reaching the initial state")
+        policy = with_recoveries(recoveries, _regression_policy(found.steps, goal))
+        if explore(task, policy, regime, budget, recoverable) is None:
+            return found.steps, False, True
     full = regression.search(task, goal, mutex, budget)
     if not goal.holds(task.initial) and regression.first_step(full.steps, task.initial) is None:
         raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
@@ -407,8 +430,7 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
     The tree withstands the failure regime and the disturbances asked for whenever chaining
     can make it so (details say `robust` yes/no); it always converges from the initial state
     without failures or disturbances, and its run from there costs no more than the cheapest
-    regression chain's whenever that chain withstands the regime (details: `nominal_cost`,
-    `chain_cost`).
+    regression chain's whenever that chain withstands the regime (details: `nominal_cost`).
     Atom-level chaining (PPA trees) is tried on worlds of at most ATOM_LEVEL_SKILLS ground
     skills, and kept when its run is that cheap; otherwise the cheapest regression chain is
     the tree when it withstands the regime. `complete=True` gives the conjunction-level tree
@@ -435,43 +457,47 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
     recoverable = _Recoverability(task, budget, world)
     notes: list[tuple[str, str]] = []
     mission_node, how, robust = None, "", False
-    chain = None
+    chain: regression.Regression | None = None
     costs: tuple[tuple[str, str], ...] = ()
     if not complete:
-        chain = cheapest_chain(task, mutex, budget, world)
-        if not chain.covers_start:
-            raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
-                              f"{chain.expanded} conditions without reaching the initial state")
-        cheapest = chain_cost(task, chain.steps)
-        costs = (("chain_cost", f"{cheapest:g}"),)
-        if len(task.skills) <= ATOM_LEVEL_SKILLS:
+        small = len(task.skills) <= ATOM_LEVEL_SKILLS
+        if small:
             try:
                 mission = chain_atoms(task, regime, budget, mutex, recoveries, recoverable,
                                       world)
                 policy = with_recoveries(recoveries, _ppa_policy(mission))
                 nominal = nominal_cost(task, policy)
-                if nominal <= cheapest or not _withstands(task, regime, budget, recoverable,
-                                                         recoveries, chain):
+                chain = cheapest_chain(task, mutex, budget, world)
+                cheaper = chain is not None and chain.covers_start and \
+                    chain_cost(task, chain.steps) < nominal and \
+                    _withstands(task, regime, budget, recoverable, recoveries, chain)
+                if not cheaper:
                     mission_node, how, robust = ppa_tree.to_node(task, mission, failures), \
                         "ppa", True
-                    costs = (("nominal_cost", f"{nominal:g}"),) + costs
+                    costs = (("nominal_cost", f"{nominal:g}"),)
                 else:
+                    assert chain is not None
                     notes.append(("atom_level", f"its run costs {nominal:g}, more than the "
-                                                f"cheapest chain's {cheapest:g}"))
+                                  f"cheapest chain's {chain_cost(task, chain.steps):g}"))
             except _Stuck as stuck:
                 notes.append(("atom_level", f"gave up: {stuck}"))
         else:
             notes.append(("atom_level", f"not tried: more than {ATOM_LEVEL_SKILLS} ground "
                                         "skills"))
+        if mission_node is None and chain is None:
+            chain = cheapest_chain(task, mutex, budget, world)
+        if chain is not None and not chain.covers_start:
+            raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
+                              f"{chain.expanded} conditions without reaching the initial state")
     if mission_node is None:
         steps, is_complete, robust = _by_regression(task, regime, budget, mutex, recoveries,
-                                                    recoverable, chain)
+                                                    recoverable, chain, complete)
         mission_node = regression.tree(task, regression.goal_condition(task), steps, failures)
-        how = ("regression (complete)" if is_complete
-               else "regression (chain from the initial state)")
+        how = "regression (complete)" if is_complete \
+            else "regression (chain from the initial state)"
         notes.append(("regression_steps", str(len(steps))))
         if not is_complete:
-            costs = (("nominal_cost", f"{chain_cost(task, steps):g}"),) + costs
+            costs = (("nominal_cost", f"{chain_cost(task, steps):g}"),)
     tree = with_contingencies(task, task.spec, mission_node,
                               recovery_builder(task, recoveries, failures))
     details = (("tree", how), ("robust", "yes" if robust else "no"),
