@@ -98,11 +98,12 @@ def test_unified_planning_sees_the_quantified_delete(tmp_path):
     assert "FORALL_EFFECTS" in problem.kind.features
 
 
-def test_a_planner_solves_the_lifted_domain(tmp_path):
+@pytest.mark.parametrize("engine", ["fast-downward", "pyperplan"])
+def test_every_planner_solves_the_lifted_domain(tmp_path, engine):
     from btsynth.synth.planner.up_planner import plan
 
     task = ground(spec_of(tmp_path, LIFTED))
-    found = plan(task, engine="fast-downward", timeout=60)
+    found = plan(task, engine=engine, timeout=60)
     state = task.initial
     for step in found.steps:
         assert step.applicable(state)

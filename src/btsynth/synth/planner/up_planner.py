@@ -81,7 +81,7 @@ def _object_name(parameter) -> str:
 
 
 # problem-kind feature an engine may lack -> the unified-planning compilation that removes it
-COMPILATIONS = (("EQUALITIES", "GROUNDING"),
+COMPILATIONS = (("FORALL_EFFECTS", "QUANTIFIERS_REMOVING"), ("EQUALITIES", "GROUNDING"),
                 ("NEGATIVE_CONDITIONS", "NEGATIVE_CONDITIONS_REMOVING"))
 
 
