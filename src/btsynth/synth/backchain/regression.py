@@ -129,6 +129,20 @@ def _relevant_index(task: GroundTask) -> tuple[_Index, _Index]:
     return tuple(map(tuple, adders)), tuple(map(tuple, deleters))
 
 
+class _Within:
+    """An atom -> skills index restricted to some skills, each atom's entry filtered once."""
+
+    def __init__(self, index: _Index, skills: frozenset[int]):
+        self.index, self.skills = index, skills
+        self.filtered: dict[int, tuple[int, ...]] = {}
+
+    def __getitem__(self, atom: int) -> tuple[int, ...]:
+        found = self.filtered.get(atom)
+        if found is None:
+            found = self.filtered[atom] = tuple(k for k in self.index[atom] if k in self.skills)
+        return found
+
+
 def _literal_codes(c: Condition) -> list[int]:
     """The condition's literals as sorted integer codes (2i: atom i true, 2i+1: false)."""
     return sorted([2 * i for i in bits(c.pos)] + [2 * i + 1 for i in bits(c.neg)])
@@ -168,10 +182,14 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
     keep only the chain from it to the goal (`cheapest`: A*, see above). Without:
     expand everything (complete). `analysis` (of the task's world) saves recomputing the
     skill index and the cost estimates; `skills` restricts the search to those skills."""
+    adders: _Index | _Within
+    deleters: _Index | _Within
     if analysis is not None:
         adders, deleters = analysis.adders, analysis.deleters
     else:
         adders, deleters = _relevant_index(task)
+    if skills is not None:
+        adders, deleters = _Within(adders, skills), _Within(deleters, skills)
     costs: tuple[float, ...] | None = None
     if start is not None:
         costs = analysis.costs_from(start) if analysis is not None \
@@ -196,8 +214,6 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
             return _chain(goal, c, parent, best_g, len(order))
         relevant = sorted(set(k for i in bits(c.pos) for k in adders[i])
                           | set(k for i in bits(c.neg) for k in deleters[i]))
-        if skills is not None:
-            relevant = [k for k in relevant if k in skills]
         for k in relevant:
             c2 = regress(task, c, k)
             if c2 is None or c2 in done:
