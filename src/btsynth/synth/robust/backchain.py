@@ -25,9 +25,10 @@ from btsynth.bt.nodes import Node, control
 from btsynth.errors import InputError
 from btsynth.synth import idioms as build
 from btsynth.synth.backchain import regression
+from btsynth.synth.backchain.analysis import WorldAnalysis
 from btsynth.synth.backchain.expander import DEFAULT_MAX_NODES, synthesize
 from btsynth.synth.backchain.literals import conjunction_node
-from btsynth.synth.backchain.reachability import Budget, Mutexes, mutexes
+from btsynth.synth.backchain.reachability import Budget, Mutexes
 from btsynth.synth.result import Synthesis
 from btsynth.synth.robust.records import Growth, Left, RobustMethod
 from btsynth.synth.robust.uncovered import Situations
@@ -59,9 +60,10 @@ def begin(task: GroundTask, request, regime) -> BackchainState:
     for flag, value in (("--planner", request.engine), ("--shape", request.shape)):
         if value is not None:
             raise InputError(f"{flag} applies to --method planner, not --method backchain")
-    base = synthesize(task, complete=request.complete, timeout=request.timeout,
+    world = WorldAnalysis(task)  # h2 mutexes computed once, for round 0 and every extension
+    base = synthesize(task, complete=request.complete, timeout=request.timeout, analysis=world,
                       failures=regime.failures, disturbances=regime.disturbances)
-    return BackchainState(base, regime.failures, mutexes(task),
+    return BackchainState(base, regime.failures, world.mutexes,
                           Budget(DEFAULT_MAX_NODES, request.timeout))
 
 
