@@ -2,13 +2,21 @@
 
 from __future__ import annotations
 
+import sys
+
 from btsynth.domain.load import load_domain
 from btsynth.domain.pddl_export import export_pddl
 from btsynth.errors import EXIT_OK
 
 
 def register(sub) -> None:
-    p = sub.add_parser("export-pddl", help="write the spec as a PDDL domain and problem")
+    p = sub.add_parser("export-pddl", help="write the spec as a PDDL domain and problem",
+                       description="Write the spec as DIR/domain.pddl and DIR/problem.pddl. "
+                                   "PDDL names are case-insensitive and some words are "
+                                   "reserved: every name written differently from the spec "
+                                   "(lower-cased, a type 'object' beside other root types "
+                                   "renamed 'object_type', a reserved word suffixed) is listed "
+                                   "on stderr.")
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
     p.add_argument("-o", "--output", required=True, metavar="DIR",
@@ -18,6 +26,9 @@ def register(sub) -> None:
 
 def run(args) -> int:
     spec = load_domain(args.domain)
-    for path in export_pddl(spec, args.output, inputs=tuple(args.domain)):
+    paths, renames = export_pddl(spec, args.output, inputs=tuple(args.domain))
+    for rename in renames:
+        print(f"export-pddl: {rename.describe()}", file=sys.stderr)
+    for path in paths:
         print(f"wrote {path}")
     return EXIT_OK

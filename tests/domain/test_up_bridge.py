@@ -28,7 +28,7 @@ def written(spec, directory):
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
         writer.get_domain(), writer.get_problem()  # the writer names items as it writes
-    return writer, export_pddl(spec, str(directory))
+    return writer, export_pddl(spec, str(directory))[0]
 
 
 def ground_view(task, rename=lambda name: name):
@@ -138,7 +138,34 @@ def test_export_pddl_cli(tmp_path, capsys):
     assert (reread.domain, reread.problem) == ("pick_and_place", "pick_and_place")
     assert main(["export-pddl", str(spec_path), "-o", str(out)]) == 0
     assert (out / "domain.pddl").read_text() == first  # deterministic
-    assert "wrote" in capsys.readouterr().out
+    captured = capsys.readouterr()
+    assert "wrote" in captured.out and "written as" not in captured.out
+    assert "export-pddl: action 'MoveTo' is written as 'moveto'" in captured.err
+
+
+def test_export_pddl_reports_every_rename(tmp_path):
+    spec = load_domain([str(_write(tmp_path, "pp.yaml", PICK_AND_PLACE))])
+    paths, renames = export_pddl(spec, str(tmp_path / "pddl"))
+    described = {r.describe() for r in renames}
+    assert "type 'object' is written as 'object_type'" in described
+    assert {("action", s.name, s.name.lower()) for s in spec.skills} <= \
+        {(r.kind, r.spec_name, r.pddl_name) for r in renames}
+    text = "".join(open(path).read() for path in paths)
+    for rename in renames:  # each reported PDDL name is the one written
+        assert rename.pddl_name in text
+    unchanged = {o.name for o in spec.objects} - {r.spec_name for r in renames}
+    assert unchanged and all(name in text for name in unchanged)
+
+
+def test_export_pddl_of_lower_case_pddl_reports_nothing(tmp_path):
+    spec = load_domain([str(p) for p in pddl_pair("blocksworld", "sussman")])
+    assert export_pddl(spec, str(tmp_path / "pddl"))[1] == ()
+
+
+def _write(directory, name, text):
+    path = directory / name
+    path.write_text(text)
+    return path
 
 
 def test_export_pddl_refuses_a_file_as_directory(tmp_path, capsys):

@@ -5,21 +5,45 @@ from __future__ import annotations
 import os
 import re
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
 
+from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLWriter
 
 from btsynth.domain.model import Spec
-from btsynth.domain.up_bridge import to_problem
+from btsynth.domain.up_bridge import to_problem, up_type_names
 from btsynth.errors import InputError
 from btsynth.io import write_atomic_all
 
 
-def pddl_texts(spec: Spec) -> tuple[str, str]:
-    """(domain.pddl text, problem.pddl text). PDDL is case-insensitive and has reserved
-    words: the writer lower-cases names and renames clashing ones (`goal` -> `goal_`).
-    The writer calls the domain `NAME-domain` and the problem `NAME-problem`; the spec's
-    own domain and problem names are put back."""
+@dataclass(frozen=True)
+class Rename:
+    """A name the PDDL text spells differently from the spec."""
+
+    kind: str  # type | object | predicate | action | parameter | domain | problem
+    spec_name: str
+    pddl_name: str
+
+    def describe(self) -> str:
+        return f"{self.kind} '{self.spec_name}' is written as '{self.pddl_name}'"
+
+
+@dataclass(frozen=True)
+class PddlTexts:
+    domain: str
+    problem: str
+    renames: tuple[Rename, ...]
+
+
+def pddl_texts(spec: Spec) -> PddlTexts:
+    """The domain.pddl and problem.pddl texts, and every name they spell differently.
+
+    PDDL is case-insensitive and has reserved words: the writer lower-cases names and renames
+    clashing ones (`goal` -> `goal_`); a spec type `object` beside other root types becomes
+    `object_type` (see `up_type_names`). The writer calls the domain `NAME-domain` and the
+    problem `NAME-problem`; the spec's own domain and problem names are put back (lower-cased).
+    """
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
@@ -33,7 +57,30 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
                                         f"(problem {problem_name})", 1)
     problem_text = problem_text.replace(f"(:domain {written}-domain)",
                                         f"(:domain {domain_name})", 1)
-    return domain_text, problem_text
+    return PddlTexts(domain_text, problem_text, _renames(spec, writer))
+
+
+def _renames(spec: Spec, writer: PDDLWriter) -> tuple[Rename, ...]:
+    """Every spec name that the written PDDL spells differently, in the spec's order."""
+    problem = writer.problem
+    by_name = {item.name: item for item in (*problem.user_types, *problem.all_objects,
+                                            *problem.fluents, *problem.actions)}
+    up_types = up_type_names(spec)
+
+    def written(up_name: str) -> str:
+        try:
+            return writer.get_pddl_name(by_name[up_name])
+        except UPException:  # an item the writer never named keeps its name
+            return up_name
+
+    names = [("domain", spec.domain, spec.domain.lower())]
+    if spec.problem and spec.problem != spec.domain:
+        names.append(("problem", spec.problem, spec.problem.lower()))
+    names += [("type", t.name, written(up_types[t.name])) for t in spec.types]
+    names += [("object", o.name, written(o.name)) for o in spec.objects]
+    names += [("predicate", p.name, written(p.name)) for p in spec.predicates]
+    names += [("action", s.name, written(s.name)) for s in spec.skills]
+    return tuple(Rename(kind, old, new) for kind, old, new in names if old != new)
 
 
 _CONSTANTS_BLOCK = re.compile(r"\(:constants\n(.*?)\n \)\n", re.S)
@@ -51,12 +98,14 @@ def _sorted_constants(domain_text: str) -> str:
     return _CONSTANTS_BLOCK.sub(sort_lines, domain_text, count=1)
 
 
-def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tuple[str, str]:
-    """Write DIRECTORY/domain.pddl and DIRECTORY/problem.pddl (atomically); their paths."""
+def export_pddl(spec: Spec, directory: str,
+                inputs: tuple[str, ...] = ()) -> tuple[tuple[str, str], tuple[Rename, ...]]:
+    """Write DIRECTORY/domain.pddl and DIRECTORY/problem.pddl (atomically): their paths, and
+    the names the PDDL spells differently from the spec."""
     target = Path(directory)
     if target.exists() and not target.is_dir():
         raise InputError("expected an output directory, found a file", directory)
-    domain_text, problem_text = pddl_texts(spec)
+    texts = pddl_texts(spec)
     paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
     for path in paths:  # refuse before writing anything: no half-written export
         for source in inputs:
@@ -64,5 +113,5 @@ def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tup
                 raise InputError(f"output {path} is also an input; refusing to overwrite it",
                                  path)
     target.mkdir(parents=True, exist_ok=True)
-    write_atomic_all(zip(paths, (domain_text, problem_text)), inputs)
-    return paths
+    write_atomic_all(zip(paths, (texts.domain, texts.problem)), inputs)
+    return paths, texts.renames
