@@ -25,6 +25,8 @@ DIR/manifest.yaml:
 
 exit codes: 0 all identical and converging; 1 a diff, a stale picture, a tree that no longer
 converges or can no longer be generated; 2 bad manifest, spec or XML; 3 a planner failed.
+
+Words used in the output are explained in docs/glossary.md.
 """
 
 
@@ -44,7 +46,7 @@ def register(sub) -> None:
                    help="root of the manifest's domain paths (default: its `domains:` key)")
     p.add_argument("--update", action="store_true",
                    help="first rewrite every generated tree, picture and compare report "
-                        "in DIR from its domain, then check")
+                        "in DIR from its domain, then check (default: off)")
     p.set_defaults(run=run)
 
 

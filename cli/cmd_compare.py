@@ -1,4 +1,4 @@
-"""`btsynth compare DOMAIN [--json FILE] [--markdown FILE] [--plot FILE.png] [--runs N] [--seed S]`."""
+"""`btsynth compare DOMAIN [--json FILE] [--markdown FILE] [--plot FILE.png] [--runs N] ...`."""
 
 from __future__ import annotations
 
@@ -10,28 +10,45 @@ from btsynth.domain.load import load_domain
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.io import write_atomic
 from btsynth.task.ground import ground
+from btsynth_cli.arguments import GLOSSARY
+from btsynth_cli.progress import progress_display
 
 
 def register(sub) -> None:
     p = sub.add_parser(
         "compare",
-        help="backward chaining, planner RLDC and the good-weather sequence side by side",
-        description="Synthesize the backward-chained tree, the planner's RLDC and the "
-                    "good-weather sequence for one domain; verify each under four regimes "
-                    "(nominal, declared failures, declared disturbances, both) and simulate "
-                    "it Monte-Carlo under both. Prints a table; progress goes to stderr.")
+        help="which tree should I ship? five trees side by side, and a recommendation",
+        description="Synthesize five trees for one domain: backward chaining, the planner's "
+                    "RLDC, the planner's RLDC made robust, backward chaining made robust from "
+                    "every state, and the good-weather sequence. Verify each under four "
+                    "regimes (nominal, declared failures, declared disturbances, both) and "
+                    "simulate it Monte-Carlo under both. The output holds, per tree: its size "
+                    "(nodes, depth, conditions, actions, synthesis seconds); whether it "
+                    "converges, per regime; the worst-case ticks to the goal; the start states "
+                    "from which it always reaches the goal (region of attraction); the "
+                    "Monte-Carlo mean ticks and success rate. It ends with a recommendation "
+                    "and its reason: the smallest tree that converges under the regime the "
+                    "domain's verify: block declares, then the fewest worst-case ticks. "
+                    "Progress goes to stderr.",
+        epilog=GLOSSARY)
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
-    p.add_argument("--json", metavar="FILE", help="write the report as JSON")
-    p.add_argument("--markdown", metavar="FILE", help="write the report as Markdown")
-    p.add_argument("--plot", metavar="FILE.png", help="write a bar chart (PNG)")
+    p.add_argument("--json", metavar="FILE", help="also write the report as JSON (default: none)")
+    p.add_argument("--markdown", metavar="FILE",
+                   help="also write the report as Markdown (default: none)")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="also write a bar chart (PNG) (default: none)")
     p.add_argument("--runs", type=int, default=200, help="Monte-Carlo runs (default 200)")
     p.add_argument("--seed", type=int, default=1, help="Monte-Carlo seed (default 1)")
     p.add_argument("--from", dest="start", choices=("init", "all"), default="all",
                    help="start states of the region of attraction (default all: every "
                         "reachable world state); verdicts, worst-case ticks and Monte-Carlo "
                         "runs start where the domain's verify: block says (default init)")
-    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.add_argument("--wide", action="store_true",
+                   help=f"one line per row however wide (default: at most "
+                        f"{comparison.TEXT_WIDTH} columns, the trees in several blocks if "
+                        f"need be)")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr (default: off)")
     p.set_defaults(run=run)
 
 
@@ -49,12 +66,9 @@ def run(args) -> int:
     _check_outputs(args)
     task = ground(load_domain(args.domain))
 
-    def progress(message: str) -> None:
-        if not args.quiet:
-            print(f"compare: {message}", file=sys.stderr, flush=True)
-
-    report = comparison.compare(task, runs=args.runs, seed=args.seed, start=args.start,
-                                progress=progress)
+    with progress_display("compare", quiet=args.quiet) as progress:
+        report = comparison.compare(task, runs=args.runs, seed=args.seed, start=args.start,
+                                    progress=progress)
     outputs = (
         (args.json, lambda: json.dumps(comparison.as_json(report), indent=2) + "\n"),
         (args.markdown, lambda: comparison.as_markdown(report)),
@@ -63,7 +77,8 @@ def run(args) -> int:
     rendered = [(path, make()) for path, make in outputs if path]
     for path, data in rendered:
         write_atomic(path, data, inputs=tuple(args.domain))
-    sys.stdout.write(comparison.as_text(report))
+    sys.stdout.write(comparison.as_text(report, width=None if args.wide else
+                                        comparison.TEXT_WIDTH))
     if not any(method.available for method in report.methods):
         print("no method produced a tree", file=sys.stderr)
         return EXIT_NEGATIVE

@@ -16,11 +16,14 @@ def register(sub) -> None:
                                    "reserved: every name written differently from the spec "
                                    "(lower-cased, a type 'object' beside other root types "
                                    "renamed 'object_type', a reserved word suffixed) is listed "
-                                   "on stderr.")
+                                   "on stderr.",
+                       epilog="The spec language is described in docs/spec.md; words used "
+                              "here in docs/glossary.md.")
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
     p.add_argument("-o", "--output", required=True, metavar="DIR",
-                   help="directory for domain.pddl and problem.pddl (created if missing)")
+                   help="directory for domain.pddl and problem.pddl, created if missing "
+                        "(required)")
     p.set_defaults(run=run)
 
 

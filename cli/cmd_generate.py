@@ -4,45 +4,56 @@ from __future__ import annotations
 
 from btsynth.errors import EXIT_OK, InputError
 from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis
-from btsynth_cli.arguments import positive_float, positive_int
+from btsynth_cli.arguments import GLOSSARY, positive_float, positive_int
 
 
 def register(sub) -> None:
+    from btsynth.synth.robust.loop import DEFAULT_MAX_ROUNDS
+
     p = sub.add_parser("generate", help="synthesize a behavior tree from a domain",
                        description="Synthesize a BehaviorTree.CPP v4 tree by backward chaining "
-                                   "or from a PDDL planner's plan.")
+                                   "or from a PDDL planner's plan.",
+                       epilog=GLOSSARY)
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
-    p.add_argument("--method", choices=("backchain", "planner"), default="backchain")
+    p.add_argument("--method", choices=("backchain", "planner"), default="backchain",
+                   help="backchain: grow a PPA tree backwards from the goal; planner: turn a "
+                        "PDDL planner's plan into a tree (default backchain)")
     p.add_argument("--planner", metavar="NAME", default=None,
-                   help="unified-planning OneshotPlanner engine (default fast-downward)")
+                   help="planner method: the unified-planning OneshotPlanner engine, e.g. "
+                        "pyperplan (default fast-downward)")
     p.add_argument("--shape", choices=("rldc", "sequence", "parallel"), default=None,
                    help="how the plan becomes a tree (planner method; default rldc)")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
-                   help="seconds allowed for synthesis (planner calls included)")
+                   help="seconds allowed for synthesis, planner calls included (default: no "
+                        "time limit)")
     p.add_argument("--max-nodes", type=positive_int, metavar="N", default=DEFAULT_MAX_NODES,
                    help=f"stop (exit 1) rather than build a tree of more than N nodes "
                         f"(default {DEFAULT_MAX_NODES:,})")
     p.add_argument("--complete", action="store_true",
                    help="backchain: complete search; planner: also plan from every reachable "
-                        "state the plan does not cover")
+                        "state the plan does not cover (default: off)")
     robust = p.add_argument_group(
         "robust synthesis", "verify the tree, cover every recoverable state it does not "
         "converge from, and repeat until the verifier proves it convergent")
     robust.add_argument("--robust", action="store_true",
-                        help="counterexample-guided: verify, extend, verify again")
+                        help="counterexample-guided: verify, extend, verify again (default: "
+                             "off)")
     robust.add_argument("--from", dest="start", choices=("init", "all"), default=None,
-                        help="robust: start from the initial state, or from every reachable "
-                             "state (default: the domain's verify: block, else init)")
+                        help="robust: converge from the initial state (init), or from every "
+                             "recoverable world state (all) (default: the domain's verify: "
+                             "block, else init)")
     robust.add_argument("--failures", choices=("none", "declared", "any"), default=None,
-                        help="robust: skill outcomes to withstand (default: the domain's "
-                             "verify: block, else declared)")
+                        help="robust: skill outcomes to withstand: none, declared (the spec's "
+                             "failures), any (default: the domain's verify: block, else "
+                             "declared)")
     robust.add_argument("--disturbances", choices=("none", "declared"), default=None,
                         help="robust: disturbances to withstand (default: the domain's "
                              "verify: block, else declared)")
     robust.add_argument("--max-rounds", type=int, metavar="N", default=None,
-                        help="robust: extension rounds allowed (default 20)")
-    p.add_argument("-o", "--output", required=True, metavar="TREE.xml")
+                        help=f"robust: extension rounds allowed (default {DEFAULT_MAX_ROUNDS})")
+    p.add_argument("-o", "--output", required=True, metavar="TREE.xml",
+                   help="the BehaviorTree.CPP v4 XML file to write (required)")
     p.set_defaults(run=run)
 
 

@@ -14,10 +14,11 @@ def register(sub) -> None:
     p = sub.add_parser("render", help="draw a tree as SVG or PNG",
                        description="Draw a BehaviorTree.CPP v4 tree: → sequences, ? fallbacks, "
                                    "⇉ parallels, R→/R? reactive variants, conditions as "
-                                   "ellipses, negations dashed, actions as boxes.")
+                                   "ellipses, negations dashed, actions as boxes.",
+                       epilog="Words used in pictures are explained in docs/glossary.md.")
     p.add_argument("tree", metavar="TREE.xml", help="a BehaviorTree.CPP v4 XML file")
     p.add_argument("-o", "--output", required=True, metavar="FILE",
-                   help="the picture to write; .svg or .png")
+                   help="the picture to write; .svg or .png (required)")
     p.add_argument("--layout", choices=ORIENTATIONS, default=AUTO,
                    help=f"root at the top, or on the left with children stacked downwards; "
                         f"auto (default) draws left-right when the top-down picture would be "

@@ -13,10 +13,11 @@ def register(sub) -> None:
     p = sub.add_parser("show", help="print a tree as indented text",
                        description="Print a BehaviorTree.CPP v4 tree as indented text: "
                                    "(condition), [action], not (condition), → sequence, "
-                                   "? fallback, ⇉ parallel, R→/R? reactive variants.")
+                                   "? fallback, ⇉ parallel, R→/R? reactive variants.",
+                       epilog="Words used here are explained in docs/glossary.md.")
     p.add_argument("tree", metavar="TREE.xml", help="a BehaviorTree.CPP v4 XML file")
     p.add_argument("--meta", action="store_true",
-                   help="also show the _ metadata (provenance) of each node")
+                   help="also show the _ metadata (provenance) of each node (default: off)")
     p.set_defaults(run=run)
 
 

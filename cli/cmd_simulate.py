@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth_cli.arguments import GLOSSARY, add_regime_options
 from btsynth_cli.cmd_verify import split_paths
 
 
@@ -15,27 +16,32 @@ def register(sub) -> None:
 
     p = sub.add_parser("simulate", help="Monte-Carlo runs of a tree in the symbolic world",
                        description="Tick the tree in the symbolic world with seeded random "
-                                   "skill outcomes and disturbances.")
+                                   "skill outcomes and disturbances.",
+                       epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
-    p.add_argument("--runs", type=int, default=100, metavar="N")
-    p.add_argument("--seed", type=int, default=0, metavar="S")
-    p.add_argument("--trace", action="store_true", help="print every tick of every run")
+    p.add_argument("--runs", type=int, default=100, metavar="N",
+                   help="number of runs (default 100)")
+    p.add_argument("--seed", type=int, default=0, metavar="S",
+                   help="random seed: the same seed gives the same runs (default 0)")
+    p.add_argument("--trace", action="store_true",
+                   help="print every tick of every run (default: off)")
     p.add_argument("--engine", choices=("ours", "btcpp"), default="ours",
-                   help="tick with btsynth's engine or with BehaviorTree.CPP (behaviortreepy)")
+                   help="tick with btsynth's engine or with BehaviorTree.CPP (behaviortreepy) "
+                        "(default ours)")
     p.add_argument("--max-ticks", type=int, default=DEFAULT_MAX_TICKS, metavar="N",
-                   help="a run still RUNNING after N ticks is a timeout")
+                   help=f"a run still RUNNING after N ticks is a timeout "
+                        f"(default {DEFAULT_MAX_TICKS})")
     p.add_argument("--failure-probability", type=float, default=DEFAULT_FAILURE_PROBABILITY,
                    metavar="P", help="probability that an action fails, for failures the "
-                                     "spec gives no probability (shared among them)")
+                                     "spec gives no probability (shared among them) "
+                                     f"(default {DEFAULT_FAILURE_PROBABILITY:g})")
     p.add_argument("--disturbance-probability", type=float,
                    default=DEFAULT_DISTURBANCE_PROBABILITY, metavar="P",
-                   help="per tick, per applicable disturbance without a spec probability")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
-                   help="start every run from the initial state (default) or a random "
-                        "reachable state")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default=None)
-    p.add_argument("--disturbances", choices=("none", "declared"), default=None)
+                   help="per tick, per applicable disturbance without a spec probability "
+                        f"(default {DEFAULT_DISTURBANCE_PROBABILITY:g})")
+    add_regime_options(p, "start every run from the initial state (init) or from a random "
+                          "world state reachable in the domain (all)")
     p.set_defaults(run=run)
 
 

@@ -10,7 +10,12 @@ from btsynth.task.summary import summary
 
 def register(sub) -> None:
     p = sub.add_parser("validate", help="check a spec (YAML, or PDDL domain + problem) and"
-                                        " print a summary")
+                                        " print a summary",
+                       description="Read a spec, ground it, and print what it holds: types, "
+                                   "objects, predicates, skills, world states; a mistake is "
+                                   "reported as file:line: what was expected, what was found.",
+                       epilog="The spec language is described in docs/spec.md; words used in "
+                              "the summary in docs/glossary.md.")
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
     p.set_defaults(run=run)

@@ -5,27 +5,28 @@ from __future__ import annotations
 import json
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth_cli.arguments import positive_float
+from btsynth_cli.arguments import GLOSSARY, add_regime_options, positive_float
 
 
 def register(sub) -> None:
+    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS
+
     p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
                        description="Explore every run of the tree in the symbolic world (all "
                                    "outcomes, all disturbances) and decide whether it "
-                                   "converges to the goal.")
+                                   "converges to the goal.",
+                       epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
-                   help="start from the initial state (default) or every reachable state")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default=None,
-                   help="which skill failures can happen (default: declared)")
-    p.add_argument("--disturbances", choices=("none", "declared"), default=None,
-                   help="whether declared disturbances fire between ticks (default: declared)")
-    p.add_argument("--json", metavar="FILE", default=None, help="also write the result as JSON")
+    add_regime_options(p, "start from the initial state (init), or from every world state "
+                          "reachable in the domain (all)")
+    p.add_argument("--json", metavar="FILE", default=None,
+                   help="also write the result as JSON (default: none)")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,
-                   help="stop (exit 1, no verdict) after exploring N configurations")
+                   help="stop (exit 1, no verdict) after exploring N configurations "
+                        f"(default {DEFAULT_MAX_CONFIGURATIONS:,})")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
-                   help="stop (exit 1, no verdict) after S seconds")
+                   help="stop (exit 1, no verdict) after S seconds (default: no time limit)")
     p.set_defaults(run=run)
 
 

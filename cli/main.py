@@ -10,6 +10,7 @@ import argparse
 import os
 import sys
 
+from btsynth import __version__
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
 from btsynth_cli import (
     cmd_check,
@@ -35,7 +36,11 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.")
+    parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.",
+                     epilog="`btsynth COMMAND --help` describes each command. The spec language "
+                            "is described in docs/spec.md, the words btsynth prints in "
+                            "docs/glossary.md.")
+    parser.add_argument("--version", action="version", version=f"btsynth {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                 parser_class=_Parser)
     for command in COMMANDS:

@@ -51,6 +51,8 @@ def test_json_has_every_method_and_key(two_rooms_json):
     assert (report["runs"], report["seed"]) == (RUNS, SEED)
     assert list(report["methods"]) == ["backchain", "planner", "planner_robust",
                                        "backchain_robust_all", "sequence"]
+    assert report["recommendation"]["method"] in report["methods"]
+    assert report["recommendation"]["reason"].startswith("recommended: ")
     keys = {"synthesis_seconds", "nodes", "depth", "conditions", "actions", "verdicts",
             "region_of_attraction", "states_considered", "worst_case_ticks", "mean_ticks",
             "success_rate"}
@@ -105,16 +107,77 @@ def test_markdown_and_plot_are_written(two_rooms_json):
     for title in ("backward chaining", "planner RLDC", "good-weather sequence"):
         assert title in markdown
     assert "| region of attraction (both, from all) |" in markdown
+    assert "recommended:" in markdown
     assert paths["plot"].read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
 
 
-def test_text_table_is_aligned(two_rooms_task):
-    report = comparison.compare(two_rooms_task, runs=5, seed=1)
-    lines = comparison.as_text(report).splitlines()
-    table = lines[2:]
-    assert "backward chaining" in table[0] and set(table[1]) <= {"-", " "}
-    assert all(len(line) <= len(table[1]) for line in table)
-    assert any(line.startswith("verdict (both, from init)") for line in table)
+@pytest.fixture(scope="module")
+def two_rooms_report(two_rooms_task):
+    return comparison.compare(two_rooms_task, runs=5, seed=1)
+
+
+def test_text_fits_100_columns_and_ends_with_a_recommendation(two_rooms_report):
+    lines = comparison.as_text(two_rooms_report).splitlines()
+    assert all(len(line) <= comparison.TEXT_WIDTH for line in lines)
+    rule = next(i for i, line in enumerate(lines) if set(line) == {"-", " "})
+    header = " ".join(lines[:rule])
+    for title in ("backward", "chaining", "RLDC", "sequence"):
+        assert title in header
+    assert any(line.startswith("  both ") and "converges" in line for line in lines)
+    assert "start states from which the tree always reaches the goal" in " ".join(lines)
+    last_paragraph = lines[len(lines) - lines[::-1].index(""):]
+    recommendation = comparison.recommend(two_rooms_report)
+    assert " ".join(last_paragraph) == recommendation.text
+    assert recommendation.text.startswith("recommended: ")
+
+
+def test_wide_text_has_one_line_per_row(two_rooms_report):
+    wide = comparison.as_text(two_rooms_report, width=None).splitlines()
+    assert any("backward chaining, robust from all" in line for line in wide)
+    assert max(len(line) for line in wide) > comparison.TEXT_WIDTH
+
+
+def test_narrow_text_splits_the_trees_into_blocks(two_rooms_report):
+    lines = comparison.as_text(two_rooms_report, width=60).splitlines()
+    assert all(len(line) <= 60 for line in lines)
+    assert sum(1 for line in lines if line.startswith("  nodes")) >= 2
+
+
+def test_recommendation_is_the_smallest_converging_tree_then_fewest_ticks():
+    def method(key, nodes, verdict, ticks):
+        results = tuple(comparison.RegimeResult(r.name, verdict, ticks, 1, 1, verdict)
+                        for r in comparison.REGIMES)
+        return comparison.MethodReport(key, key, "", 0.1, comparison.TreeFigures(nodes, 2, 1, 1),
+                                       results, 1.0, 3.0)
+
+    def report(*methods):
+        return comparison.CompareReport("d", "d.yaml", comparison.Settings(), methods)
+
+    chosen = comparison.recommend(report(method("big", 50, "converges", 3),
+                                         method("small_slow", 10, "converges", None),
+                                         method("small_fast", 10, "converges", 4),
+                                         method("tiny_wrong", 3, "does_not_converge", 1)))
+    assert chosen.method == "small_fast"
+    assert "smallest tree (10 nodes)" in chosen.text and "fewest worst-case ticks" in chosen.text
+    assert "failures declared, disturbances declared" in chosen.text
+    none = comparison.recommend(report(method("wrong", 3, "does_not_converge", 1)))
+    assert none.method is None and none.text.startswith("recommended: none")
+
+
+def test_recommendation_follows_the_declared_regime():
+    settings = comparison.Settings(declared_failures="none", declared_disturbances="none")
+    assert comparison.declared_regime(settings).name == "nominal"
+    settings = comparison.Settings(declared_failures="any", declared_disturbances="declared")
+    assert comparison.declared_regime(settings).name == "both"
+
+
+def test_totals_note_says_why_regimes_count_different_states(two_rooms_report):
+    counts = {r.regime: r.states_considered for r in two_rooms_report.methods[0].regimes}
+    note = comparison.totals_note(two_rooms_report)
+    assert "from init: 1 start state" in note
+    for regime, count in counts.items():
+        assert f"{count} (" in note and regime in note
+    assert ("differ between regimes" in note) == (len(set(counts.values())) > 1)
 
 
 def test_compare_is_deterministic_apart_from_timings(two_rooms_task):
@@ -149,7 +212,7 @@ def test_unsolvable_domain_reports_every_method_and_exits_1(tmp_path, capsys):
 def test_progress_goes_to_stderr(tmp_path, capsys):
     assert main(["compare", str(spec_path("two_rooms")), "--runs", "3"]) == 0
     captured = capsys.readouterr()
-    assert "compare: backchain: synthesizing" in captured.err
+    assert "compare: [1/30] backchain: synthesizing" in captured.err
     assert "compare:" not in captured.out
 
 

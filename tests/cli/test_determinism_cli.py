@@ -12,8 +12,9 @@ import pytest
 
 from tests.support.catalogue import ALL_DOMAINS, DOMAINS_DIR, domain_id, pddl_pair
 
-DOMAINS = [(DOMAINS_DIR / "pick_place.yaml",), (DOMAINS_DIR / "office_delivery.yaml",),
-           pddl_pair("blocksworld", "sussman")]
+# the default run checks a YAML spec and a PDDL pair; every other shipped domain (office
+# delivery: YAML over PDDL) is checked by the slow test below, which CI runs
+DOMAINS = [(DOMAINS_DIR / "pick_place.yaml",), pddl_pair("blocksworld", "sussman")]
 
 # every command of the run, in one process per hash seed (the seed is fixed per process)
 SCRIPT = """
@@ -80,6 +81,7 @@ def test_json_timing_keys_are_the_only_ones_dropped():
                                      "counterexample": [{"world": ["a"]}]}
 
 
+@pytest.mark.slow
 def test_pddl_constants_do_not_follow_the_hash_seed(tmp_path):
     """unified-planning's writer keeps a domain's constants in a set; assembly_cell has two
     constants of one type, whose order would change with PYTHONHASHSEED."""

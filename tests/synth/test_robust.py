@@ -129,7 +129,11 @@ def robust_trees():
     return get
 
 
-CASES = [pytest.param(paths, method, id=f"{domain_id(paths)}-{method}")
+# the planner's robust rounds on the two largest shipped domains take ~10 s each: CI runs them
+SLOW_CASES = {("warehouse", "planner"), ("office_delivery", "planner")}
+CASES = [pytest.param(paths, method, id=f"{domain_id(paths)}-{method}",
+                      marks=[pytest.mark.slow] if (domain_id(paths), method) in SLOW_CASES
+                      else [])
          for paths in ALL_DOMAINS for method in METHODS]
 
 

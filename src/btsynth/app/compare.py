@@ -5,26 +5,28 @@ actions), verified under four regimes (nominal, declared failures, declared dist
 both) and simulated Monte-Carlo (seeded, under both). `compare(...)` returns a frozen
 `CompareReport`; `as_json`, `as_text`, `as_markdown` and `plot_png` turn it into output.
 A method that cannot produce a tree (no tree exists, the planner is missing or fails, a
-search limit) is reported as unavailable with the reason, not raised.
+search limit) is reported as unavailable with the reason, not raised. `recommend` answers
+"which tree should I ship?": the smallest tree that converges under the regime the domain
+declares, then the fewest worst-case ticks.
 """
 
 from __future__ import annotations
 
 import io
+import textwrap
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from btsynth.bt.nodes import BUILTINS, Category, Node, depth, size
 from btsynth.errors import BtsynthError, InputError, LimitReached, NoTreeError, ToolError
+from btsynth.progress import Progress, Step, silent
 from btsynth.sim.montecarlo import OurEngine, simulate
 from btsynth.synth.generate import Request, generate
 from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import CONVERGES, DOES_NOT_CONVERGE, verify
-
-Progress = Callable[[str], None]
 
 LIMIT = "limit_reached"
 
@@ -139,6 +141,8 @@ class Settings:
     region_start: str = "all"
     runs: int = 200
     seed: int = 1
+    declared_failures: str = "declared"  # the domain's verify: block, for the recommendation
+    declared_disturbances: str = "declared"
 
 
 @dataclass(frozen=True)
@@ -197,21 +201,28 @@ def monte_carlo(task: GroundTask, tree: Node, start: str, runs: int, seed: int,
     return report.success_rate, report.mean_ticks()
 
 
+STEPS_PER_METHOD = 2 + len(REGIMES)  # synthesize, verify under each regime, simulate
+
+
 def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
-                  progress: Progress) -> MethodReport:
-    progress(f"{method.key}: synthesizing ({method.recipe.describe()})")
+                  progress: Progress = silent, first_step: int = 0,
+                  total_steps: int = STEPS_PER_METHOD) -> MethodReport:
+    def step(number: int, message: str) -> None:
+        progress(Step(first_step + number, total_steps, f"{method.key}: {message}"))
+
+    step(0, f"synthesizing ({method.recipe.describe()})")
     began = time.perf_counter()
     try:
         synthesis = synthesize(task, method.recipe)
     except (NoTreeError, ToolError, LimitReached) as error:
-        progress(f"{method.key}: no tree: {error}")
+        step(0, f"no tree: {error}")
         return MethodReport(method.key, method.title, reason=_reason(error))
     seconds = synthesis.seconds if synthesis.seconds else time.perf_counter() - began
     results = []
-    for regime in REGIMES:
-        progress(f"{method.key}: verifying ({regime.name})")
+    for number, regime in enumerate(REGIMES, 1):
+        step(number, f"verifying ({regime.name})")
         results.append(regime_result(task, synthesis.tree, settings, regime))
-    progress(f"{method.key}: simulating {settings.runs} runs (seed {settings.seed})")
+    step(len(REGIMES) + 1, f"simulating {settings.runs} runs (seed {settings.seed})")
     rate, mean = monte_carlo(task, synthesis.tree, settings.mission_start, settings.runs,
                              settings.seed, SIMULATION_REGIME)
     return MethodReport(method.key, method.title, "", seconds, tree_figures(synthesis.tree),
@@ -224,7 +235,7 @@ def _reason(error: BtsynthError) -> str:
 
 
 def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all",
-            progress: Progress = lambda message: None) -> CompareReport:
+            progress: Progress = silent) -> CompareReport:
     """Every method of `COMPARED` on one ground task.
 
     Verdicts, worst-case ticks and the Monte-Carlo runs start where the domain's `verify:`
@@ -233,8 +244,13 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
     """
     if runs < 1:
         raise InputError(f"--runs: expected at least 1 run, found {runs}")
-    settings = Settings(regime_for(task.spec).start, Regime(start=start).start, runs, seed)
-    methods = tuple(method_report(task, m, settings, progress) for m in COMPARED)
+    declared = regime_for(task.spec)
+    settings = Settings(declared.start, Regime(start=start).start, runs, seed,
+                        declared.failures, declared.disturbances)
+    total = STEPS_PER_METHOD * len(COMPARED)
+    methods = tuple(method_report(task, m, settings, progress, i * STEPS_PER_METHOD, total)
+                    for i, m in enumerate(COMPARED))
+    progress(Step(total, total, "done"))
     return CompareReport(task.spec.domain, task.spec.source, settings, methods)
 
 
@@ -242,6 +258,7 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
 
 def as_json(report: CompareReport) -> dict:
     """{"domain": ..., "methods": {"backchain": {...}, "planner": {...}, "sequence": {...}}}."""
+    recommendation = recommend(report)
     return {
         "domain": report.domain,
         "source": report.source,
@@ -253,6 +270,7 @@ def as_json(report: CompareReport) -> dict:
                     for r in REGIMES},
         "simulation_regime": SIMULATION_REGIME.name,
         "methods": {m.key: _method_json(m) for m in report.methods},
+        "recommendation": {"method": recommendation.method, "reason": recommendation.text},
     }
 
 
@@ -351,16 +369,194 @@ def _heading(report: CompareReport) -> str:
             f"{starts[settings.region_start]}")
 
 
-def as_text(report: CompareReport) -> str:
-    """A plain, aligned terminal table."""
-    rows = table_rows(report)
-    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-    lines = [_heading(report), ""]
-    for index, cells in enumerate(rows):
-        lines.append("  ".join(c.ljust(w) if i == 0 else c.rjust(w)
-                               for i, (c, w) in enumerate(zip(cells, widths))).rstrip())
-        if index == 0:
-            lines.append("  ".join("-" * w for w in widths))
+# --------------------------------------------------------------------------- recommendation
+
+@dataclass(frozen=True)
+class Recommendation:
+    method: str | None  # the key of the tree to ship; None when no tree qualifies
+    text: str  # "recommended: ... because ..." (or why nothing is recommended)
+
+
+def declared_regime(settings: Settings) -> RegimeSpec:
+    """The compared regime the domain's verify: block asks for (failures `any` is judged as
+    `declared`: compare verifies the declared failures only)."""
+    failures = "none" if settings.declared_failures == "none" else "declared"
+    for regime in REGIMES:
+        if (regime.failures, regime.disturbances) == (failures, settings.declared_disturbances):
+            return regime
+    return SIMULATION_REGIME
+
+
+def _ticks_key(result: RegimeResult) -> float:
+    return float("inf") if result.worst_case_ticks is None else result.worst_case_ticks
+
+
+def recommend(report: CompareReport) -> Recommendation:
+    """The smallest tree that converges under the regime the domain declares, from where the
+    domain's runs start; among equally small ones, the fewest worst-case ticks; then report
+    order."""
+    settings = report.settings
+    regime = declared_regime(settings)
+    wanted = (f"the regime {report.domain} declares (from {settings.mission_start}, "
+              f"failures {regime.failures}, disturbances {regime.disturbances})")
+    candidates = []
+    for order, method in enumerate(report.methods):
+        result = method.regime(regime.name)
+        if method.available and result is not None and result.verdict == CONVERGES:
+            candidates.append((method.figures.nodes, _ticks_key(result), order, method, result))
+    if not candidates:
+        return Recommendation(None, f"recommended: none: no tree converges under {wanted}; "
+                                    "see the verdicts above")
+    candidates.sort(key=lambda c: c[:3])
+    nodes, ticks, _, best, result = candidates[0]
+    reason = f"the smallest tree ({nodes} nodes) that converges under {wanted}"
+    ties = [c for c in candidates[1:] if c[0] == nodes]
+    if ties:
+        reason += (f"; of the {len(ties) + 1} trees of that size, it needs the fewest "
+                   f"worst-case ticks")
+    reason += f"; worst-case ticks: {_ticks_word(result)}"
+    return Recommendation(best.key, f"recommended: {best.title}, because it is {reason}.")
+
+
+def _ticks_word(result: RegimeResult) -> str:
+    return str(result.worst_case_ticks) if result.worst_case_ticks is not None \
+        else "unbounded (every run ends, under fairness)"
+
+
+def totals_note(report: CompareReport) -> str:
+    """Why the number of start states differs between regimes and between the two starts."""
+    counts: dict[int, list[str]] = {}
+    for regime in REGIMES:
+        for method in report.methods:
+            result = method.regime(regime.name)
+            if result is not None and result.states_considered is not None:
+                counts.setdefault(result.states_considered, []).append(regime.name)
+                break
+    if not counts:
+        return ""
+    settings = report.settings
+    region = "; ".join(f"{n} ({', '.join(names)})" for n, names in sorted(counts.items()))
+    note = (f"Start states: from {settings.mission_start}: "
+            f"{'1 start state' if settings.mission_start == 'init' else 'every reachable state'}"
+            f"; from {settings.region_start}: {region}.")
+    if len(counts) > 1:
+        note += (" The totals differ between regimes because declared failures and "
+                 "disturbances can reach world states that the skills alone do not.")
+    return note
+
+
+# --------------------------------------------------------------------------- the terminal
+
+TEXT_WIDTH = 100  # columns of the terminal table, unless `wide`
+
+
+def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
+    """The terminal table as (section title, rows of [label, cell per method])."""
+    methods = report.methods
+    settings = report.settings
+    starts = {"init": "the initial state", "all": "every reachable world state"}
+
+    def rows(*specs: tuple[str, Callable[[MethodReport], str]]) -> list[list[str]]:
+        return [[label, *(cell(m) if m.available else "-" for m in methods)]
+                for label, cell in specs]
+
+    def per_regime(cell: Callable[[RegimeResult | None], str]) -> list[list[str]]:
+        return rows(*((r.name, lambda m, n=r.name: cell(m.regime(n))) for r in REGIMES))
+
+    return [
+        ("tree", rows(("synthesis seconds", lambda m: f"{m.synthesis_seconds:.3f}"),
+                      ("nodes", lambda m: str(m.figures.nodes)),
+                      ("depth", lambda m: str(m.figures.depth)),
+                      ("conditions", lambda m: str(m.figures.conditions)),
+                      ("actions", lambda m: str(m.figures.actions)))),
+        (f"converges from {starts[settings.mission_start]}? (verdict, per regime)",
+         per_regime(_verdict_cell)),
+        (f"worst-case ticks to the goal from {starts[settings.mission_start]}",
+         per_regime(lambda r: "unbounded" if _ticks_cell(r) == "unbounded (fair)"
+                    else _ticks_cell(r))),
+        (f"start states from which the tree always reaches the goal, of "
+         f"{starts[settings.region_start]} (region of attraction)", per_regime(_roa_cell)),
+        (f"{settings.runs} Monte-Carlo runs from {starts[settings.mission_start]}, under "
+         f"{SIMULATION_REGIME.name} (seed {settings.seed})",
+         rows(("mean ticks to goal",
+               lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success"),
+              ("success rate", lambda m: f"{100 * m.success_rate:.1f}%"))),
+    ]
+
+
+def _column_lines(titles: list[str], cells: list[list[str]], wrap: bool) -> list[list[str]]:
+    """Each column's title as lines: wrapped to the column's cells (at least 9 wide)."""
+    if not wrap:
+        return [[t] for t in titles]
+    widths = [max([9, *(len(c) for c in column)]) for column in cells]
+    return [textwrap.wrap(t, w, break_long_words=False) or [""]
+            for t, w in zip(titles, widths, strict=True)]
+
+
+def _table(sections: list[tuple[str, list[list[str]]]], titles: list[str],
+           width: int | None) -> list[str]:
+    """Aligned columns; at most `width` characters a line (the label column repeated over
+    several blocks of columns if need be), or one block when `width` is None."""
+    labels = ["  " + row[0] for _, section in sections for row in section]
+    columns = [[row[i + 1] for _, section in sections for row in section]
+               for i in range(len(titles))]
+    heads = _column_lines(titles, columns, wrap=width is not None)
+    widths = [max([*(len(c) for c in column), *(len(h) for h in head)])
+              for column, head in zip(columns, heads, strict=True)]
+    label_width = max(len(label) for label in labels)
+    blocks: list[list[int]] = [[]]
+    for index, column_width in enumerate(widths):
+        used = label_width + sum(widths[i] + 2 for i in blocks[-1])
+        if width is not None and blocks[-1] and used + 2 + column_width > width:
+            blocks.append([])
+        blocks[-1].append(index)
+    lines: list[str] = []
+    for block in blocks:
+        if lines:
+            lines.append("")
+        height = max(len(heads[i]) for i in block)
+        for level in range(height):
+            lines.append((" " * label_width + "".join(
+                "  " + (heads[i][level] if level < len(heads[i]) else "").ljust(widths[i])
+                for i in block)).rstrip())
+        lines.append("-" * label_width + "".join("  " + "-" * widths[i] for i in block))
+        row_index = 0
+        for title, section in sections:
+            lines += textwrap.wrap(title, width) if width is not None else [title]
+            for _ in section:
+                lines.append((labels[row_index].ljust(label_width) + "".join(
+                    "  " + columns[i][row_index].rjust(widths[i]) for i in block)).rstrip())
+                row_index += 1
+    return lines
+
+
+def as_text(report: CompareReport, width: int | None = TEXT_WIDTH) -> str:
+    """The terminal report: the table (at most `width` columns; None: one line per row,
+    however wide), notes, and the recommendation with its reason."""
+    titles = [m.title for m in report.methods]
+
+    def wrapped(text: str) -> list[str]:
+        return textwrap.wrap(text, width) if width is not None else [text]
+
+    lines = wrapped(f"{report.domain}: which tree should I ship? {len(titles)} trees, each "
+                    f"verified under {len(REGIMES)} regimes: " + "; ".join(
+                        f"{r.name} = failures {r.failures}, disturbances {r.disturbances}"
+                        for r in REGIMES) + ".")
+    lines.append("")
+    lines += _table(_sections(report), titles, width)
+    lines.append("")
+    notes = []
+    if any(r.verdict == CONVERGES and r.worst_case_ticks is None
+           for m in report.methods for r in m.regimes):
+        notes.append("unbounded: every run reaches the goal, but a failure or a disturbance "
+                     "may repeat any finite number of times first (fair), so no tick count "
+                     "bounds it.")
+    notes.append(totals_note(report))
+    notes += [f"no tree from {m.title}: {m.reason}" for m in report.methods if not m.available]
+    for note in notes:
+        if note:
+            lines += wrapped(note)
+    lines += [""] + wrapped(recommend(report).text)
     return "\n".join(lines) + "\n"
 
 
@@ -380,6 +576,10 @@ def as_markdown(report: CompareReport) -> str:
         "Region of attraction: world states from which the tree converges, out of the "
         "states considered. Worst-case ticks: longest run to the goal when the closed loop "
         "is acyclic, else unbounded (every run still ends, under fairness).", ""]
+    note = totals_note(report)
+    if note:
+        out += [note, ""]
+    out += [f"**{recommend(report).text}**", ""]
     return "\n".join(out)
 
 
