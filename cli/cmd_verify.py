@@ -47,18 +47,32 @@ def format_step(number: int, step) -> str:
     return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
 
 
+VERDICTS = {
+    "converges": "converges: every run from every recoverable start state ends in SUCCESS "
+                 "with the goal holding",
+    "does_not_converge": "does not converge: some run ends without the goal (see the "
+                         "violations below)",
+}
+
+
 def format_verification(result) -> str:
-    lines = [f"verdict: {result.verdict}",
-             f"regime: {result.regime.describe()}",
-             f"configurations explored: {result.configurations} "
-             f"({result.configurations_per_second:,.0f}/s)",
-             f"world states in R: {result.world_states}",
-             f"region of attraction: {result.region_of_attraction} of "
-             f"{result.states_considered} start state(s)",
-             f"unrecoverable states met: {result.unrecoverable_states}"]
+    regime = result.regime
+    lines = [f"verdict: {VERDICTS.get(result.verdict, result.verdict)}",
+             f"regime: start from {regime.start}, skill failures {regime.failures}, "
+             f"disturbances {regime.disturbances}",
+             f"start states from which the tree always reaches the goal: "
+             f"{result.region_of_attraction} of {result.states_considered} (region of "
+             f"attraction)",
+             f"world states the runs can reach (R): {result.world_states}",
+             f"configurations explored (a world state with the tree's memory): "
+             f"{result.configurations} ({result.configurations_per_second:,.0f}/s)",
+             f"unrecoverable world states met (the skills cannot reach the goal from them): "
+             f"{result.unrecoverable_states}"]
     ticks = result.worst_case_ticks
     lines.append("worst-case ticks to goal: " + (
-        str(ticks) if ticks is not None else "unbounded, fair" if result.converges
+        str(ticks) if ticks is not None
+        else "unbounded, fair (every run ends, but a failure or disturbance may repeat any "
+             "finite number of times first)" if result.converges
         else "n/a (the tree does not converge)"))
     lines.append(f"time: {result.seconds:.3f} s")
     for violation in result.violations:

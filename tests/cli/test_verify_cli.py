@@ -18,7 +18,8 @@ def test_verify_converges_exit_0_and_json(tmp_path, capsys):
     out = tmp_path / "result.json"
     assert main(["verify", *args("two_rooms", "two_rooms_rldc", "--json", str(out))]) == 0
     text = capsys.readouterr().out
-    assert "verdict: converges" in text and "region of attraction: 1 of 1" in text
+    assert "verdict: converges" in text
+    assert "start states from which the tree always reaches the goal: 1 of 1" in text
     data = json.loads(out.read_text())
     assert data["verdict"] == "converges" and data["counterexample"] == []
     assert data["regime"] == {"start": "init", "failures": "declared", "disturbances": "declared"}
@@ -37,7 +38,7 @@ def test_verify_flags_override_the_spec_regime(capsys):
     assert main(["verify", *args("two_rooms", "two_rooms_sequence", "--failures", "none",
                                  "--disturbances", "none")]) == 0
     assert main(["verify", *args("two_rooms", "two_rooms_sequence", "--from", "all")]) == 1
-    assert "of 8 start state(s)" in capsys.readouterr().out
+    assert " of 8 (region of attraction)" in capsys.readouterr().out
 
 
 def test_verify_limit_exit_1_without_verdict(capsys):
