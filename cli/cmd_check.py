@@ -7,6 +7,8 @@ import sys
 
 from btsynth.app import check as gate
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
+from btsynth.progress import Step
+from btsynth_cli.progress import progress_display
 
 MANIFEST_HELP = """\
 DIR/manifest.yaml:
@@ -77,10 +79,31 @@ def _print_problem(outcome: gate.TreeCheck) -> None:
 def run(args) -> int:
     manifest = gate.load_manifest(args.directory, args.domains)
     if args.update:
-        written = gate.update(manifest, lambda m: print(f"check: {m}", file=sys.stderr,
-                                                        flush=True))
+        total = (sum(1 for e in manifest.trees if e.generate is not None)
+                 + sum(1 for e in manifest.trees if e.picture is not None)
+                 + len(manifest.reports))  # at most: a picture of a missing tree is skipped
+        with progress_display("check --update") as progress:
+            steps = 0
+
+            def updating(message: str) -> None:
+                nonlocal steps
+                progress(Step(min(steps, total - 1), total, message))
+                steps += 1
+
+            written = gate.update(manifest, updating)
+            progress(Step(total, total, "done"))
         print(f"updated {len(written)} file(s) in {manifest.directory}")
-    result = gate.run_check(manifest, lambda outcome: print(outcome.line(), flush=True))
+    total = len(manifest.trees)
+    with progress_display("check") as progress:
+        progress(Step(0, total, f"checking {manifest.trees[0].tree}" if total else "done"))
+
+        def checked(outcome: gate.TreeCheck) -> None:
+            print(outcome.line(), flush=True)
+            done = next(i for i, e in enumerate(manifest.trees, 1) if e is outcome.entry)
+            following = manifest.trees[done].tree if done < total else ""
+            progress(Step(done, total, f"checking {following}" if following else "done"))
+
+        result = gate.run_check(manifest, checked)
     problem = result.first_problem
     if problem is None:
         print(f"{result.total} tree(s) checked: all identical to their regeneration and "

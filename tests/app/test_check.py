@@ -68,7 +68,8 @@ def test_update_writes_every_generated_file_and_check_passes(tmp_path, updated_g
     assert main(["check", str(generated)]) == 0
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("ok   two_rooms.backchain.xml (generated backchain; from init, "
-                             "failures declared, disturbances declared): region of attraction")
+                             "failures declared, disturbances declared): reaches the goal "
+                             "from 1 of 1 start states")
     assert out[-1] == "2 tree(s) checked: all identical to their regeneration and converging"
 
 

@@ -336,10 +336,11 @@ def unified_diff(checked_in: str, regenerated: str, name: str) -> str:
 # --------------------------------------------------------------------------- verification text
 
 def verification_figures(result: Verification) -> str:
-    """'region of attraction 1/1, worst case 7 ticks' (or 'unbounded, fair')."""
+    """'reaches the goal from 1 of 1 start states, worst case 7 ticks' (or 'unbounded, fair')."""
     ticks = (f"worst case {result.worst_case_ticks} ticks" if result.worst_case_ticks is not None
              else "worst case unbounded, fair" if result.verdict == CONVERGES else "")
-    figures = f"region of attraction {result.region_of_attraction}/{result.states_considered}"
+    figures = (f"reaches the goal from {result.region_of_attraction} of "
+               f"{result.states_considered} start states")
     return f"{figures}, {ticks}" if ticks else figures
 
 

@@ -348,7 +348,8 @@ def _prove_reachable(task: GroundTask, mutex: Mutexes) -> None:
                           "even ignoring delete effects")
     if not mutex.consistent(task.goal_pos, task.goal_neg):
         raise NoTreeError(f"{UNREACHABLE}: the goal literals are never true together "
-                          "in any reachable state (h2 mutex)")
+                          "in any reachable state (an h2 mutex: two atoms that no "
+                          "reachable state holds together)")
 
 
 def _check_regime(regime: Regime) -> None:

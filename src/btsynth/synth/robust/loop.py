@@ -99,8 +99,8 @@ def describe_round(task: GroundTask, r: Round) -> str:
     """The round's line on stderr."""
     head = f"round {r.number}: {r.nodes} nodes, "
     if r.verdict == "converges":
-        return (head + f"converges ({r.configurations} configurations, region of attraction "
-                       f"{r.region_of_attraction}/{r.states_considered})")
+        return (head + f"converges ({r.configurations} configurations; reaches the goal from "
+                       f"{r.region_of_attraction} of {r.states_considered} start states)")
     uncovered = r.uncovered_worlds
     text = (head + f"{_plural(r.uncovered_configurations, 'uncovered configuration')} in "
                    f"{_plural(len(uncovered), 'recoverable state')} "
@@ -248,8 +248,8 @@ def describe_result(task: GroundTask, result: RobustResult) -> str:
     v = result.verification
     text = (f"robust: converges {result.regime.describe()} after "
             f"{_plural(len(result.rounds) - 1, 'round')}: {result.rounds[-1].nodes} nodes "
-            f"({result.growth:+d}), region of attraction {v.region_of_attraction}/"
-            f"{v.states_considered}, {v.configurations} configurations")
+            f"({result.growth:+d}), always reaches the goal from {v.region_of_attraction} of "
+            f"{v.states_considered} start states, {v.configurations} configurations")
     if v.unrecoverable_states:
         text += (f"\nrobust: {_plural(v.unrecoverable_states, 'unrecoverable state')} met "
                  f"(the goal cannot be reached from them; not counted against the tree): "
