@@ -207,3 +207,24 @@ def test_equality_outside_preconditions(tmp_path):
 def test_bad_verify_value(tmp_path):
     assert_error(tmp_path, SMALL + "verify:\n  from: everywhere\n", 17,
                  "expected one of init, all for verify: from, found 'everywhere'")
+
+
+WORLD = "domain: d\n{types}\n{objects}\n{predicates}\nskills: {{}}\ninitial: []\ngoal: [on(a)]\n"
+
+
+@pytest.mark.parametrize("types, objects, predicates, line, expected", [
+    ("types: [thing]", "objects: {thing: [a]}", "predicates:\n  - on(t: thing)", 4,
+     "predicates: expected a mapping such as `robot_at: {l: location}`, found a list"),
+    ("types: thing", "objects: {thing: [a]}", "predicates: {on: {t: thing}}", 2,
+     "types: expected a list such as `[location, object]`, found 'thing'"),
+    ("types: [thing]", "objects: [a]", "predicates: {on: {t: thing}}", 3,
+     "objects: expected a mapping such as `{location: [kitchen, hall], object: [box]}`, "
+     "found a list"),
+    ("types: [thing]", "objects: {thing: [a]}", "predicates: {on: [thing]}", 4,
+     "the parameters of predicate 'on': expected a mapping such as `{l: location}`, "
+     "found a list"),
+])
+def test_a_wrong_world_form_shows_the_expected_one(tmp_path, types, objects, predicates, line,
+                                                   expected):
+    text = WORLD.format(types=types, objects=objects, predicates=predicates)
+    assert_error(tmp_path, text, line, expected)

@@ -12,24 +12,29 @@ def fail(node: YNode, message: str) -> InputError:
     return InputError(message, node.where.file, node.where.line, node.where.column)
 
 
-def expect_mapping(node: YNode, what: str) -> YNode:
+def expect_mapping(node: YNode, what: str, example: str = "") -> YNode:
+    """The node, if it is a mapping; `example` shows the expected form in the error."""
     if node.kind != MAPPING:
-        raise fail(node, f"expected a mapping for {what}, found {node.describe()}")
+        form = f"a mapping such as `{example}`" if example else "a mapping"
+        raise fail(node, f"{what}: expected {form}, found {node.describe()}" if example
+                   else f"expected a mapping for {what}, found {node.describe()}")
     return node
 
 
-def mapping_or_empty(node: YNode | None, what: str) -> tuple[tuple[str, YNode, YNode], ...]:
+def mapping_or_empty(node: YNode | None, what: str,
+                     example: str = "") -> tuple[tuple[str, YNode, YNode], ...]:
     """Entries of a mapping; nothing for an absent or empty value."""
     if node is None or node.is_null:
         return ()
-    return expect_mapping(node, what).entries
+    return expect_mapping(node, what, example).entries
 
 
-def list_or_empty(node: YNode | None, what: str) -> tuple[YNode, ...]:
+def list_or_empty(node: YNode | None, what: str, example: str = "") -> tuple[YNode, ...]:
     if node is None or node.is_null:
         return ()
     if node.kind != SEQUENCE:
-        raise fail(node, f"expected a list for {what}, found {node.describe()}")
+        raise fail(node, f"{what}: expected a list such as `{example}`, found {node.describe()}"
+                   if example else f"expected a list for {what}, found {node.describe()}")
     return node.items
 
 
@@ -93,7 +98,8 @@ def choice(node: YNode, what: str, options: tuple[str, ...]) -> str:
 def parameters(node: YNode | None, what: str, type_check) -> tuple[Parameter, ...]:
     """`{name: type, ...}` in order; `type_check(type, what, where)` validates each type."""
     result = []
-    for key, key_node, value in mapping_or_empty(node, f"the parameters of {what}"):
+    for key, key_node, value in mapping_or_empty(node, f"the parameters of {what}",
+                                                 "{l: location}"):
         check_name(key, f"parameter of {what}", key_node.where)
         type_name = text(value, f"the type of parameter '{key}' of {what}")
         type_check(type_name, f"parameter '{key}' of {what}", value.where)

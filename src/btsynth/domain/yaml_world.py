@@ -11,6 +11,12 @@ from btsynth.domain.yaml_tree import MAPPING, YNode
 from btsynth.errors import InputError
 
 
+# the expected forms, shown in the first error about a wrong one
+TYPES_EXAMPLE = "[location, object]"
+OBJECTS_EXAMPLE = "{location: [kitchen, hall], object: [box]}"
+PREDICATES_EXAMPLE = "robot_at: {l: location}"
+
+
 def read_types(node: YNode | None, objects_node: YNode | None) -> tuple[TypeDecl, ...]:
     """`[a, b]`, `[a, {b: a}]` or `{a: null, b: a}`; absent: the types the objects use."""
     if node is None:
@@ -21,7 +27,7 @@ def read_types(node: YNode | None, objects_node: YNode | None) -> tuple[TypeDecl
         entries = node.entries
     else:
         entries = ()
-        for item in f.list_or_empty(node, "types"):
+        for item in f.list_or_empty(node, "types", TYPES_EXAMPLE):
             if item.kind == MAPPING:
                 entries += item.entries
             else:
@@ -59,7 +65,7 @@ def read_objects(node: YNode | None, types: tuple[TypeDecl, ...]) -> tuple[Objec
     vocabulary = Vocabulary(types, (), ())
     objects: list[ObjectDecl] = []
     first: dict[str, int] = {}
-    for type_name, key_node, value in f.mapping_or_empty(node, "objects"):
+    for type_name, key_node, value in f.mapping_or_empty(node, "objects", OBJECTS_EXAMPLE):
         vocabulary.check_type(type_name, "objects", key_node.where)
         for object_name, where in f.names(value, f"object of type '{type_name}'"):
             if object_name in first:
@@ -76,7 +82,8 @@ _PREDICATE_LONG_KEYS = ("parameters", "node_id")
 def read_predicates(node: YNode, vocabulary: Vocabulary) -> tuple[Predicate, ...]:
     """`name: {param: type}`, or `name: {parameters: {param: type}, node_id: Id}`."""
     predicates = []
-    for key, key_node, value in f.expect_mapping(node, "predicates").entries:
+    for key, key_node, value in f.expect_mapping(node, "predicates",
+                                                 PREDICATES_EXAMPLE).entries:
         check_name(key, "predicate", key_node.where)
         what = f"predicate '{key}'"
         body, node_id = value, node_id_of(key)
