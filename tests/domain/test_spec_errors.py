@@ -213,7 +213,7 @@ WORLD = "domain: d\n{types}\n{objects}\n{predicates}\nskills: {{}}\ninitial: []\
 
 
 @pytest.mark.parametrize("types, objects, predicates, line, expected", [
-    ("types: [thing]", "objects: {thing: [a]}", "predicates:\n  - on(t: thing)", 4,
+    ("types: [thing]", "objects: {thing: [a]}", "predicates:\n  - on(t: thing)", 5,
      "predicates: expected a mapping such as `robot_at: {l: location}`, found a list"),
     ("types: thing", "objects: {thing: [a]}", "predicates: {on: {t: thing}}", 2,
      "types: expected a list such as `[location, object]`, found 'thing'"),
