@@ -31,6 +31,10 @@ def literal_texts(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...
                          node.where.file, node.where.line)
     pieces: list[tuple[str, Where]] = []
     for item in node.items:
+        if item.kind == MAPPING:  # `[robot_at(l: location)]`: YAML reads `key: value`
+            raise InputError(f"expected an atom such as 'robot_at(l)' in {what}, found a "
+                             f"mapping (a ':' inside an atom makes YAML read 'key: value')",
+                             item.where.file, item.where.line)
         if item.kind != SCALAR or item.is_null:
             raise InputError(f"expected an atom in {what}, found {item.describe()}",
                              item.where.file, item.where.line)
