@@ -10,7 +10,6 @@ from btsynth.domain.vocabulary import Vocabulary
 from btsynth.domain.yaml_tree import MAPPING, YNode
 from btsynth.errors import InputError
 
-
 # the expected forms, shown in the first error about a wrong one
 TYPES_EXAMPLE = "[location, object]"
 OBJECTS_EXAMPLE = "{location: [kitchen, hall], object: [box]}"
