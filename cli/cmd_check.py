@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import sys
 
-from btsynth.app import check as gate
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
 from btsynth.progress import Step
 from btsynth_cli.progress import progress_display
@@ -52,7 +51,7 @@ def register(sub) -> None:
     p.set_defaults(run=run)
 
 
-def _print_problem(outcome: gate.TreeCheck) -> None:
+def _print_problem(outcome) -> None:
     if outcome.missing:
         print(f"\n{outcome.entry.tree}: the file is missing; `btsynth check --update` writes "
               f"generated trees, hand-written ones must be added by hand")
@@ -77,6 +76,8 @@ def _print_problem(outcome: gate.TreeCheck) -> None:
 
 
 def run(args) -> int:
+    from btsynth.app import check as gate  # imported here: `btsynth --help` stays quick
+
     manifest = gate.load_manifest(args.directory, args.domains)
     if args.update:
         total = (sum(1 for e in manifest.trees if e.generate is not None)
@@ -97,7 +98,7 @@ def run(args) -> int:
     with progress_display("check") as progress:
         progress(Step(0, total, f"checking {manifest.trees[0].tree}" if total else "done"))
 
-        def checked(outcome: gate.TreeCheck) -> None:
+        def checked(outcome) -> None:
             print(outcome.line(), flush=True)
             done = next(i for i, e in enumerate(manifest.trees, 1) if e is outcome.entry)
             following = manifest.trees[done].tree if done < total else ""

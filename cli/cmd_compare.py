@@ -5,13 +5,11 @@ from __future__ import annotations
 import json
 import sys
 
-from btsynth.app import compare as comparison
-from btsynth.domain.load import load_domain
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth.io import write_atomic
-from btsynth.task.ground import ground
 from btsynth_cli.arguments import GLOSSARY
 from btsynth_cli.progress import progress_display
+
+WIDTH = 100  # columns of the table unless --wide
 
 
 def register(sub) -> None:
@@ -46,7 +44,7 @@ def register(sub) -> None:
                         "runs start where the domain's verify: block says (default init)")
     p.add_argument("--wide", action="store_true",
                    help=f"one line per row however wide (default: at most "
-                        f"{comparison.TEXT_WIDTH} columns, the trees in several blocks if "
+                        f"{WIDTH} columns, the trees in several blocks if "
                         f"need be)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr (default: off)")
     p.set_defaults(run=run)
@@ -63,6 +61,11 @@ def _check_outputs(args) -> None:
 
 
 def run(args) -> int:
+    from btsynth.app import compare as comparison  # imported here: `--help` stays quick
+    from btsynth.domain.load import load_domain
+    from btsynth.io import write_atomic
+    from btsynth.task.ground import ground
+
     _check_outputs(args)
     task = ground(load_domain(args.domain))
 
@@ -77,8 +80,7 @@ def run(args) -> int:
     rendered = [(path, make()) for path, make in outputs if path]
     for path, data in rendered:
         write_atomic(path, data, inputs=tuple(args.domain))
-    sys.stdout.write(comparison.as_text(report, width=None if args.wide else
-                                        comparison.TEXT_WIDTH))
+    sys.stdout.write(comparison.as_text(report, width=None if args.wide else WIDTH))
     if not any(method.available for method in report.methods):
         print("no method produced a tree", file=sys.stderr)
         return EXIT_NEGATIVE

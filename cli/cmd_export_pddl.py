@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import sys
 
-from btsynth.domain.load import load_domain
-from btsynth.domain.pddl_export import export_pddl
 from btsynth.errors import EXIT_OK
 
 
@@ -28,6 +26,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from btsynth.domain.load import load_domain
+    from btsynth.domain.pddl_export import export_pddl
+
     spec = load_domain(args.domain)
     paths, renames = export_pddl(spec, args.output, inputs=tuple(args.domain))
     for rename in renames:

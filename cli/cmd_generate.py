@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 from btsynth.errors import EXIT_OK, InputError
-from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis
+from btsynth.synth.result import DEFAULT_MAX_NODES, DEFAULT_MAX_ROUNDS, Synthesis
 from btsynth_cli.arguments import GLOSSARY, positive_float, positive_int
 
 
 def register(sub) -> None:
-    from btsynth.synth.robust.loop import DEFAULT_MAX_ROUNDS
-
     p = sub.add_parser("generate", help="synthesize a behavior tree from a domain",
                        description="Synthesize a BehaviorTree.CPP v4 tree by backward chaining "
                                    "or from a PDDL planner's plan.",

@@ -2,10 +2,7 @@
 
 from __future__ import annotations
 
-from btsynth.domain.load import load_domain
 from btsynth.errors import EXIT_OK
-from btsynth.task.ground import ground
-from btsynth.task.summary import summary
 
 
 def register(sub) -> None:
@@ -22,6 +19,10 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from btsynth.domain.load import load_domain
+    from btsynth.task.ground import ground
+    from btsynth.task.summary import summary
+
     spec = load_domain(args.domain)
     print(summary(spec, ground(spec)), end="")
     return EXIT_OK

@@ -8,6 +8,7 @@ from btsynth.bt.nodes import Node, size
 from btsynth.errors import LimitReached
 
 DEFAULT_MAX_NODES = 200_000  # `generate --max-nodes`: the largest tree synthesis may build
+DEFAULT_MAX_ROUNDS = 20  # robust synthesis: extension rounds allowed
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 
 from btsynth.bt.nodes import Node, size
 from btsynth.errors import InputError, LimitReached, NotCovered
-from btsynth.synth.result import Synthesis, within_size
+from btsynth.synth.result import DEFAULT_MAX_ROUNDS, Synthesis, within_size
 from btsynth.synth.robust import backchain as robust_backchain
 from btsynth.synth.robust import planner as robust_planner
 from btsynth.synth.robust.records import Growth, Left, RobustMethod
@@ -33,7 +33,6 @@ from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
 
-DEFAULT_MAX_ROUNDS = 20
 EXAMPLES = 5  # uncovered worlds named in a round line or an error message
 
 ROBUST_METHODS: dict[str, RobustMethod] = {
