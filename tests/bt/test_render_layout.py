@@ -10,10 +10,13 @@ import pytest
 from btsynth.bt.layout import (
     AUTO_ASPECT,
     AUTO_MAX_WIDTH,
+    CONTINUED,
     H_GAP,
     LEFT_RIGHT,
     MARGIN,
+    RETRY_LABEL,
     TOP_DOWN,
+    WRAP_HEIGHT,
     choose_orientation,
     layout,
     prefers_left_right,
@@ -36,7 +39,7 @@ def wide_tree(leaves: int) -> Node:
 
 
 def _rectangles(lay):
-    yield from ((b.left, b.top, b.right, b.bottom) for b in lay.boxes)
+    yield from ((b.left, b.top, b.right, b.bottom) for b in lay.boxes + lay.continued)
     yield from ((e.sample.left, e.sample.top, e.text_x + 7 * len(e.text), e.sample.bottom)
                 for e in lay.legend)
 
@@ -57,15 +60,24 @@ def _assert_shape(lay):
     for parent, child in lay.edges:
         children.setdefault(parent, []).append(child)
     assert len(lay.routes) == len(lay.edges) == len(lay.boxes) - 1
+    split = set()  # wrapped: a parent whose later children hang from a continued copy
     for (parent, child), route in zip(lay.edges, lay.routes):
         a, b = lay.boxes[parent], lay.boxes[child]
+        if lay.orientation == LEFT_RIGHT and route[0] != (a.right, a.y):
+            copies = [c for c in lay.continued if route[0] == (c.right, c.y)]
+            assert copies and copies[0].label == a.label and copies[0].shape == CONTINUED
+            a = copies[0]
+            split.add(parent)
         if lay.orientation == TOP_DOWN:
             assert b.top > a.bottom and route[0] == (a.x, a.bottom) and route[-1] == (b.x, b.top)
         else:
             assert b.left > a.right and route[0] == (a.right, a.y) and \
                 route[-1] == (b.left, b.y)
+    assert len(split) <= 1 and bool(split) == bool(lay.continued)
     breadth = (lambda box: box.x) if lay.orientation == TOP_DOWN else (lambda box: box.y)
     for parent, kids in children.items():
+        if parent in split:
+            continue
         first, last = breadth(lay.boxes[kids[0]]), breadth(lay.boxes[kids[-1]])
         assert breadth(lay.boxes[parent]) == pytest.approx((first + last) / 2)
         assert [breadth(lay.boxes[k]) for k in kids] == sorted(breadth(lay.boxes[k])
@@ -130,9 +142,43 @@ def test_auto_orientation_rule():
 
 
 def test_left_right_grows_with_leaves_in_height_not_width():
-    narrow, wide = layout(wide_tree(20), LEFT_RIGHT), layout(wide_tree(200), LEFT_RIGHT)
-    assert wide.width == narrow.width
-    assert wide.height > 9 * narrow.height / 2
+    narrow, wide = layout(wide_tree(20), LEFT_RIGHT), layout(wide_tree(90), LEFT_RIGHT)
+    assert wide.width == narrow.width and wide.strips == 1
+    assert wide.height > 4 * narrow.height
+
+
+def test_a_very_tall_picture_is_wrapped_into_columns():
+    tree = control("Fallback", leaf("first"), control("Sequence", *(
+        control("Sequence", leaf(f"check_{i:03d}"), leaf(f"step_{i:03d}"))
+        for i in range(150))))
+    lay = layout(tree, LEFT_RIGHT)
+    assert lay.strips >= 2 and len(lay.continued) == lay.strips - 1
+    assert lay.height <= WRAP_HEIGHT and lay.width < 2 * lay.height
+    assert len(lay.boxes) == sum(1 for _ in tree.walk())  # each node drawn once
+    _assert_no_overlap(lay)
+    _assert_shape(lay)
+    columns = sorted({round(c.left) for c in lay.continued})
+    assert len(columns) == lay.strips - 1 and all(c > lay.boxes[0].right for c in columns)
+
+
+def test_warehouse_planner_picture_stays_readable():
+    lay = layout(read_xml(REPO / "generated" / "warehouse.planner.xml"))
+    assert lay.strips > 1
+    assert lay.height < 6000 and lay.width < 6000  # one column: 1,162 x 19,645 px
+    _assert_no_overlap(lay)
+    _assert_shape(lay)
+
+
+def test_retry_and_keep_running_are_drawn_with_what_they_do():
+    act = leaf("Grab(cup)")
+    retry = control("Inverter", control("KeepRunningUntilFailure", control("Inverter", act)))
+    tree = control("Sequence", retry, control("ForceSuccess", leaf("Put(cup)")))
+    lay = layout(tree, TOP_DOWN)
+    labels = [b.label for b in lay.boxes]
+    assert labels == ["→", RETRY_LABEL, "Grab(cup)",
+                      "ForceSuccess: a failure counts as success", "Put(cup)"]
+    assert "Inverter" not in " ".join(labels)
+    assert "KeepRunningUntilFailure" in lay.boxes[1].title
 
 
 def test_warehouse_backchain_is_drawn_left_right_and_compact():

@@ -338,10 +338,10 @@ def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
         rows.append(["tree", *("yes" if m.available else m.reason for m in methods)])
     if timings:
         row("synthesis seconds", lambda m: f"{m.synthesis_seconds:.3f}")
-    row("nodes", lambda m: str(m.figures.nodes))
-    row("depth", lambda m: str(m.figures.depth))
-    row("conditions", lambda m: str(m.figures.conditions))
-    row("actions", lambda m: str(m.figures.actions))
+    row("nodes", lambda m: str(_figures(m).nodes))
+    row("depth", lambda m: str(_figures(m).depth))
+    row("conditions", lambda m: str(_figures(m).conditions))
+    row("actions", lambda m: str(_figures(m).actions))
     mission, region = report.settings.mission_start, report.settings.region_start
     for regime in REGIMES:
         row(f"verdict ({regime.name}, from {mission})",
@@ -356,7 +356,7 @@ def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
     row(f"mean ticks to goal ({sim}, Monte-Carlo from {mission})",
         lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success")
     row(f"success rate ({sim}, Monte-Carlo from {mission})",
-        lambda m: f"{100 * m.success_rate:.1f}%")
+        lambda m: f"{100 * (m.success_rate or 0.0):.1f}%")
     return rows
 
 
@@ -403,7 +403,8 @@ def recommend(report: CompareReport) -> Recommendation:
     for order, method in enumerate(report.methods):
         result = method.regime(regime.name)
         if method.available and result is not None and result.verdict == CONVERGES:
-            candidates.append((method.figures.nodes, _ticks_key(result), order, method, result))
+            candidates.append((_figures(method).nodes, _ticks_key(result), order, method,
+                               result))
     if not candidates:
         return Recommendation(None, f"recommended: none: no tree converges under {wanted}; "
                                     "see the verdicts above")
@@ -464,11 +465,11 @@ def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
         return rows(*((r.name, lambda m, n=r.name: cell(m.regime(n))) for r in REGIMES))
 
     return [
-        ("tree", rows(("synthesis seconds", lambda m: f"{m.synthesis_seconds:.3f}"),
-                      ("nodes", lambda m: str(m.figures.nodes)),
-                      ("depth", lambda m: str(m.figures.depth)),
-                      ("conditions", lambda m: str(m.figures.conditions)),
-                      ("actions", lambda m: str(m.figures.actions)))),
+        ("tree", rows(("synthesis seconds", lambda m: f"{m.synthesis_seconds or 0.0:.3f}"),
+                      ("nodes", lambda m: str(_figures(m).nodes)),
+                      ("depth", lambda m: str(_figures(m).depth)),
+                      ("conditions", lambda m: str(_figures(m).conditions)),
+                      ("actions", lambda m: str(_figures(m).actions)))),
         (f"converges from {starts[settings.mission_start]}? (verdict, per regime)",
          per_regime(_verdict_cell)),
         (f"worst-case ticks to the goal from {starts[settings.mission_start]}",
@@ -480,8 +481,15 @@ def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
          f"{SIMULATION_REGIME.name} (seed {settings.seed})",
          rows(("mean ticks to goal",
                lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success"),
-              ("success rate", lambda m: f"{100 * m.success_rate:.1f}%"))),
+              ("success rate", lambda m: f"{100 * (m.success_rate or 0.0):.1f}%"))),
     ]
+
+
+def _figures(method: MethodReport) -> TreeFigures:
+    """The figures of a method that produced a tree."""
+    if method.figures is None:
+        raise ValueError(f"{method.key} produced no tree")
+    return method.figures
 
 
 def _column_lines(titles: list[str], cells: list[list[str]], wrap: bool) -> list[list[str]]:

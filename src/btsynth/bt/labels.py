@@ -30,6 +30,26 @@ def is_negation(node: Node) -> bool:
             and node.children[0].category is Category.CONDITION)
 
 
+def retried(node: Node) -> Node | None:
+    """A in the retry pattern `Inverter(KeepRunningUntilFailure(Inverter(A)))` (A runs again
+    each time it fails, until it succeeds); None for any other node."""
+    chain = [node]
+    for kind in ("Inverter", "KeepRunningUntilFailure", "Inverter"):
+        current = chain[-1]
+        if current.kind != kind or len(current.children) != 1:
+            return None
+        chain.append(current.children[0])
+    return chain[-1]
+
+
+RETRY_LABEL = "retry until it succeeds"
+# decorators whose name says little to a reader of the picture: what they do
+DECORATOR_LABELS = {
+    "ForceSuccess": "ForceSuccess: a failure counts as success",
+    "KeepRunningUntilFailure": "KeepRunningUntilFailure: run again after each success",
+}
+
+
 def port_text(node: Node) -> str:
     return ", ".join(f"{k}={v}" for k, v in node.ports)
 

@@ -14,15 +14,31 @@ number of leaves, which stays readable when scrolled. `auto` draws top-down unle
 picture would be wider than `AUTO_MAX_WIDTH` and more than `AUTO_ASPECT` times as wide as it
 is tall. Edges are elbows (parent, half-way, child) in both orientations.
 
-An Inverter directly over a condition is drawn as one "not ..." ellipse. A legend of the
-shapes and symbols the tree uses sits in a band above the tree.
+A left-right picture taller than `WRAP_HEIGHT` is wrapped like text in columns, so that it is
+about as wide as it is tall: the node with the most children among those holding at least
+half of the tree's leaves (an RLDC's chain of steps, a long fallback) has its children split
+into groups of about equal height. The first group stays in the tree; each further group is
+drawn in a column of its own to the right, under a dashed copy of that node ("continued").
+
+An Inverter directly over a condition is drawn as one "not ..." ellipse; the retry pattern
+`Inverter(KeepRunningUntilFailure(Inverter(A)))` as one decorator "retry until it succeeds"
+over A; ForceSuccess and KeepRunningUntilFailure say what they do. A legend of the shapes and
+symbols the tree uses sits in a band above the tree.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from btsynth.bt.labels import SYMBOLS, is_negation, leaf_text, short_symbol
+from btsynth.bt.labels import (
+    DECORATOR_LABELS,
+    RETRY_LABEL,
+    SYMBOLS,
+    is_negation,
+    leaf_text,
+    retried,
+    short_symbol,
+)
 from btsynth.bt.nodes import Category, Node
 
 CHAR_WIDTH = 7.0  # px per character at FONT_SIZE, a generous sans-serif estimate
@@ -44,6 +60,9 @@ AUTO = "auto"
 ORIENTATIONS = (AUTO, TOP_DOWN, LEFT_RIGHT)
 AUTO_MAX_WIDTH = 2000.0  # px: a top-down picture wider than this and ...
 AUTO_ASPECT = 2.5  # ... more than this many times as wide as tall is drawn left-right
+WRAP_HEIGHT = 4000.0  # px: a left-right picture taller than this is wrapped into strips
+STRIP_GAP = 40.0  # between two strips of a wrapped picture
+CONTINUED = "continued"  # the shape of a parent drawn again at the top of a strip
 
 
 @dataclass(frozen=True)
@@ -93,6 +112,8 @@ class Layout:
     orientation: str = TOP_DOWN
     routes: tuple[tuple[tuple[float, float], ...], ...] = ()  # one polyline per edge
     legend: tuple[LegendEntry, ...] = ()
+    continued: tuple[Box, ...] = ()  # wrapped: parents drawn again in another strip
+    strips: int = 1  # wrapped left-right: the number of strips side by side
 
 
 def _shape(node: Node) -> str:
@@ -112,11 +133,16 @@ def _label(node: Node) -> str:
         return f"not {leaf_text(node.children[0])}"
     if node.is_leaf:
         return leaf_text(node)
+    if retried(node) is not None:
+        return RETRY_LABEL
+    if node.kind in DECORATOR_LABELS and not node.ports:
+        return DECORATOR_LABELS[node.kind]
     return short_symbol(node)
 
 
 def _title(node: Node) -> str:
-    parts = [node.kind]
+    parts = ["Inverter(KeepRunningUntilFailure(Inverter(...)))" if retried(node) is not None
+             else node.kind]
     parts += [f"{k}={v}" for k, v in node.ports]
     if node.name:
         parts.append(f"name={node.name}")
@@ -130,7 +156,10 @@ def _box_width(label: str, shape: str) -> float:
 
 
 def _drawn_children(node: Node) -> tuple[Node, ...]:
-    return () if is_negation(node) else node.children
+    if is_negation(node):
+        return ()
+    target = retried(node)
+    return (target,) if target is not None else node.children
 
 
 @dataclass(frozen=True)
@@ -221,6 +250,8 @@ class _Tree:
     routes: tuple[tuple[tuple[float, float], ...], ...]
     width: float
     height: float
+    continued: tuple[Box, ...] = ()
+    strips: int = 1
 
 
 def _flatten(m: _Measured, packed: _Packed, breadth: float, level: int,
@@ -289,6 +320,133 @@ def _left_right(m: _Measured, top: float) -> _Tree:
     return _Tree(tuple(boxes), tuple(edges), tuple(routes), width, height)
 
 
+def _leaves(m: _Measured) -> int:
+    return 1 if not m.children else sum(_leaves(k) for k in m.children)
+
+
+def _split_node(m: _Measured, total: int, strips: int) -> _Measured | None:
+    """The node whose children are split into columns: the most children among the nodes
+    holding at least half of the tree's leaves (at least `strips` children)."""
+    best: _Measured | None = None
+    stack = [m]
+    while stack:
+        node = stack.pop()
+        if 2 * _leaves(node) < total:
+            continue
+        if len(node.children) >= strips and (best is None
+                                              or len(node.children) > len(best.children)):
+            best = node
+        stack.extend(node.children)
+    return best
+
+
+def _groups(children: tuple[_Measured, ...], first_rows: int, rows: int,
+            strips: int) -> list[tuple[_Measured, ...]]:
+    """Consecutive groups of `children`: the first of about `rows - first_rows` leaves (the
+    rest of the tree shares its column), the others of about `rows` each."""
+    groups: list[list[_Measured]] = [[]]
+    filled = first_rows
+    for index, child in enumerate(children):
+        left = len(children) - index
+        if groups[-1] and filled + _leaves(child) / 2 > rows and len(groups) < strips \
+                and left >= strips - len(groups):
+            groups.append([])
+            filled = 0
+        groups[-1].append(child)
+        filled += _leaves(child)
+    return [tuple(g) for g in groups]
+
+
+def _with_children(m: _Measured, target: _Measured, children: tuple[_Measured, ...]
+                   ) -> _Measured:
+    """`m` with the children of its descendant `target` replaced."""
+    if m is target:
+        return _Measured(m.node, m.label, m.shape, m.width, children)
+    return _Measured(m.node, m.label, m.shape, m.width,
+                     tuple(_with_children(k, target, children) for k in m.children))
+
+
+def _ids(m: _Measured, out: dict[int, int]) -> None:
+    """Pre-order numbers of the measured nodes, by identity."""
+    out[id(m)] = len(out)
+    for kid in m.children:
+        _ids(kid, out)
+
+
+def _pre_order(m: _Measured, out: list[_Measured]) -> None:
+    out.append(m)
+    for kid in m.children:
+        _pre_order(kid, out)
+
+
+def _wrapped_left_right(m: _Measured, top: float) -> _Tree:
+    """`_left_right`, wrapped into columns side by side when taller than WRAP_HEIGHT."""
+    plain = _left_right(m, top)
+    height = plain.height - top
+    if height <= WRAP_HEIGHT:
+        return plain
+    strips = max(2, round((height / plain.width) ** 0.5))
+    total = _leaves(m)
+    split = _split_node(m, total, strips)
+    if split is None:
+        return plain
+    rows = -(-total // strips)
+    groups = _groups(split.children, total - _leaves(split), rows, strips)
+    if len(groups) < 2:
+        return plain
+    order: dict[int, int] = {}
+    _ids(m, order)
+    parts = [_with_children(m, split, groups[0])]
+    parts += [_Measured(split.node, split.label, CONTINUED, split.width, g) for g in groups[1:]]
+    placed: dict[int, Box] = {}  # pre-order number -> box
+    continued: list[Box] = []
+    edges: list[tuple[int, int]] = []
+    routes: dict[tuple[int, int], tuple[tuple[float, float], ...]] = {}
+    x = 0.0
+    for number, part in enumerate(parts):
+        drawn = _left_right(part, top)
+        keys = _numbers(part, m, split, order)
+        for index, box in enumerate(drawn.boxes):
+            moved = Box(box.x + x, box.y, box.width, box.height, box.shape, box.label,
+                        f"continued: {box.title}" if number and index == 0 else box.title)
+            if number and index == 0:
+                continued.append(moved)
+            else:
+                placed[keys[index]] = moved
+        for (parent, child), route in zip(drawn.edges, drawn.routes, strict=True):
+            edge = (keys[parent], keys[child])
+            edges.append(edge)
+            routes[edge] = tuple((px + x, py) for px, py in route)
+        x += drawn.width - MARGIN + STRIP_GAP
+    numbers = sorted(placed)
+    index_of = {n: i for i, n in enumerate(numbers)}
+    boxes = tuple(placed[n] for n in numbers)
+    edges.sort()
+    width = max(b.right for b in boxes + tuple(continued)) + MARGIN
+    bottom = max(b.bottom for b in boxes + tuple(continued)) + MARGIN
+    return _Tree(boxes, tuple((index_of[a], index_of[b]) for a, b in edges),
+                 tuple(routes[e] for e in edges), width, bottom, tuple(continued), len(parts))
+
+
+def _numbers(part: _Measured, tree: _Measured, split: _Measured,
+             order: dict[int, int]) -> list[int]:
+    """The pre-order number in `tree` of each node of one column, in the column's pre-order:
+    the split node's continued copy counts as the split node, and the ancestors rebuilt by
+    `_with_children` as the originals at the same path."""
+    nodes: list[tuple[_Measured, _Measured | None]] = []
+
+    def walk(node: _Measured, original: _Measured | None) -> None:
+        nodes.append((node, original))
+        for index, kid in enumerate(node.children):
+            same = original.children[index] if original is not None and \
+                index < len(original.children) else None
+            walk(kid, same)
+
+    walk(part, tree if part.shape != CONTINUED else split)
+    return [order[id(node)] if id(node) in order else order[id(original)]
+            for node, original in nodes]
+
+
 # --- legend -----------------------------------------------------------------------------
 
 # (what a box is, what the legend says); the sample's label is its symbol or empty
@@ -303,12 +461,14 @@ _LEGEND_SHAPES = (
 )
 
 
-def _legend_items(tree: Node) -> tuple[tuple[str, str, str], ...]:
+def _legend_items(tree: Node, wrapped: bool = False) -> tuple[tuple[str, str, str], ...]:
     """(shape, sample label, text) for every symbol and shape the picture uses, fixed order."""
     kinds = {n.kind for n in tree.walk()}
     shapes = {b.shape for b in _all_shapes(_measure(tree))}
     items = [("control", SYMBOLS[kind], text) for kind, text in _LEGEND_SYMBOLS if kind in kinds]
     items += [(shape, "", text) for shape, text in _LEGEND_SHAPES if shape in shapes]
+    if wrapped:
+        items.append((CONTINUED, "", "continued from another column"))
     return tuple(items)
 
 
@@ -318,11 +478,12 @@ def _all_shapes(m: _Measured):
         yield from _all_shapes(kid)
 
 
-def _legend(tree: Node, width: float) -> tuple[tuple[LegendEntry, ...], float]:
+def _legend(tree: Node, width: float,
+            wrapped: bool = False) -> tuple[tuple[LegendEntry, ...], float]:
     """The legend entries laid out in rows from the top-left, and the band's height."""
     entries: list[LegendEntry] = []
     x, row = MARGIN, 0
-    for shape, sample_label, text in _legend_items(tree):
+    for shape, sample_label, text in _legend_items(tree, wrapped):
         span = LEGEND_SAMPLE + 6 + len(text) * CHAR_WIDTH + 18
         if x > MARGIN and x + span > max(width, LEGEND_MIN_WIDTH) - MARGIN:
             x, row = MARGIN, row + 1
@@ -341,7 +502,7 @@ def _legend_width(entries: tuple[LegendEntry, ...]) -> float:
 
 # --- the layout ---------------------------------------------------------------------------
 
-_PLACERS = {TOP_DOWN: _top_down, LEFT_RIGHT: _left_right}
+_PLACERS = {TOP_DOWN: _top_down, LEFT_RIGHT: _wrapped_left_right}
 
 
 def prefers_left_right(width: float, height: float) -> bool:
@@ -364,8 +525,13 @@ def layout(tree: Node, orientation: str = AUTO, legend: bool = True) -> Layout:
     """Boxes, edges and their elbow routes, in `orientation` (see the module docstring)."""
     chosen = choose_orientation(tree, orientation)
     measured = _measure(tree)
-    plain = _PLACERS[chosen](measured, MARGIN)
-    entries, band = _legend(tree, plain.width) if legend else ((), 0.0)
-    drawn = _PLACERS[chosen](measured, MARGIN + band + LEGEND_GAP) if entries else plain
+
+    def place(top: float) -> _Tree:
+        return _PLACERS[chosen](measured, top)
+
+    plain = place(MARGIN)
+    entries, band = _legend(tree, plain.width, plain.strips > 1) if legend else ((), 0.0)
+    drawn = place(MARGIN + band + LEGEND_GAP) if entries else plain
     width = max(drawn.width, _legend_width(entries))
-    return Layout(drawn.boxes, drawn.edges, width, drawn.height, chosen, drawn.routes, entries)
+    return Layout(drawn.boxes, drawn.edges, width, drawn.height, chosen, drawn.routes, entries,
+                  drawn.continued, drawn.strips)

@@ -1,9 +1,11 @@
 """Pictures of behavior trees: SVG written directly (deterministic bytes), PNG via matplotlib.
 
 Controls are small boxes with their symbol (→ sequence, ? fallback, ⇉ parallel, R→ / R?
-reactive, M→ with memory), decorators rounded yellow boxes with their name, conditions
-ellipses, negated conditions dashed red ellipses reading "not ...", actions filled boxes. A
-legend above the tree lists the symbols and shapes it uses. Both formats draw the same
+reactive, M→ with memory), decorators rounded yellow boxes with their name (or what they do:
+"retry until it succeeds"), conditions ellipses, negated conditions dashed red ellipses
+reading "not ...", actions filled boxes; in a wrapped picture, a parent continued in another
+strip is drawn again dashed grey. A legend above the tree lists the symbols and shapes it
+uses. Both formats draw the same
 `layout` (top-down or left-right, see `btsynth.bt.layout`).
 
 A PNG is drawn at `PNG_SCALE` pixels per layout unit, so labels are `FONT_SIZE * PNG_SCALE`
@@ -31,6 +33,7 @@ STYLE = {  # shape -> (fill, stroke, dashed)
     "negation": ("#fde7e7", "#c62828", True),
     "action": ("#dbe9fb", "#1f4e9a", False),
     "builtin": ("#eeeeee", "#666666", False),
+    "continued": ("#ffffff", "#999999", True),  # a parent drawn again in another strip
 }
 EDGE_COLOUR = "#555555"
 LEGEND_COLOUR = "#444444"
@@ -99,7 +102,7 @@ def svg_of_layout(lay: Layout) -> str:
     out.append(f'<g class="edges" fill="none" stroke="{EDGE_COLOUR}" stroke-width="1.2">')
     out += [_svg_route(route) for route in lay.routes]
     out.append("</g>")
-    for box in lay.boxes:
+    for box in lay.boxes + lay.continued:
         out.append(f'<g class="node"><title>{_esc(box.title)}</title>{_svg_shape(box)}'
                    f"{_svg_label(box)}</g>")
     out.append("</svg>")
@@ -181,7 +184,7 @@ def png_of_layout(lay: Layout, size: PngSize) -> bytes:
     points = 72.0 / PNG_DPI * size.scale  # points per layout unit
     axes.add_collection(LineCollection([list(route) for route in lay.routes],
                                        colors=EDGE_COLOUR, linewidths=1.2 * points, zorder=1))
-    for box in lay.boxes + tuple(entry.sample for entry in lay.legend):
+    for box in lay.boxes + lay.continued + tuple(entry.sample for entry in lay.legend):
         axes.add_patch(_patch(box, 1.5 * points))
         if box.label:
             axes.text(box.x, box.y, box.label, ha="center", va="center",
