@@ -58,6 +58,11 @@ def _check_outputs(args) -> None:
         raise InputError(f"--plot: expected a .png file name, found {args.plot}")
     if args.runs < 1:
         raise InputError(f"--runs: expected at least 1 run, found {args.runs}")
+    from btsynth.io import check_output
+
+    for path in (args.json, args.markdown, args.plot):
+        if path:
+            check_output(path, tuple(args.domain))
 
 
 def run(args) -> int:

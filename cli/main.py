@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from typing import NoReturn
 
 from btsynth import __version__
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
@@ -18,6 +19,8 @@ from btsynth_cli import (
     cmd_export_pddl,
     cmd_generate,
     cmd_render,
+    cmd_run,
+    cmd_scaffold,
     cmd_show,
     cmd_simulate,
     cmd_validate,
@@ -25,11 +28,11 @@ from btsynth_cli import (
 )
 
 COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, cmd_render,
-            cmd_show, cmd_export_pddl, cmd_check)
+            cmd_show, cmd_export_pddl, cmd_check, cmd_scaffold, cmd_run)
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse's own errors: usage + exit 2
+    def error(self, message: str) -> NoReturn:  # argparse's own errors: usage + exit 2
         self.print_usage(sys.stderr)
         print(f"{self.prog}: error: {message}", file=sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)

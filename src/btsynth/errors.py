@@ -12,6 +12,17 @@ EXIT_BAD_INPUT = 2
 EXIT_TOOL_FAILED = 3
 
 
+EXCERPT_CHARACTERS = 60  # of a value quoted in a message: a message stays one short line
+
+
+def excerpt(text: str, limit: int = EXCERPT_CHARACTERS) -> str:
+    """`text` for quoting in a message: its first line, cut at `limit` characters ('...'
+    says it was cut), so an error never pastes a whole file."""
+    first = text.strip().split("\n", 1)[0]
+    cut = first if len(first) <= limit else first[:limit].rstrip()
+    return cut + ("..." if cut != text.strip() else "")
+
+
 class BtsynthError(Exception):
     """Base of every error btsynth reports to a user."""
 
@@ -61,5 +72,12 @@ class NotCovered(NoTreeError):
     """Robust synthesis stopped with recoverable situations its tree does not converge from
     and that another round cannot cover (no progress); the message names them and says why.
     A NoTreeError: no robust tree was found (whoever handles NoTreeError handles this)."""
+
+    exit_code = EXIT_NEGATIVE
+
+
+class SkillError(BtsynthError):
+    """A skill implementation raised, or answered something that is not a status, while a
+    tree ran; the message names the tick and the skill or predicate."""
 
     exit_code = EXIT_NEGATIVE

@@ -1,4 +1,5 @@
-"""`btsynth compare`: backward chaining, the planner's RLDC and the good-weather sequence, side by side.
+"""`btsynth compare`: backward chaining, the planner's RLDC and the good-weather sequence,
+side by side.
 
 For one domain, each method's tree is synthesized, measured (nodes, depth, conditions,
 actions), verified under four regimes (nominal, declared failures, declared disturbances,
@@ -17,6 +18,8 @@ import textwrap
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
+from typing import TypeVar
 
 from btsynth.bt.nodes import BUILTINS, Category, Node, depth, size
 from btsynth.errors import BtsynthError, InputError, LimitReached, NoTreeError, ToolError
@@ -27,6 +30,8 @@ from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import CONVERGES, DOES_NOT_CONVERGE, verify
+
+_T = TypeVar("_T")
 
 LIMIT = "limit_reached"
 
@@ -338,26 +343,38 @@ def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
         rows.append(["tree", *("yes" if m.available else m.reason for m in methods)])
     if timings:
         row("synthesis seconds", lambda m: f"{m.synthesis_seconds:.3f}")
-    row("nodes", lambda m: str(_figures(m).nodes))
-    row("depth", lambda m: str(_figures(m).depth))
-    row("conditions", lambda m: str(_figures(m).conditions))
-    row("actions", lambda m: str(_figures(m).actions))
+    row("nodes", lambda m: str(_known(m.figures).nodes))
+    row("depth", lambda m: str(_known(m.figures).depth))
+    row("conditions", lambda m: str(_known(m.figures).conditions))
+    row("actions", lambda m: str(_known(m.figures).actions))
     mission, region = report.settings.mission_start, report.settings.region_start
     for regime in REGIMES:
         row(f"verdict ({regime.name}, from {mission})",
-            lambda m, r=regime.name: _verdict_cell(m.regime(r)))
+            partial(_regime_cell, _verdict_cell, regime.name))
     for regime in REGIMES:
         row(f"region of attraction ({regime.name}, from {region})",
-            lambda m, r=regime.name: _roa_cell(m.regime(r)))
+            partial(_regime_cell, _roa_cell, regime.name))
     for regime in REGIMES:
         row(f"worst-case ticks ({regime.name}, from {mission})",
-            lambda m, r=regime.name: _ticks_cell(m.regime(r)))
+            partial(_regime_cell, _ticks_cell, regime.name))
     sim = SIMULATION_REGIME.name
     row(f"mean ticks to goal ({sim}, Monte-Carlo from {mission})",
         lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success")
     row(f"success rate ({sim}, Monte-Carlo from {mission})",
-        lambda m: f"{100 * (m.success_rate or 0.0):.1f}%")
+        lambda m: f"{100 * _known(m.success_rate):.1f}%")
     return rows
+
+
+def _regime_cell(cell: Callable[[RegimeResult | None], str], regime: str,
+                 method: MethodReport) -> str:
+    return cell(method.regime(regime))
+
+
+def _known(value: _T | None) -> _T:
+    """A figure of an available method (the table asks only those for theirs)."""
+    if value is None:
+        raise ValueError("a figure of an available method is missing")
+    return value
 
 
 def _heading(report: CompareReport) -> str:
@@ -403,7 +420,7 @@ def recommend(report: CompareReport) -> Recommendation:
     for order, method in enumerate(report.methods):
         result = method.regime(regime.name)
         if method.available and result is not None and result.verdict == CONVERGES:
-            candidates.append((_figures(method).nodes, _ticks_key(result), order, method,
+            candidates.append((_known(method.figures).nodes, _ticks_key(result), order, method,
                                result))
     if not candidates:
         return Recommendation(None, f"recommended: none: no tree converges under {wanted}; "
@@ -462,14 +479,14 @@ def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
                 for label, cell in specs]
 
     def per_regime(cell: Callable[[RegimeResult | None], str]) -> list[list[str]]:
-        return rows(*((r.name, lambda m, n=r.name: cell(m.regime(n))) for r in REGIMES))
+        return rows(*((r.name, partial(_regime_cell, cell, r.name)) for r in REGIMES))
 
     return [
-        ("tree", rows(("synthesis seconds", lambda m: f"{m.synthesis_seconds or 0.0:.3f}"),
-                      ("nodes", lambda m: str(_figures(m).nodes)),
-                      ("depth", lambda m: str(_figures(m).depth)),
-                      ("conditions", lambda m: str(_figures(m).conditions)),
-                      ("actions", lambda m: str(_figures(m).actions)))),
+        ("tree", rows(("synthesis seconds", lambda m: f"{_known(m.synthesis_seconds):.3f}"),
+                      ("nodes", lambda m: str(_known(m.figures).nodes)),
+                      ("depth", lambda m: str(_known(m.figures).depth)),
+                      ("conditions", lambda m: str(_known(m.figures).conditions)),
+                      ("actions", lambda m: str(_known(m.figures).actions)))),
         (f"converges from {starts[settings.mission_start]}? (verdict, per regime)",
          per_regime(_verdict_cell)),
         (f"worst-case ticks to the goal from {starts[settings.mission_start]}",
@@ -481,15 +498,8 @@ def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
          f"{SIMULATION_REGIME.name} (seed {settings.seed})",
          rows(("mean ticks to goal",
                lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success"),
-              ("success rate", lambda m: f"{100 * (m.success_rate or 0.0):.1f}%"))),
+              ("success rate", lambda m: f"{100 * _known(m.success_rate):.1f}%"))),
     ]
-
-
-def _figures(method: MethodReport) -> TreeFigures:
-    """The figures of a method that produced a tree."""
-    if method.figures is None:
-        raise ValueError(f"{method.key} produced no tree")
-    return method.figures
 
 
 def _column_lines(titles: list[str], cells: list[list[str]], wrap: bool) -> list[list[str]]:
@@ -609,7 +619,7 @@ def plot_png(report: CompareReport) -> bytes:
             offsets = [g + (index - (len(methods) - 1) / 2) * width for g in range(len(groups))]
             values = _roa_percentages(method) + [_percent(method.success_rate)]
             bars = roa_axes.bar(offsets, [v or 0 for v in values], width, label=method.title)
-            for bar, value in zip(bars, values):
+            for bar, value in zip(bars, values, strict=True):
                 label = "no tree" if not method.available else (
                     "-" if value is None else f"{value:.0f}")
                 roa_axes.annotate(label,
@@ -618,8 +628,8 @@ def plot_png(report: CompareReport) -> bytes:
         roa_axes.set_xticks(range(len(groups)), groups)
         roa_axes.set_ylim(0, 110)
         roa_axes.set_ylabel("% of world states considered / of runs")
-        roa_axes.set_title(f"Region of attraction per regime (from {report.settings.region_start}), "
-                           "and Monte-Carlo success")
+        roa_axes.set_title("Region of attraction per regime "
+                           f"(from {report.settings.region_start}), and Monte-Carlo success")
 
         measures = ("nodes", "conditions", "actions", "depth")
         for index, method in enumerate(methods):

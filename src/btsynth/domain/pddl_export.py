@@ -13,8 +13,8 @@ from unified_planning.io import PDDLWriter
 
 from btsynth.domain.model import Spec
 from btsynth.domain.up_bridge import to_problem, up_type_names
-from btsynth.errors import InputError
-from btsynth.io import write_atomic_all
+from btsynth.errors import InputError, ToolError
+from btsynth.io import check_output, write_atomic_all
 
 
 @dataclass(frozen=True)
@@ -48,8 +48,11 @@ def pddl_texts(spec: Spec) -> PddlTexts:
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
         domain_text, problem_text = writer.get_domain(), writer.get_problem()
-    domain_text = _sorted_constants(domain_text)
-    written = re.search(r"\(domain (\S+)-domain\)", domain_text).group(1)
+    domain_text = _with_empty_effects(_sorted_constants(domain_text))
+    header = re.search(r"\(domain (\S+)-domain\)", domain_text)
+    if header is None:
+        raise ToolError("unified-planning wrote a PDDL domain without the expected header")
+    written = header.group(1)
     domain_name = spec.domain.lower()
     problem_name = (spec.problem or spec.domain).lower()
     domain_text = domain_text.replace(f"(domain {written}-domain)", f"(domain {domain_name})", 1)
@@ -83,6 +86,32 @@ def _renames(spec: Spec, writer: PDDLWriter) -> tuple[Rename, ...]:
     return tuple(Rename(kind, old, new) for kind, old, new in names if old != new)
 
 
+def _with_empty_effects(domain_text: str) -> str:
+    """An action without effects written with `:effect (and)`: the writer leaves the
+    `:effect` out, which PDDL requires (planners refuse the file)."""
+    lines = domain_text.split("\n")
+    result: list[str] = []
+    block: list[str] = []
+
+    def close_block() -> None:
+        if block and not any(line.startswith("  :effect") for line in block):
+            block[-1] = block[-1][:-1] + "\n  :effect (and))"
+        result.extend(block)
+        block.clear()
+
+    for line in lines:
+        if line.startswith(" (:action "):
+            close_block()
+            block.append(line)
+        elif block and line.startswith("  :"):
+            block.append(line)
+        else:
+            close_block()
+            result.append(line)
+    close_block()
+    return "\n".join(result)
+
+
 _CONSTANTS_BLOCK = re.compile(r"\(:constants\n(.*?)\n \)\n", re.S)
 
 
@@ -108,10 +137,7 @@ def export_pddl(spec: Spec, directory: str,
     texts = pddl_texts(spec)
     paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
     for path in paths:  # refuse before writing anything: no half-written export
-        for source in inputs:
-            if Path(path).exists() and Path(source).exists() and os.path.samefile(path, source):
-                raise InputError(f"output {path} is also an input; refusing to overwrite it",
-                                 path)
+        check_output(path, inputs)
     target.mkdir(parents=True, exist_ok=True)
-    write_atomic_all(zip(paths, (texts.domain, texts.problem)), inputs)
+    write_atomic_all(zip(paths, (texts.domain, texts.problem), strict=True), inputs)
     return paths, texts.renames

@@ -74,7 +74,7 @@ def _args(node: Node, parameters, what: str, source: str | None) -> tuple[str, .
     given = tuple(k for k, _ in node.ports)
     if given != expected:
         raise InputError(f"node {node.kind} ({what}) needs ports ({', '.join(expected)}) "
-                         f"in this order, found ({', '.join(given)})", source)
+                         f"in this order, found ({', '.join(given)})", source, node.line)
     return tuple(v for _, v in node.ports)
 
 
@@ -93,7 +93,8 @@ class _WorldBinding:
         for value in args:
             if value not in self.objects:
                 raise InputError(f"node {node.kind} {node.name or ''}: {value!r} is not an "
-                                 f"object of domain {self.task.spec.domain}", self.source)
+                                 f"object of domain {self.task.spec.domain}", self.source,
+                                 node.line)
 
     def leaf(self, node: Node, allocate, gen: Generator) -> Compiled:
         if node.category is Category.CONDITION:
@@ -104,7 +105,7 @@ class _WorldBinding:
         predicate = self.predicates.get(node.kind)
         if predicate is None:
             raise InputError(f"condition {node.kind} is not a predicate node of domain "
-                             f"{self.task.spec.domain}", self.source)
+                             f"{self.task.spec.domain}", self.source, node.line)
         args = _args(node, predicate.parameters, f"predicate {predicate.name}", self.source)
         self._check_objects(node, args)
         bit = self.task.bit(Atom(predicate.name, args))
@@ -116,7 +117,7 @@ class _WorldBinding:
         skill = self.skills.get(node.kind)
         if skill is None:
             raise InputError(f"action {node.kind} is not a skill node of domain "
-                             f"{self.task.spec.domain}", self.source)
+                             f"{self.task.spec.domain}", self.source, node.line)
         args = _args(node, skill.parameters, f"skill {skill.name}", self.source)
         self._check_objects(node, args)
         ground = self.task.skill(skill.name, args)
@@ -210,10 +211,10 @@ class Executable:
     actions: tuple[ActionInfo, ...]
     initial_memory: Memory
     root: Compiled
-    slots: int = 0  # memory slots of the tree
-    layout: MemoryLayout | None = None
-    entry: Callable | None = None  # generated: (memory, context) -> (status, memory')
-    status_entry: Callable | None = None  # the same, with the status as a `Status`
+    slots: int  # memory slots of the tree
+    layout: MemoryLayout
+    entry: Callable  # generated: (memory, context) -> (status, memory')
+    status_entry: Callable  # the same, with the status as a `Status`
 
     def tick(self, world: int, memory: Memory, choose: Choose,
              log: list | None = None) -> tuple[Status, int, Memory]:
@@ -264,7 +265,8 @@ def _no_choice(index: int, n: int) -> int:
 
 
 def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
-                 source: str | None = None, *, dense: bool | None = None) -> Executable:
+                 source: str | None = None, *, dense: bool | None = None,
+                 deadline: float | None = None) -> Executable:
     """Compile `tree` for ticking in `task`'s world (DESIGN §5).
 
     InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
@@ -276,7 +278,7 @@ def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
                          f"found {failures!r}")
     binding = _WorldBinding(task, failures, source)
     try:
-        program = compile_program(tree, binding, dense)
+        program = compile_program(tree, binding, dense, deadline)
     except InputError as error:
         if error.file is None and source is not None:
             raise InputError(error.message, source) from None
