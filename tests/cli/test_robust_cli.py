@@ -31,7 +31,8 @@ def test_generate_robust_from_all(tmp_path, capsys):
     out = tmp_path / "tree.xml"
     assert main(["generate", PICK_PLACE, "--robust", "--from", "all", "-o", str(out)]) == 0
     err = capsys.readouterr().err
-    assert "robust: converges from all" in err and "always reaches the goal from 40 of 40 start states" in err
+    assert "robust: converges from all" in err
+    assert "always reaches the goal from 40 of 40 start states" in err
     task = load_task((DOMAINS_DIR / "pick_place.yaml",))
     assert verify(task, read_xml(out), Regime("all")).converges
 
