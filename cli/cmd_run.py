@@ -7,7 +7,7 @@ import sys
 from collections import Counter
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK
-from btsynth_cli.arguments import positive_float, positive_int
+from btsynth_cli.arguments import GLOSSARY, positive_float, positive_int
 from btsynth_cli.cmd_verify import split_paths
 
 EXIT_INTERRUPTED = 130
@@ -19,20 +19,22 @@ def register(sub) -> None:
                                    "conditions and actions calling a skills module (see "
                                    "`btsynth scaffold`) or the spec's symbolic world, and "
                                    "report where the world the conditions see drifts from "
-                                   "what the spec predicts. Ctrl-C halts the tree and stops.")
+                                   "what the spec predicts. Ctrl-C halts the tree and stops.",
+                       epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
     p.add_argument("--skills", required=True, metavar="FILE.py|sim",
                    help="a skills module, or `sim` for the spec's symbolic world "
-                        "(good weather: every skill has its effects)")
+                        "(good weather: every skill has its effects) (required)")
     p.add_argument("--rate", type=positive_float, default=10.0, metavar="HZ",
                    help="ticks per second (default 10)")
     p.add_argument("--max-ticks", type=positive_int, default=None, metavar="N",
                    help="halt the tree after N ticks (exit 1); default: until it completes")
     p.add_argument("--groot", type=positive_int, default=None, metavar="PORT",
-                   help="publish the tree for Groot2's live monitor on PORT (and PORT+1)")
+                   help="publish the tree for Groot2's live monitor on PORT (and PORT+1) "
+                        "(default: not published)")
     p.add_argument("--btlog", metavar="FILE", default=None,
-                   help="record the run as a Groot2 replay file (.btlog)")
+                   help="record the run as a Groot2 replay file (.btlog) (default: none)")
     p.add_argument("--drift-log", metavar="FILE", default=None,
                    help="write spec drift as JSON lines to FILE (default: to stderr)")
     p.set_defaults(run=run)

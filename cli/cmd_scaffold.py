@@ -13,7 +13,9 @@ def register(sub) -> None:
                                    "running / halt) and one function per predicate, for "
                                    "`btsynth run --skills`. Every stub delegates to the "
                                    "spec's symbolic world until you replace it by a call to "
-                                   "your robot.")
+                                   "your robot.",
+                       epilog="The spec language is described in docs/spec.md; words used "
+                              "here in docs/glossary.md.")
     p.add_argument("paths", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file and a problem file")
     p.add_argument("-o", "--output", metavar="FILE", default=None,

@@ -22,7 +22,7 @@ COMMANDS = _commands()
 
 def test_every_command_is_listed():
     assert set(COMMANDS) == {"validate", "generate", "verify", "simulate", "compare", "render",
-                             "show", "export-pddl", "check"}
+                             "show", "export-pddl", "check", "scaffold", "run"}
 
 
 @pytest.mark.parametrize("name", sorted(COMMANDS))
