@@ -1,6 +1,7 @@
-"""The README's bash blocks run as written: the install line (its venv and pip steps left out:
-the test runs in the environment that runs the tests) and the tour, in a temporary directory
-holding the repository's `domains/` and a copy of `generated/`."""
+"""The README's bash blocks: every btsynth command in them parses; the install line (its venv
+and pip steps left out: the test runs in the environment that runs the tests) and the tour
+run as written, in a temporary directory holding the repository's `domains/` and a copy of
+`generated/`."""
 
 from __future__ import annotations
 
@@ -21,11 +22,18 @@ BASH = re.compile(r"^```bash\n(.*?)^```\n", re.S | re.M)
 SETUP = ("python3 -m venv", "pip install", "source .venv/bin/activate")
 
 
-def commands() -> list[str]:
-    """The README's shell commands in order; setup steps and the test command left out."""
+TOUR_SECTIONS = ("## Two commands", "## A short tour")
+
+
+def commands(sections: tuple[str, ...] | None = None) -> list[str]:
+    """The shell commands of the README's bash blocks (of `sections` only, if given), in
+    order; setup steps and the test command left out."""
+    text = (ROOT / "README.md").read_text()
+    parts = re.split(r"^(?=## )", text, flags=re.M)
+    chosen = [p for p in parts if sections is None or p.startswith(sections)]
     found = []
-    for block in BASH.findall((ROOT / "README.md").read_text()):
-        for line in block.splitlines():
+    for block in (b for part in chosen for b in BASH.findall(part)):
+        for line in block.replace("\\\n", " ").splitlines():
             for part in line.split(" && "):
                 part = part.strip()
                 if part and not any(step in part for step in SETUP) and "pytest" not in part:
@@ -46,7 +54,7 @@ def test_the_tour_is_there_and_activates_the_venv_first():
     text = (ROOT / "README.md").read_text()
     tour = text[text.index("## A short tour"):]
     assert BASH.search(tour).group(1).splitlines()[0] == "source .venv/bin/activate"
-    assert len(commands()) >= 12
+    assert len(commands(TOUR_SECTIONS)) >= 14
 
 
 @pytest.mark.parametrize("command", commands())
@@ -62,7 +70,7 @@ def test_each_command_parses_and_names_existing_domains(command):
 def test_the_tour_runs_as_written(tmp_path):
     (tmp_path / "domains").symlink_to(ROOT / "domains")
     shutil.copytree(ROOT / "generated", tmp_path / "generated")
-    script = "set -euo pipefail\n" + "\n".join(commands()) + "\n"
+    script = "set -euo pipefail\n" + "\n".join(commands(TOUR_SECTIONS)) + "\n"
     env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}"
                                 f"{os.environ.get('PATH', '')}")
     result = subprocess.run(["bash", "-c", script], cwd=tmp_path, env=env,
