@@ -23,8 +23,7 @@ def register(sub) -> None:
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
     p.add_argument("--skills", required=True, metavar="FILE.py|sim",
-                   help="a skills module, or `sim` for the spec's symbolic world "
-                        "(good weather: every skill has its effects)")
+                   help="a skills module, or `sim` for the spec's symbolic world")
     p.add_argument("--rate", type=positive_float, default=10.0, metavar="HZ",
                    help="ticks per second (default 10)")
     p.add_argument("--max-ticks", type=positive_int, default=None, metavar="N",
@@ -35,6 +34,14 @@ def register(sub) -> None:
                    help="record the run as a Groot2 replay file (.btlog)")
     p.add_argument("--drift-log", metavar="FILE", default=None,
                    help="write spec drift as JSON lines to FILE (default: to stderr)")
+    p.add_argument("--failures", choices=("none", "declared", "any"), default="none",
+                   help="skill failures in the symbolic world (`sim`, and the sim hook of a "
+                        "skills module); default none")
+    p.add_argument("--disturbances", choices=("none", "declared"), default="none",
+                   help="disturbances in the symbolic world; default none")
+    p.add_argument("--seed", type=int, default=0, metavar="S",
+                   help="seed of the symbolic world's failures and disturbances: the run "
+                        "is the one `simulate --engine btcpp --runs 1 --seed S` gives")
     p.set_defaults(run=run)
 
 
@@ -46,6 +53,7 @@ def run(args) -> int:
     from btsynth.sim.skills import SimWorld, load_module, module_binding, sim_binding
     from btsynth.sim.tick import compile_tree
     from btsynth.task.ground import ground
+    from btsynth.task.regime import Regime
 
     domain, tree_path = split_paths(args.paths)
     inputs = tuple(args.paths) + ((args.skills,) if args.skills != "sim" else ())
@@ -56,7 +64,7 @@ def run(args) -> int:
     task = ground(spec)
     tree = read_xml(tree_path)
     compile_tree(tree, task, "none", tree_path)  # the tree fits the spec (file:line if not)
-    world = SimWorld(task)
+    world = SimWorld(task, Regime("init", args.failures, args.disturbances), args.seed)
     if args.skills == "sim":
         binding = sim_binding(world)
     else:

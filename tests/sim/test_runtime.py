@@ -268,3 +268,21 @@ def test_a_constructor_that_raises_is_refused_before_the_first_tick(tmp_path):
         "class Pick:", "class Pick:\n    def __init__(self): raise OSError('no gripper')")
     with pytest.raises(InputError, match=r"skill Pick: Pick\(\) raised OSError: no gripper"):
         run_tree(tree, task, bind(tmp_path, text), FAST)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3, 4, 5])
+def test_the_symbolic_world_runs_as_simulate_does_for_the_same_seed(seed):
+    from btsynth.sim.montecarlo import Probabilities, make_engine, simulate
+    from btsynth.task.regime import Regime
+
+    task, tree = pick_place()
+    regime = Regime("init", "declared", "declared")
+    probabilities = Probabilities(0.3, 0.2)
+    report = simulate(make_engine("btcpp", tree, task, regime, probabilities), task, regime,
+                      runs=1, seed=seed, probabilities=probabilities, max_ticks=200)
+    expected = report.runs[0]
+    world = SimWorld(task, regime, seed, probabilities)
+    outcome = run_tree(tree, task, sim_binding(world), FAST)
+    assert outcome.ticks == expected.ticks
+    assert world.state == expected.final_world
+    assert outcome.status == ("FAILURE" if expected.outcome == "failed" else "SUCCESS")

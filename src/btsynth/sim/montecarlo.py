@@ -171,12 +171,12 @@ def _diff(task: GroundTask, before: int, after: int) -> tuple[tuple[str, ...], t
     return added, removed
 
 
-def _disturbance_weights(task: GroundTask, probabilities: Probabilities) -> tuple[float, ...]:
+def disturbance_weights(task: GroundTask, probabilities: Probabilities) -> tuple[float, ...]:
     return tuple(d.probability if d.probability is not None else probabilities.disturbance
                  for d in task.disturbances)
 
 
-def _draw_disturbance(task: GroundTask, rng: random.Random, weights: Sequence[float],
+def draw_disturbance(task: GroundTask, rng: random.Random, weights: Sequence[float],
                       world: int) -> int | None:
     """The index of at most one applicable disturbance; one random number when any is
     applicable."""
@@ -199,12 +199,12 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
         drawn.append(draw_index(rng, weights))
         return drawn[-1]
 
-    d_weights = _disturbance_weights(task, probabilities)
+    d_weights = disturbance_weights(task, probabilities)
     world, records = start, []
     for tick in range(1, max_ticks + 1):
         drawn.clear()
         status, after, events, running = session.tick(world, draw)
-        fired_index = _draw_disturbance(task, rng, d_weights, after) \
+        fired_index = draw_disturbance(task, rng, d_weights, after) \
             if status == Status.RUNNING and regime.with_disturbances else None
         fired = task.disturbances[fired_index] if fired_index is not None else None
         disturbed = fired.apply(after) if fired is not None else after

@@ -327,6 +327,7 @@ def run_tree(tree: Node, task: GroundTask, binding: Binding, options: RunOptions
                     on_drift(drift)
             if runner.error is not None or status != RUNNING:
                 break
+            binding.after_tick(status)
             interrupted = _wait_until(began + period, stop)
             if interrupted:
                 break

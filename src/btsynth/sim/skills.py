@@ -19,6 +19,7 @@ from __future__ import annotations
 import importlib.util
 import inspect
 import keyword
+import random
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -27,7 +28,16 @@ from types import ModuleType
 
 from btsynth.domain.model import Atom, Predicate, Skill, Spec
 from btsynth.errors import InputError
+from btsynth.sim.montecarlo import (
+    Probabilities,
+    disturbance_weights,
+    draw_disturbance,
+    draw_index,
+    outcome_names,
+    outcome_weights,
+)
 from btsynth.task.ground import GroundTask
+from btsynth.task.regime import Regime
 
 RUNNING, SUCCESS, FAILURE = "RUNNING", "SUCCESS", "FAILURE"
 STATUSES = (RUNNING, SUCCESS, FAILURE)
@@ -43,18 +53,30 @@ def python_name(name: str, reserved: tuple[str, ...] = ()) -> str:
     return f"{text}_" if keyword.iskeyword(text) or text in reserved else text
 
 
+GOOD_WEATHER = Regime("init", "none", "none")
+
+
 class SimWorld:
-    """The spec's symbolic world in good weather, for skills not yet wired to a robot.
+    """The spec's symbolic world, for skills not yet wired to a robot.
 
     Conditions read the world state; a skill of duration d returns RUNNING on d calls and
-    completes on the next, with its effects, or fails without effect when its preconditions
-    do not hold at start or at completion; a halted skill loses its progress. `owner` is the
-    object that runs the skill (one per action node): it keys the progress.
+    completes on the next, with one of its outcomes, or fails without effect when its
+    preconditions do not hold at start or at completion; a halted skill loses its progress.
+    `owner` is the object that runs the skill (one per action node): it keys the progress.
+    The regime says which outcomes exist and whether disturbances fire after a RUNNING tick
+    (`after_tick`); outcomes and disturbances are drawn from `random.Random(seed)` in the
+    order `simulate` draws them, so a run is the one `simulate --runs 1` gives for the seed.
+    The run starts from the initial state whatever the regime's start.
     """
 
-    def __init__(self, task: GroundTask):
+    def __init__(self, task: GroundTask, regime: Regime = GOOD_WEATHER, seed: int = 0,
+                 probabilities: Probabilities = Probabilities()):
         self.task = task
+        self.regime = regime
+        self.probabilities = probabilities
         self.state = task.initial
+        self._rng = random.Random(seed)
+        self._disturbance_weights = disturbance_weights(task, probabilities)
         self._progress: dict[int, int] = {}
 
     def holds(self, predicate: str, *args: str) -> bool:
@@ -80,13 +102,28 @@ class SimWorld:
     def halt(self, owner: object, skill: str, *args: str) -> None:
         self._progress.pop(id(owner), None)
 
+    def after_tick(self, status: str) -> None:
+        """Between two ticks: at most one applicable disturbance fires after a RUNNING tick."""
+        if status != RUNNING or not self.regime.with_disturbances:
+            return
+        fired = draw_disturbance(self.task, self._rng, self._disturbance_weights, self.state)
+        if fired is not None:
+            self.state = self.task.disturbances[fired].apply(self.state)
+
     def _complete(self, owner: object, skill: str, args: tuple[str, ...]) -> str:
         self._progress.pop(id(owner), None)
         ground = self.task.skill(skill, args)
         if ground is None or not ground.applicable(self.state):
             return FAILURE
-        self.state = ground.apply(self.state)
-        return SUCCESS
+        names = outcome_names(ground, self.regime.failures)
+        k = draw_index(self._rng, outcome_weights(ground, names, self.probabilities)) \
+            if len(names) > 1 else 0
+        if k == 0:
+            self.state = ground.apply(self.state)
+            return SUCCESS
+        if k - 1 < len(ground.failures):
+            self.state = ground.failures[k - 1].apply(self.state)
+        return FAILURE
 
 
 @dataclass(frozen=True)
@@ -98,6 +135,7 @@ class Binding:
     origin: str
     condition: Callable[[Predicate], Callable[..., object]]
     skill: Callable[[Skill], type]
+    after_tick: Callable[[str], None] = lambda status: None  # called with the root status
 
 
 def sim_binding(world: SimWorld) -> Binding:
@@ -119,7 +157,7 @@ def sim_binding(world: SimWorld) -> Binding:
             def halt(self, *args: str) -> None:
                 world.halt(self, name, *args)
         return SimSkill
-    return Binding("the symbolic world", condition, skill)
+    return Binding("the symbolic world", condition, skill, world.after_tick)
 
 
 def load_module(path: str) -> ModuleType:
@@ -169,7 +207,7 @@ def module_binding(module: ModuleType, path: str, spec: Spec, world: SimWorld,
 
     def skill(spec_skill: Skill) -> type:
         return classes[spec_skill.name]
-    return Binding(path, condition, skill)
+    return Binding(path, condition, skill, world.after_tick)
 
 
 def function_name(predicate: Predicate) -> str:
