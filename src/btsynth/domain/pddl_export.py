@@ -12,7 +12,7 @@ from unified_planning.io import PDDLWriter
 from btsynth.domain.model import Spec
 from btsynth.domain.up_bridge import to_problem
 from btsynth.errors import InputError, ToolError
-from btsynth.io import write_atomic_all
+from btsynth.io import check_output, write_atomic_all
 
 
 def pddl_texts(spec: Spec) -> tuple[str, str]:
@@ -24,7 +24,7 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
         domain_text, problem_text = writer.get_domain(), writer.get_problem()
-    domain_text = _sorted_constants(domain_text)
+    domain_text = _with_empty_effects(_sorted_constants(domain_text))
     header = re.search(r"\(domain (\S+)-domain\)", domain_text)
     if header is None:
         raise ToolError("unified-planning wrote a PDDL domain without the expected header")
@@ -37,6 +37,32 @@ def pddl_texts(spec: Spec) -> tuple[str, str]:
     problem_text = problem_text.replace(f"(:domain {written}-domain)",
                                         f"(:domain {domain_name})", 1)
     return domain_text, problem_text
+
+
+def _with_empty_effects(domain_text: str) -> str:
+    """An action without effects written with `:effect (and)`: the writer leaves the
+    `:effect` out, which PDDL requires (planners refuse the file)."""
+    lines = domain_text.split("\n")
+    result: list[str] = []
+    block: list[str] = []
+
+    def close_block() -> None:
+        if block and not any(line.startswith("  :effect") for line in block):
+            block[-1] = block[-1][:-1] + "\n  :effect (and))"
+        result.extend(block)
+        block.clear()
+
+    for line in lines:
+        if line.startswith(" (:action "):
+            close_block()
+            block.append(line)
+        elif block and line.startswith("  :"):
+            block.append(line)
+        else:
+            close_block()
+            result.append(line)
+    close_block()
+    return "\n".join(result)
 
 
 _CONSTANTS_BLOCK = re.compile(r"\(:constants\n(.*?)\n \)\n", re.S)
@@ -62,10 +88,7 @@ def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tup
     domain_text, problem_text = pddl_texts(spec)
     paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
     for path in paths:  # refuse before writing anything: no half-written export
-        for source in inputs:
-            if Path(path).exists() and Path(source).exists() and os.path.samefile(path, source):
-                raise InputError(f"output {path} is also an input; refusing to overwrite it",
-                                 path)
+        check_output(path, inputs)
     target.mkdir(parents=True, exist_ok=True)
     write_atomic_all(zip(paths, (domain_text, problem_text), strict=True), inputs)
     return paths
