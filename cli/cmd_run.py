@@ -44,7 +44,7 @@ def register(sub) -> None:
                    help="disturbances in the symbolic world; default none")
     p.add_argument("--seed", type=int, default=0, metavar="S",
                    help="seed of the symbolic world's failures and disturbances: the run "
-                        "is the one `simulate --engine btcpp --runs 1 --seed S` gives")
+                        "is the one `simulate --engine btcpp --runs 1 --seed S` gives (default 0)")
     p.set_defaults(run=run)
 
 
