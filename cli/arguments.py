@@ -49,7 +49,8 @@ def add_regime_options(parser, start: str) -> None:
 def add_task_argument(parser) -> None:
     """`--task N`: the goal of task N of the domain's task list instead of its `goal:`."""
     parser.add_argument("--task", type=positive_int, metavar="N", default=None,
-                        help="use the goal of task N (from 1) of the domain's tasks: list")
+                        help="use the goal of task N (from 1) of the domain's tasks: list "
+                             "(default: its goal:)")
 
 
 def with_task(spec, number: int | None):
