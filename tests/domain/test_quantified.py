@@ -82,7 +82,7 @@ def test_grounding_equals_the_hand_expanded_spec(tmp_path):
 
 def test_export_pddl_writes_forall_and_reads_it_back(tmp_path):
     spec = spec_of(tmp_path, LIFTED)
-    domain, problem = export_pddl(spec, str(tmp_path / "pddl"))
+    (domain, problem), _ = export_pddl(spec, str(tmp_path / "pddl"))
     text = (tmp_path / "pddl" / "domain.pddl").read_text()
     assert "(forall (" in text and "(not (= ?from ?to))" in text
     back = load_domain([domain, problem])
