@@ -11,10 +11,18 @@
    `ReactiveSequence(preconditions..., action)`); an action that undoes a literal achieved
    to its left is a conflict, resolved by raising the priority of the subtree that ran it
    (moving it left of the literal). Repeat until every recoverable reachable state leads to
-   the goal.
-3. When chaining cannot resolve a conflict (the Sussman anomaly), loops, or with
+   the goal. Tried on worlds of at most ATOM_LEVEL_SKILLS ground skills.
+3. Cost: the cheapest regression chain from the initial state (A* with the FF estimate,
+   over the skills the goal needs, `relevance.py`). A PPA tree whose good-weather run costs
+   more is replaced by that chain when the chain withstands the regime too; on larger worlds
+   the chain is the tree.
+4. When chaining cannot resolve a conflict (the Sussman anomaly), loops, or with
    `complete=True`, conjunction-level regression (BT Expansion / OBTEA, `regression.py`)
    gives the tree; an exhausted regression proves the goal unreachable.
+
+What does not depend on the goal (h2 mutexes, the skill index, relaxed costs and relaxed
+plans from the initial state) lives in a `WorldAnalysis` (`analysis.py`), computed on first
+use and passed to later calls for other goals of the same world.
 
 Contingencies go to the left of the mission (`contingency.py`), their recoveries built by
 complete regression; the closed-loop exploration includes them.
