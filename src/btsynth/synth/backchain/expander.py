@@ -1,6 +1,6 @@
 """Backward chaining: PPA trees that are sound, complete and compact.
 
-`synthesize(task)` works in three stages:
+`synthesize(task)` works in four stages:
 
 1. Proofs of unreachability first: a goal atom that the delete relaxation cannot reach, or a
    goal that needs an h2-mutex pair, is unreachable from the initial state (NoTreeError).
