@@ -1,7 +1,7 @@
 """Robust synthesis (`generate --robust`): rounds, seconds and tree growth per shipped domain.
 
-    python benchmarks/synthesis.py --robust [--robust-from init,all] [--json FILE]
-    python benchmarks/robust_table.py [--from init,all] [--methods backchain,planner]
+    python -m benchmarks.synthesis --robust [--robust-from init,all] [--json FILE]
+    python -m benchmarks.robust_table [--from init,all] [--methods backchain,planner]
 
 Columns: problem, method, start set, rounds (extension rounds after the method's ordinary
 tree), seconds (synthesis and every verification), nodes of the ordinary tree -> nodes of the
@@ -14,8 +14,8 @@ import argparse
 import sys
 import time
 from dataclasses import dataclass
-from pathlib import Path
 
+from benchmarks.common import shipped
 from btsynth.domain.load import load_domain
 from btsynth.errors import BtsynthError
 from btsynth.synth.generate import Request
@@ -85,9 +85,6 @@ def robust_rows(problems, starts=("init",), methods=METHODS, timeout: float | No
 
 
 def main(argv: list[str] | None = None) -> int:
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    from synthesis import shipped
-
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--from", dest="starts", default="init")
     parser.add_argument("--methods", default=",".join(METHODS))

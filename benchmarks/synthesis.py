@@ -1,6 +1,6 @@
 """Backward-chaining synthesis: time and tree size for every shipped domain and scaling family.
 
-    python benchmarks/synthesis.py [--families blocksworld,gripper,logistics] [--max-size N]
+    python -m benchmarks.synthesis [--families blocksworld,gripper,logistics] [--max-size N]
                                    [--timeout S] [--repeat R] [--json FILE]
 
 Columns: problem, how the tree was built (ppa / regression chain / complete regression),
@@ -19,15 +19,14 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+from benchmarks.common import shipped
+from benchmarks.robust_table import robust_rows
+from btsynth.domain.load import load_domain
+from btsynth.errors import BtsynthError
+from btsynth.synth.backchain.expander import synthesize
+from btsynth.task.ground import ground
+from tests.support.families import BALLS_RANGE, BLOCKS_RANGE, FAMILIES, PACKAGES_RANGE, write_pair
 
-from btsynth.domain.load import load_domain  # noqa: E402
-from btsynth.errors import BtsynthError  # noqa: E402
-from btsynth.synth.backchain.expander import synthesize  # noqa: E402
-from btsynth.task.ground import ground  # noqa: E402
-from tests.support.families import BALLS_RANGE, BLOCKS_RANGE, FAMILIES, PACKAGES_RANGE, write_pair  # noqa: E402
-
-REPO = Path(__file__).resolve().parent.parent
 SIZES = {"blocksworld": BLOCKS_RANGE, "gripper": BALLS_RANGE, "logistics": PACKAGES_RANGE}
 SHORT = {"ppa": "ppa", "regression (chain from the initial state)": "regr-chain",
          "regression (complete)": "regr-complete"}
@@ -42,15 +41,6 @@ class Row:
     depth: int | None
     robust: str
     note: str = ""
-
-
-def shipped() -> list[tuple[str, tuple[str, ...]]]:
-    out = [(p.stem, (str(p),)) for p in sorted((REPO / "domains").glob("*.yaml"))]
-    for domain in sorted((REPO / "domains" / "pddl").glob("*/domain.pddl")):
-        for problem in sorted(domain.parent.glob("*.pddl")):
-            if problem.name != "domain.pddl":
-                out.append((f"{domain.parent.name}/{problem.stem}", (str(domain), str(problem))))
-    return out
 
 
 def measure(name: str, paths: tuple[str, ...], timeout: float, repeat: int) -> Row:
@@ -103,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, default=None, metavar="FILE")
     parser.add_argument("--robust", action="store_true",
                         help="also robust synthesis (generate --robust) on the shipped domains: "
-                             "rounds, seconds, tree growth (benchmarks/robust_table.py)")
+                             "rounds, seconds, tree growth (benchmarks.robust_table)")
     parser.add_argument("--robust-from", default="init", metavar="init,all")
     args = parser.parse_args(argv)
     families = [f for f in args.families.split(",") if f]
@@ -120,8 +110,6 @@ def main(argv: list[str] | None = None) -> int:
         print(_line(row), flush=True)
     rows += family_rows(families, args.max_size, args.timeout, args.repeat)
     if args.robust:
-        from robust_table import robust_rows
-
         print()
         robust = robust_rows(shipped(), tuple(args.robust_from.split(",")),
                              timeout=args.timeout, echo=lambda text: print(text, flush=True))

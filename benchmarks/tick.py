@@ -1,6 +1,6 @@
 """Tick speed: our engine vs BehaviorTree.CPP (behaviortreepy) vs py_trees, same random trees.
 
-    python benchmarks/tick.py [--sizes 10,100,500,2000] [--seconds 0.3] [--seed 1] [--repeat 3]
+    python -m benchmarks.tick [--sizes 10,100,500,2000] [--seconds 0.3] [--seed 1] [--repeat 3]
 
 Columns (ticks per second; higher is better):
   ours/script   our engine, leaves are Python callbacks returning scripted statuses

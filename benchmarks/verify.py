@@ -1,8 +1,8 @@
 """Verifier speed: configurations per second and seconds, per domain and per size.
 
-    python benchmarks/verify.py                 # shipped domains, blocksworld 4-7 --from all
-    python benchmarks/verify.py --blocks 4 5 6  # choose the blocksworld sizes
-    python benchmarks/verify.py --repeat 3      # best of 3 runs per row
+    python -m benchmarks.verify                 # shipped domains, blocksworld 4-7 --from all
+    python -m benchmarks.verify --blocks 4 5 6  # choose the blocksworld sizes
+    python -m benchmarks.verify --repeat 3      # best of 3 runs per row
 
 Trees come from backward chaining (`btsynth generate --method backchain`), the fastest
 generator, so that the table measures the verifier (compiling the tree included). `seconds`
@@ -23,17 +23,13 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
-sys.path.insert(0, str(ROOT / "benchmarks"))
-
-from btsynth.domain.load import load_domain  # noqa: E402
-from btsynth.synth.generate import Request, generate  # noqa: E402
-from btsynth.task.ground import ground  # noqa: E402
-from btsynth.task.regime import regime_for  # noqa: E402
-from btsynth.verify.verifier import verify  # noqa: E402
-from tests.support.catalogue import ALL_DOMAINS, domain_id  # noqa: E402
-from tests.support.families import blocksworld, write_pair  # noqa: E402
+from btsynth.domain.load import load_domain
+from btsynth.synth.generate import Request, generate
+from btsynth.task.ground import ground
+from btsynth.task.regime import regime_for
+from btsynth.verify.verifier import verify
+from tests.support.catalogue import ALL_DOMAINS, domain_id
+from tests.support.families import blocksworld, write_pair
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from btsynth.domain.load import load_domain
-from btsynth.domain.pddl_export import export_pddl
 from btsynth.errors import EXIT_OK
 
 
@@ -17,6 +16,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from btsynth.domain.pddl_export import export_pddl  # unified-planning: only when asked
+
     spec = load_domain(args.domain)
     for path in export_pddl(spec, args.output, inputs=tuple(args.domain)):
         print(f"wrote {path}")

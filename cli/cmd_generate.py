@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import sys
+
 from btsynth.errors import EXIT_OK, InputError
-from btsynth.synth.result import DEFAULT_MAX_NODES, Synthesis
+from btsynth.limits import MAX_TREE_NODES
 from btsynth_cli.arguments import positive_float, positive_int
 
 
@@ -20,9 +22,9 @@ def register(sub) -> None:
                    help="how the plan becomes a tree (planner method; default rldc)")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="seconds allowed for synthesis (planner calls included)")
-    p.add_argument("--max-nodes", type=positive_int, metavar="N", default=DEFAULT_MAX_NODES,
+    p.add_argument("--max-nodes", type=positive_int, metavar="N", default=MAX_TREE_NODES,
                    help=f"stop (exit 1) rather than build a tree of more than N nodes "
-                        f"(default {DEFAULT_MAX_NODES:,})")
+                        f"(default {MAX_TREE_NODES:,})")
     p.add_argument("--complete", action="store_true",
                    help="backchain: complete search; planner: also plan from every reachable "
                         "state the plan does not cover")
@@ -59,17 +61,8 @@ def _check_robust_flags(args) -> None:
                              "--robust)")
 
 
-def _run_robust(task, request) -> Synthesis:
-    import sys
-
-    from btsynth.synth.robust.loop import describe_result, describe_round, synthesize_robust
-
-    def report(r) -> None:
-        print(describe_round(task, r), file=sys.stderr, flush=True)
-
-    result = synthesize_robust(task, request, on_round=report)
-    print(describe_result(task, result), file=sys.stderr)
-    return result.synthesis
+def _progress(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
 
 
 def run(args) -> int:
@@ -88,7 +81,9 @@ def run(args) -> int:
                       start=args.start, failures=args.failures,
                       disturbances=args.disturbances, max_rounds=args.max_rounds,
                       max_nodes=args.max_nodes)
-    result = _run_robust(task, request) if args.robust else generate(task, request)
+    result = generate(task, request, progress=_progress)
+    for note in result.notes:
+        print(note, file=sys.stderr)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
     print(summary(result))
     return EXIT_OK

@@ -3,15 +3,12 @@
 from __future__ import annotations
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth.limits import MAX_TICKS
 from btsynth_cli.cmd_verify import split_paths
 
 
 def register(sub) -> None:
-    from btsynth.sim.montecarlo import (
-        DEFAULT_DISTURBANCE_PROBABILITY,
-        DEFAULT_FAILURE_PROBABILITY,
-        DEFAULT_MAX_TICKS,
-    )
+    from btsynth.sim.outcomes import DEFAULT_DISTURBANCE_PROBABILITY, DEFAULT_FAILURE_PROBABILITY
 
     p = sub.add_parser("simulate", help="Monte-Carlo runs of a tree in the symbolic world",
                        description="Tick the tree in the symbolic world with seeded random "
@@ -23,7 +20,7 @@ def register(sub) -> None:
     p.add_argument("--trace", action="store_true", help="print every tick of every run")
     p.add_argument("--engine", choices=("ours", "btcpp"), default="ours",
                    help="tick with btsynth's engine or with BehaviorTree.CPP (behaviortreepy)")
-    p.add_argument("--max-ticks", type=int, default=DEFAULT_MAX_TICKS, metavar="N",
+    p.add_argument("--max-ticks", type=int, default=MAX_TICKS, metavar="N",
                    help="a run still RUNNING after N ticks is a timeout")
     p.add_argument("--failure-probability", type=float, default=DEFAULT_FAILURE_PROBABILITY,
                    metavar="P", help="probability that an action fails, for failures the "
@@ -62,7 +59,8 @@ def format_run(run) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.sim.montecarlo import Probabilities, ProgressBar, make_engine, simulate
+    from btsynth.sim.montecarlo import ProgressBar, make_engine, simulate
+    from btsynth.sim.outcomes import Probabilities
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
 

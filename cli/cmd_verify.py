@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth_cli.arguments import positive_float
 
 
@@ -74,11 +75,11 @@ def run(args) -> int:
     from btsynth.io import write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
+    from btsynth.verify.verifier import verify
 
     domain, tree_path = split_paths(args.paths)
     limit = args.max_configurations if args.max_configurations is not None \
-        else DEFAULT_MAX_CONFIGURATIONS
+        else MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
     spec = load_domain(domain)

@@ -7,17 +7,8 @@ import pytest
 from btsynth.bt.xml import read_xml
 from btsynth.domain.load import load_domain
 from btsynth.errors import InputError
-from btsynth.sim.montecarlo import (
-    FAILED,
-    SUCCESS,
-    TIMEOUT,
-    Probabilities,
-    draw_index,
-    make_engine,
-    outcome_names,
-    outcome_weights,
-    simulate,
-)
+from btsynth.sim.montecarlo import FAILED, SUCCESS, TIMEOUT, make_engine, simulate
+from btsynth.sim.outcomes import Probabilities, draw_index, outcome_names, outcome_weights
 from btsynth.task.ground import ground
 from btsynth.task.regime import Regime, regime_for
 from tests.support.catalogue import TREES_DIR, spec_path

@@ -9,8 +9,10 @@ import pytest
 from btsynth.bt.nodes import Status
 from btsynth.bt.xml import read_xml_text
 from btsynth.errors import InputError
+from btsynth.registry import METHODS
 from btsynth.sim.tick import compile_tree
-from btsynth.synth.generate import METHODS, PlannerOptions, Request, generate, synthesize_planner
+from btsynth.synth.generate import Request, generate
+from btsynth.synth.planner.method import synthesize_planner
 from btsynth.task.regime import Regime
 from btsynth.verify.verifier import verify
 from btsynth_cli.main import main
@@ -104,14 +106,14 @@ def test_backchain_goes_through_the_table(tmp_path, capsys):
 
 def test_request_with_an_unknown_method_is_bad_input():
     task = load_task((spec_path("two_rooms"),))
-    with pytest.raises(InputError, match="--method must be one of backchain, planner"):
+    with pytest.raises(InputError, match="method must be one of backchain, planner"):
         generate(task, Request(method="magic"))
 
 
 @pytest.mark.slow
 def test_complete_planner_tree_converges_under_declared_failures_and_disturbances():
     task = load_task((PICK_PLACE,))
-    result = synthesize_planner(task, PlannerOptions(complete=True))
+    result = synthesize_planner(task, Request(method="planner", complete=True))
     details = dict(result.details)
     assert int(details["plans"]) > 1 and details["shape"] == "rldc"
     verdict = verify(task, result.tree, DECLARED)
@@ -121,7 +123,7 @@ def test_complete_planner_tree_converges_under_declared_failures_and_disturbance
 def test_single_plan_tree_does_not_withstand_disturbances():
     """The plain RLDC of one plan has dead ends once the box is moved elsewhere."""
     task = load_task((PICK_PLACE,))
-    result = synthesize_planner(task, PlannerOptions())
+    result = synthesize_planner(task, Request(method="planner"))
     assert verify(task, result.tree, Regime("init", "none", "none")).verdict == "converges"
     assert verify(task, result.tree, DECLARED).verdict == "does_not_converge"
 
@@ -129,7 +131,7 @@ def test_single_plan_tree_does_not_withstand_disturbances():
 def test_contingency_recovery_runs_first_and_the_mission_continues():
     """The battery drains while the robot carries the box: recharge, then deliver."""
     task = load_task((PICK_PLACE,))
-    tree = synthesize_planner(task, PlannerOptions()).tree
+    tree = synthesize_planner(task, Request(method="planner")).tree
     exe = compile_tree(tree, task, "none")
     battery = task.bit(next(a for a in task.atoms if a.predicate == "battery_ok"))
     holding = task.bit(next(a for a in task.atoms if a.predicate == "holding"))

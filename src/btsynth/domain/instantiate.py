@@ -13,8 +13,7 @@ from dataclasses import dataclass
 from btsynth.domain.model import EQUALITY, Atom, Literal, Parameter, Spec
 from btsynth.domain.vocabulary import Vocabulary
 from btsynth.errors import LimitReached
-
-MAX_INSTANCES = 100_000  # ground instances of one lifted skill or disturbance (bounded work)
+from btsynth.limits import MAX_INSTANCES
 
 
 @dataclass(frozen=True)

@@ -5,10 +5,10 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
+from btsynth import registry
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.model import Spec
 from btsynth.domain.names import check_name
-from btsynth.domain.pddl_loader import load_pddl
 from btsynth.domain.source import read_text
 from btsynth.domain.vocabulary import Vocabulary
 from btsynth.domain.yaml_skills import (
@@ -72,6 +72,7 @@ def _load_over_pddl(root: YNode, path: str) -> Spec:
     files = f.expect_mapping(root.at("pddl"), "pddl")
     f.check_keys(files, ("domain", "problem"), ("domain", "problem"), "pddl")
     here = Path(path).parent
+    load_pddl = registry.load(registry.READERS, "pddl", "reader")
     base = load_pddl(str(here / f.text(files.at("domain"), "pddl: domain")),
                      str(here / f.text(files.at("problem"), "pddl: problem")))
     domain = root.get("domain")

@@ -19,7 +19,7 @@ from xml.sax.saxutils import quoteattr
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.domain.model import Atom, Spec
 from btsynth.errors import InputError, ToolError
-from btsynth.sim.montecarlo import EVENT_WORDS, Draw, Probabilities, outcome_names, outcome_weights
+from btsynth.sim.outcomes import EVENT_WORDS, Draw, Probabilities, outcome_names, outcome_weights
 from btsynth.task.ground import GroundSkill, GroundTask
 from btsynth.task.regime import Regime
 

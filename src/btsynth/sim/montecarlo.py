@@ -6,7 +6,7 @@ ticks lets at most one applicable disturbance fire. Every random number comes fr
 `random.Random(seed)`, drawn in a fixed order: an action that completes with more than one
 possible outcome draws one number; after a RUNNING tick with at least one applicable
 disturbance, one number decides which (if any) fires. Two engines tick the tree — ours
-(`btsynth.sim.tick`) and BehaviorTree.CPP (`btcpp_engine.py`) — and, given the same seed,
+(`btsynth.sim.tick`) and BehaviorTree.CPP (`btsynth.sim.btcpp`) — and, given the same seed,
 draw the same numbers in the same order, so their traces are identical.
 """
 
@@ -18,32 +18,23 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
+from btsynth import registry
 from btsynth.bt.nodes import Node, Status
 from btsynth.errors import InputError
-from btsynth.task.ground import GroundDisturbance, GroundSkill, GroundTask
+from btsynth.limits import MAX_TICKS
+from btsynth.sim.outcomes import (
+    EVENT_WORDS,
+    Draw,
+    Probabilities,
+    draw_index,
+    outcome_weights,
+)
+from btsynth.sim.tick import compile_tree
+from btsynth.task.ground import GroundDisturbance, GroundTask
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import reachable_states
 
 SUCCESS, FAILED, FALSE_SUCCESS, TIMEOUT = "success", "failed", "false_success", "timeout"
-DEFAULT_FAILURE_PROBABILITY = 0.1
-DEFAULT_DISTURBANCE_PROBABILITY = 0.05
-DEFAULT_MAX_TICKS = 1000
-ANY_FAILURE = "failed_no_effect"  # the extra "failed, no effect" outcome of `--failures any`
-
-Draw = Callable[[Sequence[float]], int]
-
-
-@dataclass(frozen=True)
-class Probabilities:
-    """Defaults for outcomes and disturbances that the spec gives no probability."""
-
-    failure: float = DEFAULT_FAILURE_PROBABILITY  # shared by a skill's undeclared failures
-    disturbance: float = DEFAULT_DISTURBANCE_PROBABILITY  # per applicable disturbance, per tick
-
-    def __post_init__(self) -> None:
-        for what, p in (("failure", self.failure), ("disturbance", self.disturbance)):
-            if not 0.0 <= p <= 1.0:
-                raise InputError(f"--{what}-probability must be between 0 and 1; found {p}")
 
 
 @dataclass(frozen=True)
@@ -124,45 +115,6 @@ class Engine(Protocol):
     def session(self) -> Session: ...
 
 
-def outcome_names(skill: GroundSkill | None, failures: str) -> tuple[str, ...]:
-    """The outcomes of a ground skill under a failure regime; 0 is success."""
-    names = ["success"]
-    if skill is not None and failures != "none":
-        names += [f.name for f in skill.failures]
-    if failures == "any":
-        names.append(ANY_FAILURE)
-    return tuple(names)
-
-
-
-def outcome_weights(skill: GroundSkill | None, names: Sequence[str],
-                    probabilities: Probabilities) -> tuple[float, ...]:
-    """Probability of each named outcome: declared ones from the spec, the rest share
-    `probabilities.failure`; success gets what is left."""
-    declared = {f.name: f.probability for f in (skill.failures if skill else ())
-                if f.probability is not None}
-    undeclared = [n for n in names[1:] if n not in declared]
-    share = probabilities.failure / len(undeclared) if undeclared else 0.0
-    failures = [declared.get(n, share) for n in names[1:]]
-    success = 1.0 - sum(failures)
-    if success < -1e-9:
-        what = skill.name if skill else "an action"
-        raise InputError(f"failure probabilities of {what} add up to {sum(failures):.3f}; "
-                         f"expected at most 1")
-    return (max(success, 0.0), *failures)
-
-
-def draw_index(rng: random.Random, weights: Sequence[float]) -> int:
-    """One random number, mapped to an index by the cumulative weights."""
-    r = rng.random() * sum(weights) if sum(weights) > 1.0 else rng.random()
-    total = 0.0
-    for i, w in enumerate(weights):
-        total += w
-        if r < total:
-            return i
-    return len(weights) - 1
-
-
 def _diff(task: GroundTask, before: int, after: int) -> tuple[tuple[str, ...], tuple[str, ...]]:
     added = tuple(str(a) for a in task.true_atoms(after & ~before))
     removed = tuple(str(a) for a in task.true_atoms(before & ~after))
@@ -241,7 +193,7 @@ class ProgressBar:
 
 def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: int = 100,
              seed: int = 0, probabilities: Probabilities = Probabilities(),
-             max_ticks: int = DEFAULT_MAX_TICKS, trace: bool = False,
+             max_ticks: int = MAX_TICKS, trace: bool = False,
              progress: Callable[[int], None] | None = None) -> SimulationReport:
     """`runs` seeded runs of the engine's tree; the same seed gives the same runs."""
     if runs < 1:
@@ -271,8 +223,6 @@ class OurEngine:
 
     def __init__(self, tree: Node, task: GroundTask, regime: Regime,
                  probabilities: Probabilities = Probabilities(), source: str | None = None):
-        from btsynth.sim.tick import compile_tree
-
         self.task = task
         self.exe = compile_tree(tree, task, regime.failures, source)
         self.names = tuple(action_label(info) for info in self.exe.actions)
@@ -315,10 +265,6 @@ class _OurSession:
         self.memory = self.engine.exe.initial_memory
 
 
-EVENT_WORDS = {"start": "started", "fail_start": "failed at start",
-               "fail_complete": "failed on completion", "halt": "halted"}
-
-
 def _event_text(names, actions, event) -> str:
     kind, index = event[0], event[1]
     if kind == "complete":
@@ -328,15 +274,10 @@ def _event_text(names, actions, event) -> str:
 
 def make_engine(name: str, tree: Node, task: GroundTask, regime: Regime,
                 probabilities: Probabilities = Probabilities(), source: str | None = None):
-    """The simulation engine called `name` ("ours" or "btcpp")."""
-    if name == "ours":
-        return OurEngine(tree, task, regime, probabilities, source)
-    if name == "btcpp":
-        from btsynth.sim.btcpp import BtcppEngine
-
-        OurEngine(tree, task, regime, probabilities, source)  # same input checks, same errors
-        return BtcppEngine(tree, task, regime, probabilities)
-    raise InputError(f"--engine must be ours or btcpp; found {name!r}")
+    """The simulation engine called `name` in `registry.ENGINES` ("ours" or "btcpp")."""
+    engine = registry.load(registry.ENGINES, name, "engine")
+    ours = OurEngine(tree, task, regime, probabilities, source)  # the same input checks and
+    return ours if engine is OurEngine else engine(tree, task, regime, probabilities)  # errors
 
 
 @dataclass(frozen=True)

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from btsynth.bt.nodes import Node, size
 from btsynth.errors import LimitReached
-
-DEFAULT_MAX_NODES = 200_000  # `generate --max-nodes`: the largest tree synthesis may build
 
 
 @dataclass(frozen=True)
@@ -17,6 +15,10 @@ class Synthesis:
     seconds: float
     # e.g. (("planner", "fast-downward"), ("plan_length", "4"))
     details: tuple[tuple[str, str], ...] = field(default=())
+    notes: tuple[str, ...] = ()  # lines for the user beside the tree (robust synthesis)
+
+    def with_notes(self, *notes: str) -> Synthesis:
+        return replace(self, notes=self.notes + notes)
 
 
 def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> Node:

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from itertools import accumulate, pairwise
 
 from btsynth.bt.nodes import Node, Status
+from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
@@ -42,7 +43,6 @@ DOES_NOT_CONVERGE = "does_not_converge"
 DEAD_END = "dead_end"
 FALSE_SUCCESS = "false_success"
 LIVELOCK = "livelock"
-DEFAULT_MAX_CONFIGURATIONS = 5_000_000
 _LASSO_LIMIT = 200
 
 
@@ -135,7 +135,7 @@ def regime_space(task: GroundTask, regime: Regime, max_states: int | None = None
 
 
 def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
-           max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+           max_configurations: int = MAX_CONFIGURATIONS,
            source: str | None = None, timeout: float | None = None) -> Verification:
     """Prove that `tree` converges in `task` under `regime`, or find the shortest violation.
 
@@ -148,7 +148,7 @@ def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
-                      max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                      max_configurations: int = MAX_CONFIGURATIONS,
                       began: float | None = None,
                       timeout: float | None = None) -> Verification:
     """`verify` for an already compiled tree (anything with the `compile_tree` interface).

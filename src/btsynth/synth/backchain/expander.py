@@ -29,6 +29,7 @@ from functools import partial
 
 from btsynth.bt.nodes import depth, size
 from btsynth.errors import InputError, LimitReached, NoTreeError
+from btsynth.limits import MAX_SEARCH_NODES
 from btsynth.synth.backchain import ppa_tree, regression
 from btsynth.synth.backchain.contingency import (
     Policy,
@@ -69,7 +70,6 @@ from btsynth.synth.backchain.reachability import (
 from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
 
-DEFAULT_MAX_NODES = 500_000
 RECOVERABILITY_STATES = 20_000  # exact search size for deciding that a state is unrecoverable
 DISTURBANCE_REGIMES = ("none", "declared")
 UNREACHABLE = "goal unreachable from the initial state (proven)"
@@ -361,7 +361,7 @@ def _check_regime(regime: Regime) -> None:
                          f"found {regime.disturbances!r}")
 
 
-def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEFAULT_MAX_NODES,
+def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = MAX_SEARCH_NODES,
                timeout: float | None = None, failures: str | None = None,
                disturbances: str | None = None) -> Synthesis:
     """A backward-chained tree that reaches the goal from the initial state.

@@ -247,3 +247,17 @@ def parallel_tree(task: GroundTask, goal_literals: Sequence[Literal], goal: Mask
     action before the next layer starts.
     """
     return chain_tree(task, goal_literals, parallel_steps(steps, goal))
+
+
+# -- the shapes of `registry.SHAPES`: (task, goal, goal mask, plans) -> the mission's tree
+
+def sequence_shape(task: GroundTask, goal_literals: Sequence[Literal], goal: Mask,
+                   plans: Sequence[Sequence[GroundSkill]]) -> Node:
+    """The good-weather baseline: the first plan as a plain Sequence."""
+    return sequence_tree(task, plans[0])
+
+
+def parallel_shape(task: GroundTask, goal_literals: Sequence[Literal], goal: Mask,
+                   plans: Sequence[Sequence[GroundSkill]]) -> Node:
+    """The first plan's layers of independent actions under Parallel nodes, RLDC-guarded."""
+    return parallel_tree(task, goal_literals, goal, plans[0])

@@ -23,9 +23,10 @@ from dataclasses import dataclass, replace
 
 from btsynth.bt.nodes import Node, control
 from btsynth.errors import InputError
+from btsynth.limits import MAX_SEARCH_NODES
 from btsynth.synth import idioms as build
 from btsynth.synth.backchain import regression
-from btsynth.synth.backchain.expander import DEFAULT_MAX_NODES, synthesize
+from btsynth.synth.backchain.expander import synthesize
 from btsynth.synth.backchain.literals import conjunction_node
 from btsynth.synth.backchain.reachability import Budget, Mutexes, mutexes
 from btsynth.synth.result import Synthesis
@@ -62,7 +63,7 @@ def begin(task: GroundTask, request, regime) -> BackchainState:
     base = synthesize(task, complete=request.complete, timeout=request.timeout,
                       failures=regime.failures, disturbances=regime.disturbances)
     return BackchainState(base, regime.failures, mutexes(task),
-                          Budget(DEFAULT_MAX_NODES, request.timeout))
+                          Budget(MAX_SEARCH_NODES, request.timeout))
 
 
 def _split(task: GroundTask, tree: Node) -> tuple[Node, tuple[Node, ...]]:

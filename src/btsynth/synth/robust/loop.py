@@ -1,7 +1,7 @@
 """Counterexample-guided robust synthesis (DESIGN §5, §6): trees that converge under every
 declared failure and disturbance, from every recoverable state they can lead to.
 
-The loop, for either method (`ROBUST_METHODS`):
+The loop, for either method (`registry.ROBUST_METHODS`):
 
 1. round 0: the method's ordinary tree;
 2. verify it under the requested regime (`btsynth.verify.verifier`); it converges: done;
@@ -22,25 +22,18 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
+from btsynth import registry
 from btsynth.bt.nodes import Node, size
 from btsynth.errors import InputError, LimitReached, NotCovered
+from btsynth.limits import MAX_CONFIGURATIONS, MAX_ROUNDS
 from btsynth.synth.result import Synthesis, within_size
-from btsynth.synth.robust import backchain as robust_backchain
-from btsynth.synth.robust import planner as robust_planner
 from btsynth.synth.robust.records import Growth, Left, RobustMethod
 from btsynth.synth.robust.uncovered import Situations, find_situations
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
-from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
+from btsynth.verify.verifier import Verification, verify
 
-DEFAULT_MAX_ROUNDS = 20
 EXAMPLES = 5  # uncovered worlds named in a round line or an error message
-
-ROBUST_METHODS: dict[str, RobustMethod] = {
-    "backchain": robust_backchain.METHOD,
-    "planner": robust_planner.METHOD,
-}
-
 
 @dataclass(frozen=True)
 class Round:
@@ -212,7 +205,7 @@ def _run(loop: _Loop, state) -> tuple[object, Node, tuple[Round, ...], Verificat
 
 def synthesize_robust(task: GroundTask, request,
                       on_round: Callable[[Round], None] | None = None,
-                      max_configurations: int = DEFAULT_MAX_CONFIGURATIONS) -> RobustResult:
+                      max_configurations: int = MAX_CONFIGURATIONS) -> RobustResult:
     """A tree for `request.method` that the verifier proves convergent under the request's
     regime (`request_regime`), grown round by round from the method's ordinary tree.
 
@@ -220,11 +213,8 @@ def synthesize_robust(task: GroundTask, request,
     or LimitReached (`request.max_rounds`, `request.timeout`, verifier configurations), both
     exit 1; the method's own errors (NoTreeError, ToolError, InputError) pass through.
     """
-    method = ROBUST_METHODS.get(request.method)
-    if method is None:
-        raise InputError(f"--method must be one of {', '.join(ROBUST_METHODS)}, found "
-                         f"'{request.method}'")
-    max_rounds = DEFAULT_MAX_ROUNDS if request.max_rounds is None else request.max_rounds
+    method: RobustMethod = registry.load(registry.ROBUST_METHODS, request.method, "method")
+    max_rounds = MAX_ROUNDS if request.max_rounds is None else request.max_rounds
     if max_rounds < 0:
         raise InputError(f"--max-rounds must be 0 or more; found {max_rounds}")
     began = time.perf_counter()

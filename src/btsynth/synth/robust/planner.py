@@ -1,14 +1,14 @@
 """Robust synthesis, planner method: one more planner call from every uncovered state.
 
-The tree is the planner method's chained RLDC (`generate.planner_tree`): the mission's plans
-and, per contingency, the plans of its recovery. Round 0 builds exactly what
-`generate --method planner` builds. Each later round takes the world states the tree does
-not converge from and sorts them by the branch of the tree that is in charge there: the first
-contingency whose trigger holds and whose `achieve` does not (its recovery runs), else the
-mission. For each branch, `generate.cover` plans from every such state that no guard of the
-branch covers yet (a guard added earlier in the same round counts), and the new plans are
-merged into the branch's RLDC by rank: steps nearer to their goal come first, and a step
-already in the chain is not repeated.
+The tree is the planner method's chained RLDC (`planner.method.planner_tree`): the mission's
+plans and, per contingency, the plans of its recovery. Round 0 builds exactly what the planner
+method builds, from the same parts (`planner.method.first_round`). Each later round takes the
+world states the tree does not converge from and sorts them by the branch of the tree that is
+in charge there: the first contingency whose trigger holds and whose `achieve` does not (its
+recovery runs), else the mission. For each branch, `planner.method.cover` plans from every
+such state that no guard of the branch covers yet (a guard added earlier in the same round
+counts), and the new plans are merged into the branch's RLDC by rank: steps nearer to their
+goal come first, and a step already in the chain is not repeated.
 """
 
 from __future__ import annotations
@@ -18,9 +18,10 @@ from dataclasses import dataclass, replace
 from btsynth.bt.nodes import Node
 from btsynth.domain.model import Literal
 from btsynth.errors import InputError
-from btsynth.synth import generate as gen
+from btsynth.synth.planner import method as gen
 from btsynth.synth.planner import rldc
 from btsynth.synth.planner import up_planner as planners
+from btsynth.synth.request import Request
 from btsynth.synth.robust.records import Growth, Left, RobustMethod
 from btsynth.synth.robust.uncovered import Situations
 from btsynth.task.ground import GroundTask
@@ -28,7 +29,7 @@ from btsynth.task.ground import GroundTask
 
 @dataclass(frozen=True)
 class PlannerState:
-    options: gen.PlannerOptions
+    engine: str
     deadline: gen.Deadline
     mission: tuple[tuple, ...]  # plans to the goal, each a tuple of GroundSkill
     recoveries: tuple[tuple[str, gen.Covering, tuple[int, ...]], ...]  # per spec contingency
@@ -39,43 +40,24 @@ class PlannerState:
         return {name: (covering, starts) for name, covering, starts in self.recoveries}
 
 
-def _options(request) -> gen.PlannerOptions:
-    shape = request.shape or "rldc"
-    if shape != "rldc":
-        raise InputError(f"--robust with --method planner needs --shape rldc (found --shape "
-                         f"{shape}): only an RLDC can take in plans from more states")
-    return gen.PlannerOptions(engine=request.engine or planners.DEFAULT_ENGINE, shape=shape,
-                              timeout=request.timeout, complete=request.complete)
-
-
-def begin(task: GroundTask, request, regime) -> PlannerState:
+def begin(task: GroundTask, request: Request, regime) -> PlannerState:
     """Round 0: the planner method's own tree (one plan, its neighbourhood's recoveries, the
     mission planned on from where they end; with `complete`, every reachable state)."""
     del regime  # round 0 is the plain planner method; the loop brings in the regime
-    options = _options(request)
-    deadline = gen.Deadline.after(options.timeout)
-    first = planners.plan(task, engine=options.engine, timeout=deadline.left(options.engine))
-    plans: tuple[tuple, ...] = (first.steps,)
-    calls = 1
-    states = gen.covered_states(task) if options.complete else gen.neighbourhood(task, first.steps)
-    if options.complete:
-        mission = gen.cover(task, task.spec.goal, states, plans, options, deadline)
-        plans, calls = mission.plans, calls + mission.planner_calls
-    table = gen.contingency_recoveries(task, options, deadline, states) \
-        if task.contingencies else {}
-    if table:
-        achieve = {c.name: tuple(c.achieve) for c in task.spec.contingencies}
-        ends = sorted({e for name, (covering, starts) in table.items()
-                       for e in gen.recovery_ends(task, achieve[name], covering, starts)})
-        mission = gen.cover(task, task.spec.goal, ends, plans, options, deadline)
-        plans, calls = mission.plans, calls + mission.planner_calls
-        calls += sum(covering.planner_calls for covering, _ in table.values())
-    recoveries = tuple((c.name,) + table[c.name] for c in task.spec.contingencies if table)
-    return PlannerState(options, deadline, plans, recoveries, calls, first)
+    if request.planner_shape != "rldc":
+        raise InputError(f"--robust with --method planner needs --shape rldc (found --shape "
+                         f"{request.planner_shape}): only an RLDC can take in plans from "
+                         "more states")
+    deadline = gen.Deadline.after(request.timeout)
+    parts = gen.first_round(task, request, deadline)
+    recoveries = tuple((c.name,) + parts.recoveries[c.name] for c in task.spec.contingencies
+                       if parts.recoveries)
+    return PlannerState(request.planner, deadline, parts.mission, recoveries,
+                        parts.planner_calls, parts.first)
 
 
 def tree(task: GroundTask, state: PlannerState) -> Node:
-    return gen.planner_tree(task, state.options, state.mission, state.recovery_table())
+    return gen.planner_tree(task, "rldc", state.mission, state.recovery_table())
 
 
 def _in_charge(task: GroundTask, world: int) -> str | None:
@@ -103,14 +85,14 @@ def _cover_branch(task: GroundTask, state: PlannerState, target: tuple[Literal, 
                   plans: tuple[tuple, ...], worlds: tuple[int, ...], what: str):
     """(new plans, planner calls, what is left uncovered and why) for one branch."""
     guarded_before = {w for w in worlds if _guarded(task, target, plans, w)}
-    covering = gen.cover(task, target, worlds, plans, state.options, state.deadline)
+    covering = gen.cover(task, target, worlds, plans, state.engine, state.deadline)
     left = []
     for w in worlds:
         if w in guarded_before:
             left.append(Left(w, f"a step of the {what} is already guarded there, yet the run "
                                 f"from it does not converge (more plans cannot change that)"))
         elif not _guarded(task, target, covering.plans, w):
-            left.append(Left(w, f"planner {state.options.engine} found no plan from it to "
+            left.append(Left(w, f"planner {state.engine} found no plan from it to "
                                 f"{', '.join(map(str, target)) or 'true'}"))
     return covering, tuple(left)
 
@@ -147,7 +129,7 @@ def extend(task: GroundTask, state: PlannerState, situations: Situations) -> Gro
 
 
 def details(state: PlannerState) -> tuple[tuple[str, str], ...]:
-    return (("planner", state.options.engine), ("shape", state.options.shape),
+    return (("planner", state.engine), ("shape", "rldc"),
             ("plan", "; ".join(s.name for s in state.first.steps)),
             ("plan_length", str(len(state.first.steps))), ("plans", str(len(state.mission))),
             ("planner_calls", str(state.planner_calls)),

@@ -25,12 +25,13 @@ from collections import deque
 from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node, Status
+from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import Recoverability
 from btsynth.verify.explore import ConfigGraph, explore
-from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, regime_space, start_worlds
+from btsynth.verify.verifier import regime_space, start_worlds
 
 
 @dataclass(frozen=True)
@@ -100,7 +101,7 @@ def _terminal_sources(task: GroundTask, graph: ConfigGraph, recoverable: Recover
 
 
 def find_situations(task: GroundTask, tree: Node, regime: Regime,
-                    max_configurations: int = DEFAULT_MAX_CONFIGURATIONS) -> Situations:
+                    max_configurations: int = MAX_CONFIGURATIONS) -> Situations:
     """Every recoverable situation of the closed loop from which `tree` does not converge."""
     exe = compile_tree(tree, task, regime.failures)
     if regime.start == "all":

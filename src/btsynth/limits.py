@@ -1,0 +1,16 @@
+"""Every default limit, in one place, under a name that says what it counts.
+
+Each one can be changed where it applies (a function argument, and a command-line option of
+the command that hits it); the library's LimitReached errors carry the limit's name here,
+which the command line translates to its option (docs/design.md §8).
+"""
+
+from __future__ import annotations
+
+MAX_TREE_NODES = 200_000  # nodes of a synthesized tree
+MAX_SEARCH_NODES = 500_000  # search nodes backward chaining may expand
+MAX_CONFIGURATIONS = 5_000_000  # (world, tree memory) configurations the verifier explores
+MAX_ROUNDS = 20  # rounds of robust synthesis after the method's own tree
+MAX_TICKS = 1000  # ticks of one simulated run
+MAX_COVERED_STATES = 100_000  # reachable world states the planner method covers with plans
+MAX_INSTANCES = 100_000  # ground instances of one lifted skill or disturbance

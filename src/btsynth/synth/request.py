@@ -1,0 +1,39 @@
+"""The one option record of the synthesis layer: everything `generate` may be asked.
+
+Each method reads the fields that apply to it; the command line fills them from its flags.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from btsynth.limits import MAX_TREE_NODES
+
+DEFAULT_PLANNER = "fast-downward"  # the unified-planning OneshotPlanner engine used by default
+DEFAULT_SHAPE = "rldc"
+
+
+@dataclass(frozen=True)
+class Request:
+    """What to synthesize and how; None: the method's default."""
+
+    method: str = "backchain"
+    engine: str | None = None  # planner method: the unified-planning engine
+    shape: str | None = None  # planner method: `registry.SHAPES`
+    timeout: float | None = None  # seconds for the whole synthesis, planner calls included
+    complete: bool = False
+    # robust synthesis (`btsynth.synth.robust.loop`): verify, cover what does not converge, repeat
+    robust: bool = False
+    start: str | None = None  # regime; None: the spec's `verify:` block, else the defaults
+    failures: str | None = None
+    disturbances: str | None = None
+    max_rounds: int | None = None  # None: limits.MAX_ROUNDS
+    max_nodes: int | None = MAX_TREE_NODES  # the largest tree any method may build
+
+    @property
+    def planner(self) -> str:
+        return self.engine or DEFAULT_PLANNER
+
+    @property
+    def planner_shape(self) -> str:
+        return self.shape or DEFAULT_SHAPE

@@ -1,0 +1,43 @@
+"""unified-planning (and the planners behind it) is imported only by the commands that use
+it: reading PDDL, `--method planner`, `export-pddl` (`btsynth.registry`)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from tests.support.catalogue import REPO, spec_path
+
+
+def _imported(args: list[str], cwd) -> set[str]:
+    """The modules the command line imports, run as `python -m btsynth_cli ARGS`."""
+    run = subprocess.run([sys.executable, "-m", "btsynth_cli", *args], capture_output=True,
+                         text=True, cwd=cwd, env={**os.environ, "PYTHONPROFILEIMPORTTIME": "1"})
+    assert run.returncode == 0, run.stderr[-2000:]
+    return {line.rsplit("|", 1)[1].strip() for line in run.stderr.splitlines()
+            if line.startswith("import time:") and line.count("|") == 2}
+
+
+def test_help_does_not_import_unified_planning(tmp_path):
+    modules = _imported(["--help"], tmp_path)
+    assert "btsynth_cli.main" in modules
+    assert "unified_planning" not in modules
+
+
+@pytest.mark.parametrize("command", ["validate", "generate"])
+def test_yaml_and_backchain_do_not_import_unified_planning(tmp_path, command):
+    extra = ["--method", "backchain", "-o", str(tmp_path / "t.xml")] if command == "generate" \
+        else []
+    modules = _imported([command, str(spec_path("two_rooms")), *extra], tmp_path)
+    assert "btsynth.domain.yaml_tree" in modules  # the YAML reader ran
+    assert "unified_planning" not in modules
+
+
+def test_reading_pddl_imports_unified_planning(tmp_path):
+    pddl = REPO / "domains" / "pddl" / "blocksworld"
+    modules = _imported(["validate", str(pddl / "domain.pddl"), str(pddl / "sussman.pddl")],
+                        tmp_path)
+    assert "unified_planning" in modules
