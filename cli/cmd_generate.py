@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+import time
 
 from btsynth.errors import EXIT_OK, InputError
 from btsynth.limits import MAX_TREE_NODES
@@ -44,7 +45,8 @@ def register(sub) -> None:
                              "verify: block, else declared)")
     robust.add_argument("--max-rounds", type=int, metavar="N", default=None,
                         help="robust: extension rounds allowed (default 20)")
-    p.add_argument("-o", "--output", required=True, metavar="TREE.xml")
+    p.add_argument("-o", "--output", required=True, metavar="TREE.xml",
+                   help="the tree to write; - writes it to standard output")
     p.set_defaults(run=run)
 
 
@@ -65,25 +67,34 @@ def _progress(line: str) -> None:
     print(line, file=sys.stderr, flush=True)
 
 
+def _seconds_left(timeout: float | None, started: float) -> float | None:
+    """What reading and grounding the domain left of the command's budget (at least a
+    millisecond: a spent budget is the synthesis' limit to report)."""
+    return None if timeout is None else max(timeout - (time.monotonic() - started), 0.001)
+
+
 def run(args) -> int:
     from btsynth.bt.xml import write_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output, write_atomic
-    from btsynth.synth.generate import Request, generate, summary
+    from btsynth.io import STDIO, check_output, write_atomic
+    from btsynth.synth.generate import Request, generate, notes, summary
     from btsynth.task.ground import ground
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
     _check_robust_flags(args)
-    refuse_input_as_output(args.output, tuple(args.domain))
+    check_output(args.output, tuple(args.domain))
     spec = load_domain(args.domain)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
-                      timeout=args.timeout, complete=args.complete, robust=args.robust,
-                      start=args.start, failures=args.failures,
+                      timeout=_seconds_left(args.timeout, started), complete=args.complete,
+                      robust=args.robust, start=args.start, failures=args.failures,
                       disturbances=args.disturbances, max_rounds=args.max_rounds,
                       max_nodes=args.max_nodes)
     result = generate(task, request, progress=_progress)
-    for note in result.notes:
-        print(note, file=sys.stderr)
+    for line in result.report:
+        print(line, file=sys.stderr)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
-    print(summary(result))
+    print(summary(result), file=sys.stderr if args.output == STDIO else sys.stdout)
+    for note in notes(task):
+        print(f"btsynth: note: {note}", file=sys.stderr)
     return EXIT_OK

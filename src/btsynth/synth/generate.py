@@ -12,12 +12,13 @@ from collections.abc import Callable
 
 from btsynth import registry
 from btsynth.bt.nodes import depth, size
+from btsynth.synth.backchain.contingency import never_triggered
 from btsynth.synth.request import Request
 from btsynth.synth.result import Synthesis, within_size
 from btsynth.synth.robust.loop import describe_result, describe_round, synthesize_robust
 from btsynth.task.ground import GroundTask
 
-__all__ = ["Request", "generate", "summary"]
+__all__ = ["Request", "generate", "notes", "summary"]
 
 
 def generate(task: GroundTask, request: Request = Request(),
@@ -25,7 +26,7 @@ def generate(task: GroundTask, request: Request = Request(),
     """Synthesize a tree for the task with the requested method.
 
     With `request.robust`, each round's line goes to `progress` as it happens, and the
-    closing lines (what was proven, unrecoverable states met) are the result's `notes`."""
+    closing lines (what was proven, unrecoverable states met) are the result's `report`."""
     method = registry.load(registry.METHODS, request.method, "method")
     if request.robust:
         def on_round(r) -> None:
@@ -33,10 +34,16 @@ def generate(task: GroundTask, request: Request = Request(),
                 progress(describe_round(task, r))
 
         robust = synthesize_robust(task, request, on_round=on_round)
-        return robust.synthesis.with_notes(describe_result(task, robust))
+        return robust.synthesis.with_report(describe_result(task, robust))
     result = method(task, request)
     within_size(result.tree, request.max_nodes)
     return result
+
+
+def notes(task: GroundTask) -> tuple[str, ...]:
+    """What a user should know about a tree synthesized for `task`, beyond its summary."""
+    return tuple(f"contingency '{name}' never triggers (its condition can never hold): the "
+                 f"tree has no branch for it" for name in never_triggered(task))
 
 
 def summary(result: Synthesis) -> str:

@@ -15,10 +15,10 @@ class Synthesis:
     seconds: float
     # e.g. (("planner", "fast-downward"), ("plan_length", "4"))
     details: tuple[tuple[str, str], ...] = field(default=())
-    notes: tuple[str, ...] = ()  # lines for the user beside the tree (robust synthesis)
+    report: tuple[str, ...] = ()  # lines for the user after the tree (robust synthesis)
 
-    def with_notes(self, *notes: str) -> Synthesis:
-        return replace(self, notes=self.notes + notes)
+    def with_report(self, *lines: str) -> Synthesis:
+        return replace(self, report=self.report + lines)
 
 
 def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> Node:
