@@ -4,7 +4,7 @@
 
 Columns (ticks per second; higher is better):
   ours/script   our engine, leaves are Python callbacks returning scripted statuses
-  ours/world    our engine, leaves are world-model bit tests and actions (DESIGN §5)
+  ours/world    our engine, leaves are world-model bit tests and actions (docs/design.md §5)
   btcpp/script  BehaviorTree.CPP through behaviortreepy, the same Python leaf callbacks
   py_trees      py_trees, the nearest equivalent node kinds, scripted leaves
   ours/builtin  our engine, tree whose leaves are only AlwaysSuccess/AlwaysFailure

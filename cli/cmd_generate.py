@@ -7,6 +7,7 @@ import time
 
 from btsynth.errors import EXIT_OK, InputError
 from btsynth.limits import MAX_TREE_NODES
+from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
 from btsynth_cli.arguments import positive_float, positive_int
 
 
@@ -34,13 +35,13 @@ def register(sub) -> None:
         "converge from, and repeat until the verifier proves it convergent")
     robust.add_argument("--robust", action="store_true",
                         help="counterexample-guided: verify, extend, verify again")
-    robust.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+    robust.add_argument("--from", dest="start", choices=STARTS, default=None,
                         help="robust: start from the initial state, or from every reachable "
                              "state (default: the domain's verify: block, else init)")
-    robust.add_argument("--failures", choices=("none", "declared", "any"), default=None,
+    robust.add_argument("--failures", choices=FAILURES, default=None,
                         help="robust: skill outcomes to withstand (default: the domain's "
                              "verify: block, else declared)")
-    robust.add_argument("--disturbances", choices=("none", "declared"), default=None,
+    robust.add_argument("--disturbances", choices=DISTURBANCES, default=None,
                         help="robust: disturbances to withstand (default: the domain's "
                              "verify: block, else declared)")
     robust.add_argument("--max-rounds", type=int, metavar="N", default=None,

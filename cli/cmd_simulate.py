@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_TICKS
+from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
 from btsynth_cli.cmd_verify import split_paths
 
 
@@ -28,11 +29,11 @@ def register(sub) -> None:
     p.add_argument("--disturbance-probability", type=float,
                    default=DEFAULT_DISTURBANCE_PROBABILITY, metavar="P",
                    help="per tick, per applicable disturbance without a spec probability")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+    p.add_argument("--from", dest="start", choices=STARTS, default=None,
                    help="start every run from the initial state (default) or a random "
                         "reachable state")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default=None)
-    p.add_argument("--disturbances", choices=("none", "declared"), default=None)
+    p.add_argument("--failures", choices=FAILURES, default=None)
+    p.add_argument("--disturbances", choices=DISTURBANCES, default=None)
     p.add_argument("--btlog", metavar="FILE", default=None,
                    help="re-enact the first failed run (else the first run) in "
                         "BehaviorTree.CPP and save it as a Groot2 replay file")

@@ -7,6 +7,7 @@ import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_CONFIGURATIONS
+from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
 from btsynth_cli.arguments import positive_float
 
 
@@ -17,11 +18,11 @@ def register(sub) -> None:
                                    "converges to the goal.")
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+    p.add_argument("--from", dest="start", choices=STARTS, default=None,
                    help="start from the initial state (default) or every reachable state")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default=None,
+    p.add_argument("--failures", choices=FAILURES, default=None,
                    help="which skill failures can happen (default: declared)")
-    p.add_argument("--disturbances", choices=("none", "declared"), default=None,
+    p.add_argument("--disturbances", choices=DISTURBANCES, default=None,
                    help="whether declared disturbances fire between ticks (default: declared)")
     p.add_argument("--json", metavar="FILE", default=None, help="also write the result as JSON")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,

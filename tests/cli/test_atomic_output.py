@@ -1,5 +1,6 @@
-"""Atomic output (DESIGN §8): an interrupted write leaves the old file intact, an output that
-is also an input is refused, and a failing command leaves no output file behind."""
+"""Atomic output (docs/design.md §8): an interrupted write leaves the old file intact, an
+output that is also an input is refused, and a failing command leaves no output file
+behind."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Deterministic output (DESIGN §7, §8): the same input gives byte-identical trees, PDDL and
+"""Deterministic output (docs/design.md §7, §8): the same input gives byte-identical trees, PDDL and
 JSON (timings aside) across runs and across Python hash seeds."""
 
 from __future__ import annotations

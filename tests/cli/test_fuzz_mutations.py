@@ -4,7 +4,7 @@
 random edits (delete, duplicate or swap lines, flip a character, truncate, insert a token
 from `tokens`, change a line's indentation, give a `key: value` line another value).
 `random_bytes()` draws arbitrary bytes, with a bias towards almost-text.
-`check_input_error(error, files)` asserts the `file:line: message` contract of DESIGN §8
+`check_input_error(error, files)` asserts the `file:line: message` contract of docs/design.md §8
 against the texts of the files involved; `read_or_refuse(read, files, reader)` asserts that a
 reader either reads the files or refuses them that way, with no other exception escaping.
 

@@ -1,4 +1,4 @@
-"""Bounded work (DESIGN §8): synthesis and verification stop at their limits with exit 1
+"""Bounded work (docs/design.md §8): synthesis and verification stop at their limits with exit 1
 ("limit reached", with the figures reached) and leave no output file; the verifier's memory
 per stored configuration stays small.
 

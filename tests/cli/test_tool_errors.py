@@ -1,4 +1,4 @@
-"""Planner trouble (DESIGN §8): an engine that crashes, hangs, raises, answers garbage or an
+"""Planner trouble (docs/design.md §8): an engine that crashes, hangs, raises, answers garbage or an
 invalid plan is a ToolError (exit 3) that quotes what the engine said; no tree is written.
 
 The fake engines below are registered in unified-planning's factory under `btsynth-fake-*`

@@ -1,5 +1,5 @@
 """Fuzzing the YAML spec reader: every mutated shipped spec, and random bytes, either loads
-and grounds, or is refused with an InputError `file:line: message` (DESIGN §8)."""
+and grounds, or is refused with an InputError `file:line: message` (docs/design.md §8)."""
 
 from __future__ import annotations
 

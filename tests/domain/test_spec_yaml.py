@@ -1,4 +1,4 @@
-"""The YAML spec loader: the whole language of DESIGN §2."""
+"""The YAML spec loader: the whole language of docs/design.md §3."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The world-model binding (DESIGN §5): conditions, durations, outcomes, halting, errors."""
+"""The world-model binding (docs/design.md §5): conditions, durations, outcomes, halting, errors."""
 
 from __future__ import annotations
 

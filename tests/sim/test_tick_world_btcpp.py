@@ -1,7 +1,8 @@
 """The world binding against BehaviorTree.CPP running the same world model in Python leaves.
 
-The BT.CPP side gets an independent, plain implementation of DESIGN §5 (this file); both must
-give the same statuses, events and world states, tick by tick, for the same outcome choices.
+The BT.CPP side gets an independent, plain implementation of docs/design.md §5 (this file);
+both must give the same statuses, events and world states, tick by tick, for the same
+outcome choices.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ def world_tree(rng: random.Random, size: int) -> Node:
 
 
 class PlainWorld:
-    """DESIGN §5 written out directly, for BT.CPP's leaves."""
+    """docs/design.md §5 written out directly, for BT.CPP's leaves."""
 
     def __init__(self, tree: Node, world: int, choose, failures: str):
         self.world = world

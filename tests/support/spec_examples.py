@@ -3,7 +3,7 @@ import dataclasses
 
 from btsynth.domain.model import Spec
 
-# DESIGN §2's example, exactly as written there.
+# docs/design.md §3's example, exactly as written there.
 DESIGN_EXAMPLE = """\
 domain: pick_and_place
 types: [location, object]            # optional: `subtype: parent` maps are allowed too

@@ -1,4 +1,4 @@
-"""`btsynth check`: the CI gate for a directory of checked-in trees (DESIGN §8).
+"""`btsynth check`: the CI gate for a directory of checked-in trees (docs/design.md §8).
 
 A directory under check holds a manifest, `manifest.yaml`, that says where every file in it
 comes from and how each tree must be verified:
@@ -51,6 +51,7 @@ from pathlib import Path
 
 import yaml
 
+from btsynth import registry
 from btsynth.app.compare import Recipe, as_markdown, compare, synthesize
 from btsynth.bt.render import svg_text
 from btsynth.bt.xml import read_xml, write_xml
@@ -59,23 +60,18 @@ from btsynth.domain.source import read_text
 from btsynth.errors import InputError, LimitReached, NoTreeError
 from btsynth.io import check_output, write_atomic
 from btsynth.task.ground import GroundTask, ground
-from btsynth.task.regime import Regime, regime_for
+from btsynth.task.regime import SETTINGS, Regime, regime_for
+from btsynth.task.regime import weakenings as regime_weakenings
 from btsynth.verify.verifier import CONVERGES, Verification, verify
 
 MANIFEST_NAME = "manifest.yaml"
 DEFAULT_RUNS = 200
 DEFAULT_SEED = 1
 
-# How strong each regime setting is: a larger rank checks more runs.
-START_RANK = {"init": 0, "all": 1}
-FAILURES_RANK = {"none": 0, "declared": 1, "any": 2}
-DISTURBANCES_RANK = {"none": 0, "declared": 1}
-REGIME_RANKS = (("start", START_RANK), ("failures", FAILURES_RANK),
-                ("disturbances", DISTURBANCES_RANK))
 VERIFY_KEYS = {"from": "start", "failures": "failures", "disturbances": "disturbances"}
 
-METHODS = ("backchain", "planner")
-SHAPES = ("rldc", "sequence", "parallel")
+METHODS = tuple(registry.METHODS)
+SHAPES = tuple(registry.SHAPES)
 
 
 # --------------------------------------------------------------------------- the manifest
@@ -208,9 +204,9 @@ def _read_recipe(reader: _Reader, node: yaml.Node) -> Recipe:
 
 def _read_verify(reader: _Reader, node: yaml.Node) -> tuple[tuple[str, str], ...]:
     items = reader.mapping(node, "verify", tuple(VERIFY_KEYS))
-    ranks = dict(REGIME_RANKS)
+    values = dict(SETTINGS)
     return tuple((VERIFY_KEYS[key], reader.choice(value, f"verify.{key}",
-                                                  tuple(ranks[VERIFY_KEYS[key]])))
+                                                  values[VERIFY_KEYS[key]]))
                  for key, value in items.items())
 
 
@@ -376,9 +372,8 @@ def weakenings(regime: Regime, domain: Regime) -> tuple[str, ...]:
 
     E.g. 'disturbances none < declared'."""
     names = {attribute: key for key, attribute in VERIFY_KEYS.items()}
-    return tuple(f"{names[key]} {getattr(regime, key)} < {getattr(domain, key)}"
-                 for key, ranks in REGIME_RANKS
-                 if ranks[getattr(regime, key)] < ranks[getattr(domain, key)])
+    return tuple(f"{names[setting]} {weaker} < {stronger}"
+                 for setting, weaker, stronger in regime_weakenings(regime, domain))
 
 
 # --------------------------------------------------------------------------- diffs

@@ -1,11 +1,11 @@
-"""The one implementation of BehaviorTree.CPP v4 control-node semantics (DESIGN §4).
+"""The one implementation of BehaviorTree.CPP v4 control-node semantics (docs/design.md §4).
 
 A tree is compiled once into generated Python functions (`codegen`), one per node, over a
 memory of int slots: one slot per stateful node (numbered in pre-order), 0 when fresh. Bit
 0 of a slot is "this node's status is RUNNING"; the higher bits hold the node's own state
 (current child, Parallel results, retry count, action progress). Small trees keep a dense
 memory, large ones a sparse one (`codegen.MemoryLayout`). Leaves come from a *binding*
-(scripted statuses for the differential test, or the world model of DESIGN §5), so every
+(scripted statuses for the differential test, or the world model of docs/design.md §5), so every
 binding runs the same control code.
 
 Semantics follow BehaviorTree.CPP 4.x, checked against the real engine (behaviortreepy):
@@ -45,7 +45,7 @@ from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.errors import InputError, LimitReached
 
-RUNNING, SUCCESS, FAILURE = 1, 2, 3
+RUNNING, SUCCESS, FAILURE = int(Status.RUNNING), int(Status.SUCCESS), int(Status.FAILURE)
 _STATUSES = tuple(Status)  # int status -> Status
 
 TickFn = Callable[[Any, Any], int]  # (mutable memory, context) -> status

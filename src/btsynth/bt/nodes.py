@@ -1,4 +1,4 @@
-"""The immutable behavior-tree node model (DESIGN §4).
+"""The immutable behavior-tree node model (docs/design.md §4).
 
 One `Node` class for every kind. `kind` is the BehaviorTree.CPP node ID: a built-in
 ("Sequence", "ReactiveFallback", "Inverter", ...) or a domain node ID ("RobotAt", "MoveTo").

@@ -1,4 +1,4 @@
-"""BehaviorTree.CPP v4 XML (DESIGN §7): `write_xml`, `read_xml`, `read_xml_text`."""
+"""BehaviorTree.CPP v4 XML (docs/design.md §7): `write_xml`, `read_xml`, `read_xml_text`."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""BehaviorTree.CPP v4 XML reader (DESIGN §7): writer output and hand-written trees.
+"""BehaviorTree.CPP v4 XML reader (docs/design.md §7): writer output and hand-written trees.
 
 Accepts the compact form (`<RobotAt l="goal"/>`) and the explicit form
 (`<Condition ID="RobotAt" l="goal"/>`), attributes in any order, several `<BehaviorTree>`s

@@ -1,4 +1,4 @@
-"""BehaviorTree.CPP v4 XML writer (DESIGN §7): compact form, deterministic bytes.
+"""BehaviorTree.CPP v4 XML writer (docs/design.md §7): compact form, deterministic bytes.
 
 Layout: `<root BTCPP_format="4" main_tree_to_execute=ID>`, the main `<BehaviorTree>`, one
 `<BehaviorTree>` per SubTree ID in order of first use, and a `<TreeNodesModel>` last that

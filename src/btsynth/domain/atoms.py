@@ -1,4 +1,4 @@
-"""Atom lists in YAML: flow list, block list, or one comma-separated string (DESIGN §2).
+"""Atom lists in YAML: flow list, block list, or one comma-separated string (docs/design.md §3).
 
 YAML splits a flow list at every comma, so `[object_at(o, l)]` arrives as the two items
 `object_at(o` and `l)`; the pieces are rejoined here until their parentheses balance, and

@@ -37,7 +37,7 @@ def load_domain(paths: Sequence[str]) -> Spec:
 
 
 def check_node_ids(spec: Spec) -> None:
-    """Every predicate and skill has a valid node ID of its own (DESIGN §7)."""
+    """Every predicate and skill has a valid node ID of its own (docs/design.md §7)."""
     owners = [(f"predicate '{p.name}'", p.node_id, p.where) for p in spec.predicates]
     owners += [(f"skill '{s.name}'", s.node_id, s.where) for s in spec.skills]
     check_unique_node_ids(owners)

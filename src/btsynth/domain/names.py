@@ -1,4 +1,4 @@
-"""Names in a spec, and the BehaviorTree.CPP node IDs derived from them (DESIGN §7)."""
+"""Names in a spec, and the BehaviorTree.CPP node IDs derived from them (docs/design.md §7)."""
 
 from __future__ import annotations
 

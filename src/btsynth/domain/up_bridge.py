@@ -98,7 +98,7 @@ def _build_problem(spec: Spec, env: Environment) -> Problem:
 
 def up_type_names(spec: Spec) -> dict[str, str]:
     """Spec type name -> UP type name. PDDL's `object` is the root of every type; a spec
-    type called `object` that is not that root (DESIGN §2's example has `location` beside
+    type called `object` that is not that root (docs/design.md §3's example has `location` beside
     it) gets another name, or PDDL would make every location an `object` too."""
     names = {t.name: t.name for t in spec.types}
     roots = [t.name for t in spec.types if t.parent is None]

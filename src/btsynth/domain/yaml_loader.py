@@ -1,4 +1,4 @@
-"""A YAML spec file -> Spec (DESIGN §2), including `pddl:` files with YAML on top."""
+"""A YAML spec file -> Spec (docs/design.md §3), including `pddl:` files with YAML on top."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """BehaviorTree.CPP (through `behaviortreepy`) ticking our trees in the symbolic world.
 
 BehaviorTree.CPP's control nodes, decorators and Parallel do the ticking; our Python
-callbacks implement the leaves with the world model of DESIGN §5 (conditions read the world
+callbacks implement the leaves with the world model of docs/design.md §5 (conditions read the world
 state; an action of duration d returns RUNNING on d ticks and completes on the next, failing
 with no effect when its preconditions do not hold at start or at completion; a halted action
 loses its progress). `behaviortreepy` registers Python nodes without ports, so the tree is

@@ -1,4 +1,4 @@
-"""Monte-Carlo simulation of a tree in its world (DESIGN §5), tick by tick.
+"""Monte-Carlo simulation of a tree in its world (docs/design.md §5), tick by tick.
 
 A run starts from the initial state (or, `--from all`, a reachable state drawn at random),
 ticks the tree until the root returns SUCCESS or FAILURE or `max_ticks` pass, and between two
@@ -20,6 +20,7 @@ from typing import Protocol
 
 from btsynth import registry
 from btsynth.bt.nodes import Node, Status
+from btsynth.common import RunOutcome
 from btsynth.errors import InputError
 from btsynth.limits import MAX_TICKS
 from btsynth.sim.outcomes import (
@@ -34,7 +35,8 @@ from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import reachable_states
 
-SUCCESS, FAILED, FALSE_SUCCESS, TIMEOUT = "success", "failed", "false_success", "timeout"
+SUCCESS, FAILED, FALSE_SUCCESS, TIMEOUT = (RunOutcome.SUCCESS, RunOutcome.FAILED,
+                                          RunOutcome.FALSE_SUCCESS, RunOutcome.TIMEOUT)
 
 
 @dataclass(frozen=True)
@@ -72,7 +74,7 @@ class TickRecord:
 @dataclass(frozen=True)
 class RunResult:
     index: int
-    outcome: str  # success | failed | false_success | timeout
+    outcome: RunOutcome
     ticks: int
     start: str  # the start state, described
     final: str

@@ -7,6 +7,7 @@ import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from btsynth.common import EVENTS
 from btsynth.errors import InputError
 from btsynth.task.ground import GroundSkill
 
@@ -69,5 +70,5 @@ def draw_index(rng: random.Random, weights: Sequence[float]) -> int:
     return len(weights) - 1
 
 
-EVENT_WORDS = {"start": "started", "fail_start": "failed at start",
-               "fail_complete": "failed on completion", "halt": "halted"}
+# the simulation traces' words for the tick engine's action events (one table: `common.EVENTS`)
+EVENT_WORDS = {kind: words.word for kind, words in EVENTS.items()}

@@ -1,4 +1,4 @@
-"""The world-model binding of the tick engine (DESIGN §5) against a GroundTask.
+"""The world-model binding of the tick engine (docs/design.md §5) against a GroundTask.
 
     exe = compile_tree(tree, task, failures="declared")
     status, world, memory = exe.tick(world, exe.initial_memory, choose, log)
@@ -28,8 +28,8 @@ from btsynth.bt.nodes import Category, Node, Status
 from btsynth.domain.model import Atom
 from btsynth.errors import InputError
 from btsynth.task.ground import GroundSkill, GroundTask
+from btsynth.task.regime import FAILURES
 
-FAILURE_REGIMES = ("none", "declared", "any")
 SUCCESS_OUTCOME = "success"
 NO_EFFECT_OUTCOME = "failed_no_effect"
 STATUS = (Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE)
@@ -267,14 +267,14 @@ def _no_choice(index: int, n: int) -> int:
 def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
                  source: str | None = None, *, dense: bool | None = None,
                  deadline: float | None = None) -> Executable:
-    """Compile `tree` for ticking in `task`'s world (DESIGN §5).
+    """Compile `tree` for ticking in `task`'s world (docs/design.md §5).
 
     InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
     or a port value is not an object; `source` names the tree file in such messages.
     `dense` chooses the memory layout (default: by tree size; both behave the same).
     """
-    if failures not in FAILURE_REGIMES:
-        raise InputError(f"failures must be one of {', '.join(FAILURE_REGIMES)}, "
+    if failures not in FAILURES:
+        raise InputError(f"failures must be one of {', '.join(FAILURES)}, "
                          f"found {failures!r}")
     binding = _WorldBinding(task, failures, source)
     try:

@@ -1,4 +1,4 @@
-"""Builders: plain functions that return behavior subtrees (DESIGN §4 patterns).
+"""Builders: plain functions that return behavior subtrees (docs/design.md §4 patterns).
 
 Every generator (backward chaining, planner shapes, contingencies) composes trees from these
 functions only, so that one tree shape means one thing everywhere.

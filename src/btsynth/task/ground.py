@@ -1,4 +1,4 @@
-"""The ground task (DESIGN §3): atoms numbered, world states as integer bitsets.
+"""The ground task (docs/design.md §3): atoms numbered, world states as integer bitsets.
 
 Bit i of a state is atom `task.atoms[i]`. Only fluent atoms (changed by some skill or
 disturbance, and reachable) get a bit; static atoms are folded: `task.static_true` holds the

@@ -1,4 +1,4 @@
-"""The regime a tree is simulated or verified under (DESIGN §6, §8).
+"""The regime a tree is simulated or verified under (docs/design.md §6, §8).
 
 A regime says where runs start (`init`: the initial state; `all`: every world state reachable
 in the domain), which skill outcomes exist (`none`: skills always succeed; `declared`: success
@@ -14,9 +14,12 @@ from dataclasses import dataclass
 from btsynth.domain.model import Spec
 from btsynth.errors import InputError
 
+# Each setting's values from the weakest to the strongest: a later value checks more runs,
+# and a value's rank is its index.
 STARTS = ("init", "all")
 FAILURES = ("none", "declared", "any")
 DISTURBANCES = ("none", "declared")
+SETTINGS = (("start", STARTS), ("failures", FAILURES), ("disturbances", DISTURBANCES))
 
 
 @dataclass(frozen=True)
@@ -44,9 +47,23 @@ class Regime:
 
 def regime_for(spec: Spec, start: str | None = None, failures: str | None = None,
                disturbances: str | None = None) -> Regime:
-    """The spec's `verify:` block (or the DESIGN §8 defaults), overridden by the given flags."""
+    """The spec's `verify:` block (else the defaults: from init, failures and disturbances
+    declared), overridden by the given settings."""
     base = spec.verify
     default = Regime() if base is None else Regime(base.start, base.failures, base.disturbances)
     return Regime(start if start is not None else default.start,
                   failures if failures is not None else default.failures,
                   disturbances if disturbances is not None else default.disturbances)
+
+
+def rank(setting: str, value: str) -> int:
+    """How strong `value` is for `setting` ("start", "failures", "disturbances")."""
+    return dict(SETTINGS)[setting].index(value)
+
+
+def weakenings(regime: Regime, than: Regime) -> tuple[tuple[str, str, str], ...]:
+    """(setting, value in `regime`, value in `than`) for each setting in which `regime`
+    checks fewer runs than `than`."""
+    return tuple((setting, getattr(regime, setting), getattr(than, setting))
+                 for setting, _ in SETTINGS
+                 if rank(setting, getattr(regime, setting)) < rank(setting, getattr(than, setting)))

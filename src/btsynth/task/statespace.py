@@ -4,7 +4,7 @@ The verifier needs two facts about world states that do not depend on any tree: 
 the closed loop can ever see (the start set of `--from all`: reachable from the initial
 state by skill successes, declared failure outcomes and disturbances, as the regime allows),
 and the states from which the goal can still be reached with the domain's skills
-(recoverable, DESIGN §6). One breadth-first search over integer bitsets gives both.
+(recoverable, docs/design.md §6). One breadth-first search over integer bitsets gives both.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The convergence verifier (DESIGN §6): every run, every outcome, every disturbance.
+"""The convergence verifier (docs/design.md §6): every run, every outcome, every disturbance.
 
 `verify(task, tree, regime)` explores R, the configurations reachable from the start
 configurations (`explore.py`), and decides:
@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from itertools import accumulate, pairwise
 
 from btsynth.bt.nodes import Node, Status
+from btsynth.common import EVENTS, Verdict, ViolationKind
 from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
@@ -38,11 +39,9 @@ from btsynth.task.regime import Regime
 from btsynth.task.statespace import Recoverability, StateSpace, reachable_states, state_space
 from btsynth.verify.explore import NO_PARENT, UNSEEN, ConfigGraph, explore, replay_choices
 
-CONVERGES = "converges"
-DOES_NOT_CONVERGE = "does_not_converge"
-DEAD_END = "dead_end"
-FALSE_SUCCESS = "false_success"
-LIVELOCK = "livelock"
+CONVERGES, DOES_NOT_CONVERGE = Verdict.CONVERGES, Verdict.DOES_NOT_CONVERGE
+DEAD_END, FALSE_SUCCESS, LIVELOCK = (ViolationKind.DEAD_END, ViolationKind.FALSE_SUCCESS,
+                                     ViolationKind.LIVELOCK)
 _LASSO_LIMIT = 200
 
 
@@ -80,7 +79,7 @@ class Violation:
 
 @dataclass(frozen=True)
 class Verification:
-    verdict: str
+    verdict: Verdict
     regime: Regime
     configurations: int
     world_states: int  # distinct world states in R
@@ -433,9 +432,7 @@ def _action_name(info) -> str:
     return node.name or node.kind
 
 
-_EVENT_TEXT = {"start": "started", "running": "running", "fail_start":
-               "failed at start (preconditions false)", "fail_complete":
-               "failed on completion (preconditions no longer hold)", "halt": "halted"}
+_EVENT_TEXT = {kind: words.explained for kind, words in EVENTS.items()}
 
 
 def describe_tick(exe, task: GroundTask, world: int, memory, choices: tuple[int, ...]):

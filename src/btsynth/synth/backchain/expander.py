@@ -40,7 +40,6 @@ from btsynth.synth.backchain.contingency import (
     with_recoveries,
 )
 from btsynth.synth.backchain.literals import (
-    FAILURE_REGIMES,
     GLit,
     achievers,
     lit_holds,
@@ -69,18 +68,10 @@ from btsynth.synth.backchain.reachability import (
 )
 from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
+from btsynth.task.regime import DISTURBANCES, FAILURES, Regime
 
 RECOVERABILITY_STATES = 20_000  # exact search size for deciding that a state is unrecoverable
-DISTURBANCE_REGIMES = ("none", "declared")
 UNREACHABLE = "goal unreachable from the initial state (proven)"
-
-
-@dataclass(frozen=True)
-class Regime:
-    """What the tree must withstand: failures none|declared|any, disturbances none|declared."""
-
-    failures: str = "declared"
-    disturbances: str = "declared"
 
 
 @dataclass(frozen=True)
@@ -352,13 +343,12 @@ def _prove_reachable(task: GroundTask, mutex: Mutexes) -> None:
                           "in any reachable state (h2 mutex)")
 
 
-def _check_regime(regime: Regime) -> None:
-    if regime.failures not in FAILURE_REGIMES:
-        raise InputError(f"failures must be one of {', '.join(FAILURE_REGIMES)}, "
-                         f"found {regime.failures!r}")
-    if regime.disturbances not in DISTURBANCE_REGIMES:
-        raise InputError(f"disturbances must be one of {', '.join(DISTURBANCE_REGIMES)}, "
-                         f"found {regime.disturbances!r}")
+def _check_regime(failures: str, disturbances: str) -> None:
+    if failures not in FAILURES:
+        raise InputError(f"failures must be one of {', '.join(FAILURES)}, found {failures!r}")
+    if disturbances not in DISTURBANCES:
+        raise InputError(f"disturbances must be one of {', '.join(DISTURBANCES)}, "
+                         f"found {disturbances!r}")
 
 
 def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = MAX_SEARCH_NODES,
@@ -379,8 +369,8 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = MAX
     asked = task.spec.verify
     failures = failures or (asked.failures if asked else "declared")
     disturbances = disturbances or (asked.disturbances if asked else "declared")
-    regime = Regime(failures, disturbances)
-    _check_regime(regime)
+    _check_regime(failures, disturbances)
+    regime = Regime(failures=failures, disturbances=disturbances)  # what the tree withstands
     budget = Budget(max_nodes, timeout)
     mutex = mutexes(task)
     _prove_reachable(task, mutex)

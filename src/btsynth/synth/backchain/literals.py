@@ -13,7 +13,6 @@ from btsynth.task.ground import GroundSkill, GroundTask, set_bits
 
 GLit = tuple[int, bool]  # (atom index in task.atoms, value the literal asks for)
 
-FAILURE_REGIMES = ("none", "declared", "any")
 
 
 def bits(mask: int) -> tuple[int, ...]:

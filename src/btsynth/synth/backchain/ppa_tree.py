@@ -19,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from btsynth.bt.nodes import Node
+from btsynth.bt.nodes import Node, Status
 from btsynth.synth import idioms as build
 from btsynth.synth.backchain.literals import GLit, action_node, lit_holds, lit_node, lit_text
 from btsynth.task.ground import GroundTask
@@ -47,7 +47,8 @@ class Ppa:
 Sub = Cond | Ppa
 Mission = tuple[Sub, ...]
 
-SUCCESS, FAILURE, ACT = "success", "failure", "act"
+# a symbolic tick succeeds, fails, or runs an action (instantaneous: ACT is RUNNING)
+SUCCESS, FAILURE, ACT = Status.SUCCESS, Status.FAILURE, Status.RUNNING
 
 
 @dataclass(frozen=True)
@@ -71,7 +72,7 @@ class Failed:
 
 @dataclass(frozen=True)
 class Tick:
-    status: str  # SUCCESS | FAILURE | ACT
+    status: Status  # SUCCESS | FAILURE | ACT
     skill: int = -1
     guards: tuple[Guard, ...] = ()
     failed: tuple[Failed, ...] = ()
@@ -183,7 +184,7 @@ def size(mission: Mission) -> int:
 
 
 def to_node(task: GroundTask, mission: Mission, failures: str) -> Node:
-    """The BehaviorTree.CPP tree of the mission (PPA pattern, DESIGN §4)."""
+    """The BehaviorTree.CPP tree of the mission (PPA pattern, docs/design.md §4)."""
     subs = [_sub_node(task, s, failures) for s in mission]
     if len(subs) == 1:
         return subs[0]

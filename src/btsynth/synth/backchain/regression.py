@@ -10,7 +10,7 @@ h_add estimate of the cost from the start: weighted A*, a working chain rather t
 cheapest one). A condition that contains an already expanded
 condition is skipped (subsumption: the smaller one covers every state the larger one does).
 
-The tree (DESIGN §4): `ReactiveFallback(goal, KeepRunningUntilFailure(ReactiveFallback(
+The tree (docs/design.md §4): `ReactiveFallback(goal, KeepRunningUntilFailure(ReactiveFallback(
 RSeq(c'_1, a_1), RSeq(c'_2, a_2), ...)))` with the steps in expansion order, so that each
 step's action leads to a condition checked to its left. The KeepRunningUntilFailure turns an
 intermediate step's SUCCESS into RUNNING: the root returns SUCCESS only when the goal holds.

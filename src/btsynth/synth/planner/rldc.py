@@ -1,4 +1,4 @@
-"""Plan -> tree shapes (DESIGN §4): RLDC, the good-weather sequence, and a parallel RLDC.
+"""Plan -> tree shapes (docs/design.md §4): RLDC, the good-weather sequence, and a parallel RLDC.
 
 Conditions are (positive mask, negative mask) pairs over the ground task's atoms. The RLDC
 regression is c_{n+1} = G and c_i = pre(a_i) ∪ (c_{i+1} minus what a_i adds); negative literals
@@ -25,6 +25,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+
+import networkx as nx
 
 from btsynth.bt.nodes import Node, control
 from btsynth.domain.model import Literal
@@ -208,13 +210,20 @@ def partial_order(steps: Sequence[GroundSkill]) -> tuple[tuple[int, int], ...]:
                  if _dependent(steps[j], steps[k]))
 
 
+def plan_order(steps: Sequence[GroundSkill]) -> nx.DiGraph:
+    """The plan's partial order as its transitive reduction: an edge j -> k when step k must
+    follow step j and no other step has to come between them."""
+    order = nx.DiGraph()
+    order.add_nodes_from(range(len(steps)))
+    order.add_edges_from(partial_order(steps))
+    return nx.transitive_reduction(order)
+
+
 def layers(steps: Sequence[GroundSkill]) -> tuple[tuple[int, ...], ...]:
-    """Steps grouped by their longest chain of predecessors; each layer's steps are independent."""
-    level = [0] * len(steps)
-    for j, k in partial_order(steps):
-        level[k] = max(level[k], level[j] + 1)
-    depth = max(level, default=-1) + 1
-    return tuple(tuple(k for k in range(len(steps)) if level[k] == d) for d in range(depth))
+    """Steps grouped by their longest chain of predecessors (the order's topological
+    generations); each layer's steps are independent."""
+    return tuple(tuple(sorted(generation))
+                 for generation in nx.topological_generations(plan_order(steps)))
 
 
 def parallel_steps(steps: Sequence[GroundSkill], goal: Mask) -> tuple[ChainStep, ...]:

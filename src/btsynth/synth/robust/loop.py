@@ -1,4 +1,4 @@
-"""Counterexample-guided robust synthesis (DESIGN §5, §6): trees that converge under every
+"""Counterexample-guided robust synthesis (docs/design.md §5, §6): trees that converge under every
 declared failure and disturbance, from every recoverable state they can lead to.
 
 The loop, for either method (`registry.ROBUST_METHODS`):
