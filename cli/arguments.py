@@ -3,6 +3,25 @@
 from __future__ import annotations
 
 import argparse
+import re
+
+# The library names settings and limits in its own words, in backticks (`max_rounds`); these
+# are the options that set them. Every limit a message can name is settable on the command
+# that meets it under this option.
+OPTIONS = {
+    "method": "--method", "planner": "--planner", "shape": "--shape",
+    "complete": "--complete", "robust": "--robust", "from": "--from", "engine": "--engine",
+    "timeout": "--timeout", "max_nodes": "--max-nodes", "max_search_nodes": "--max-search-nodes",
+    "max_rounds": "--max-rounds", "max_configurations": "--max-configurations",
+    "max_ticks": "--max-ticks", "runs": "--runs",
+    "failure_probability": "--failure-probability",
+    "disturbance_probability": "--disturbance-probability",
+}
+
+
+def with_options(message: str) -> str:
+    """A library message with each `setting` it names written as the option that sets it."""
+    return re.sub(r"`([a-z_]+)`", lambda m: OPTIONS.get(m[1], m[0]), message)
 
 
 def positive_float(text: str) -> float:

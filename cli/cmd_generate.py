@@ -6,7 +6,7 @@ import sys
 import time
 
 from btsynth.errors import EXIT_OK, InputError
-from btsynth.limits import MAX_TREE_NODES
+from btsynth.limits import MAX_CONFIGURATIONS, MAX_SEARCH_NODES, MAX_TREE_NODES
 from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
 from btsynth_cli.arguments import positive_float, positive_int
 
@@ -27,6 +27,10 @@ def register(sub) -> None:
     p.add_argument("--max-nodes", type=positive_int, metavar="N", default=MAX_TREE_NODES,
                    help=f"stop (exit 1) rather than build a tree of more than N nodes "
                         f"(default {MAX_TREE_NODES:,})")
+    p.add_argument("--max-search-nodes", type=positive_int, metavar="N",
+                   default=MAX_SEARCH_NODES,
+                   help=f"backchain: stop (exit 1) after expanding N search nodes "
+                        f"(default {MAX_SEARCH_NODES:,})")
     p.add_argument("--complete", action="store_true",
                    help="backchain: complete search; planner: also plan from every reachable "
                         "state the plan does not cover")
@@ -44,6 +48,9 @@ def register(sub) -> None:
     robust.add_argument("--disturbances", choices=DISTURBANCES, default=None,
                         help="robust: disturbances to withstand (default: the domain's "
                              "verify: block, else declared)")
+    robust.add_argument("--max-configurations", type=positive_int, metavar="N", default=None,
+                        help=f"robust: configurations each verification may explore "
+                             f"(default {MAX_CONFIGURATIONS:,})")
     robust.add_argument("--max-rounds", type=int, metavar="N", default=None,
                         help="robust: extension rounds allowed (default 20)")
     p.add_argument("-o", "--output", required=True, metavar="TREE.xml",
@@ -52,7 +59,8 @@ def register(sub) -> None:
 
 
 ROBUST_ONLY = (("--from", "start"), ("--failures", "failures"),
-               ("--disturbances", "disturbances"), ("--max-rounds", "max_rounds"))
+               ("--disturbances", "disturbances"), ("--max-rounds", "max_rounds"),
+               ("--max-configurations", "max_configurations"))
 
 
 def _check_robust_flags(args) -> None:
@@ -90,7 +98,8 @@ def run(args) -> int:
                       timeout=_seconds_left(args.timeout, started), complete=args.complete,
                       robust=args.robust, start=args.start, failures=args.failures,
                       disturbances=args.disturbances, max_rounds=args.max_rounds,
-                      max_nodes=args.max_nodes)
+                      max_nodes=args.max_nodes, max_search_nodes=args.max_search_nodes,
+                      max_configurations=args.max_configurations or MAX_CONFIGURATIONS)
     result = generate(task, request, progress=_progress)
     for line in result.report:
         print(line, file=sys.stderr)

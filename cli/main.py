@@ -25,6 +25,7 @@ from btsynth_cli import (
     cmd_validate,
     cmd_verify,
 )
+from btsynth_cli.arguments import with_options
 
 COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, cmd_render,
             cmd_show, cmd_export_pddl, cmd_check, cmd_scaffold, cmd_run)
@@ -55,7 +56,8 @@ def main(argv: list[str] | None = None) -> int:
         code = args.run(args)
     except BtsynthError as error:
         # bad input reads `file:line: message`; everything else is prefixed with the program
-        print(error if isinstance(error, InputError) else f"btsynth: {error}", file=sys.stderr)
+        text = str(error) if isinstance(error, InputError) else f"btsynth: {error}"
+        print(with_options(text), file=sys.stderr)
         return error.exit_code
     except MemoryError:
         print("btsynth: limit reached: out of memory; lower the problem size or set a limit "

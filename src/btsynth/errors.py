@@ -1,7 +1,9 @@
 """The one exception family of btsynth, and the exit code each member maps to.
 
 Every error a user can cause or meet is one of these. The CLI catches `BtsynthError`
-in one place and exits with `error.exit_code`; nothing else prints a traceback.
+in one place and exits with `error.exit_code`; nothing else prints a traceback. Messages
+name settings and limits in the library's own words, in backticks (`max_rounds`,
+`timeout`); the CLI translates them to its options.
 """
 
 from __future__ import annotations
@@ -57,9 +59,17 @@ class NoTreeError(BtsynthError):
 
 
 class LimitReached(BtsynthError):
-    """A search stopped at a limit (time, nodes, configurations) before it proved anything."""
+    """A search stopped at a limit (time, nodes, configurations) before it proved anything.
+
+    `limit` is the limit's name in the library's words (`btsynth.limits`, or "timeout"); the
+    message writes such names in backticks, e.g. "more than `max_nodes` 100", which the
+    command line turns into the option that sets them."""
 
     exit_code = EXIT_NEGATIVE
+
+    def __init__(self, message: str, limit: str | None = None):
+        self.limit = limit
+        super().__init__(message)
 
 
 class ToolError(BtsynthError):

@@ -67,7 +67,7 @@ def test_timeout_must_be_positive():
     from btsynth.errors import InputError
 
     task = load_task((spec_path("two_rooms"),))
-    with pytest.raises(InputError, match="--timeout"):
+    with pytest.raises(InputError, match="`timeout` must be a positive number"):
         planners.plan(task, timeout=0)
 
 

@@ -165,7 +165,7 @@ def test_round_limit_is_reported_with_the_uncovered_states():
         synthesize_robust(task, Request(method="backchain", robust=True, start="all",
                                         max_rounds=0))
     message = str(caught.value)
-    assert "limit reached: 0 rounds (--max-rounds)" in message
+    assert "limit reached: 0 rounds (`max_rounds`)" in message
     assert "recoverable state" in message and "robot_at(" in message
 
 

@@ -253,7 +253,7 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
                          str(directory))
     if not file.is_file():
         raise InputError(f"expected a manifest {MANIFEST_NAME} listing the trees to check "
-                         f"(see `btsynth check --help`), found none", str(file))
+                         f"(the help of `btsynth check` shows its format), found none", str(file))
     reader = _Reader(str(file))
     try:
         root = yaml.compose(read_text(str(file)))

@@ -237,7 +237,7 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
     `start` (default every reachable world state).
     """
     if runs < 1:
-        raise InputError(f"--runs: expected at least 1 run, found {runs}")
+        raise InputError(f"`runs`: expected at least 1 run, found {runs}")
     settings = Settings(regime_for(task.spec).start, Regime(start=start).start, runs, seed)
     methods = tuple(method_report(task, m, settings, progress) for m in COMPARED)
     return CompareReport(task.spec.domain, task.spec.source, settings, methods)

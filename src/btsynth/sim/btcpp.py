@@ -146,7 +146,7 @@ class BtcppEngine:
         try:
             import behaviortreepy
         except ImportError as error:  # pragma: no cover - the package is a test dependency
-            raise ToolError(f"--engine btcpp needs the behaviortreepy package: {error}") from error
+            raise ToolError(f"`engine` btcpp needs the behaviortreepy package: {error}") from error
         self.bt = behaviortreepy
         self.task = task
         self.xml, nodes = btcpp_xml(tree)

@@ -209,9 +209,9 @@ def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: 
              progress: Callable[[int], None] | None = None) -> SimulationReport:
     """`runs` seeded runs of the engine's tree; the same seed gives the same runs."""
     if runs < 1:
-        raise InputError(f"--runs must be at least 1; found {runs}")
+        raise InputError(f"`runs` must be at least 1; found {runs}")
     if max_ticks < 1:
-        raise InputError(f"--max-ticks must be at least 1; found {max_ticks}")
+        raise InputError(f"`max_ticks` must be at least 1; found {max_ticks}")
     rng = random.Random(seed)
     starts = reachable_states(task, regime.failures, regime.with_disturbances) \
         if regime.start == "all" else (task.initial,)

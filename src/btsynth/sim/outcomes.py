@@ -29,7 +29,7 @@ class Probabilities:
     def __post_init__(self) -> None:
         for what, p in (("failure", self.failure), ("disturbance", self.disturbance)):
             if not 0.0 <= p <= 1.0:
-                raise InputError(f"--{what}-probability must be between 0 and 1; found {p}")
+                raise InputError(f"`{what}_probability` must be between 0 and 1; found {p}")
 
 
 def outcome_names(skill: GroundSkill | None, failures: str) -> tuple[str, ...]:

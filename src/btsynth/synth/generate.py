@@ -33,7 +33,8 @@ def generate(task: GroundTask, request: Request = Request(),
             if progress is not None:
                 progress(describe_round(task, r))
 
-        robust = synthesize_robust(task, request, on_round=on_round)
+        robust = synthesize_robust(task, request, on_round=on_round,
+                                   max_configurations=request.max_configurations)
         return robust.synthesis.with_report(describe_result(task, robust))
     result = method(task, request)
     within_size(result.tree, request.max_nodes)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from btsynth.limits import MAX_TREE_NODES
+from btsynth.limits import MAX_CONFIGURATIONS, MAX_SEARCH_NODES, MAX_TREE_NODES
 
 DEFAULT_PLANNER = "fast-downward"  # the unified-planning OneshotPlanner engine used by default
 DEFAULT_SHAPE = "rldc"
@@ -29,6 +29,8 @@ class Request:
     disturbances: str | None = None
     max_rounds: int | None = None  # None: limits.MAX_ROUNDS
     max_nodes: int | None = MAX_TREE_NODES  # the largest tree any method may build
+    max_search_nodes: int = MAX_SEARCH_NODES  # backward chaining's search budget
+    max_configurations: int = MAX_CONFIGURATIONS  # each verification of robust synthesis
 
     @property
     def planner(self) -> str:

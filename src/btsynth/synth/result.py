@@ -26,5 +26,5 @@ def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> 
     nodes = size(tree)
     if max_nodes is not None and nodes > max_nodes:
         raise LimitReached(f"limit reached: {stage} built a tree of {nodes:,} nodes, more than "
-                           f"--max-nodes {max_nodes:,}")
+                           f"`max_nodes` {max_nodes:,}", "max_nodes")
     return tree

@@ -156,10 +156,11 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
 def _check_bounds(found: int, max_states: int | None, deadline: float | None) -> None:
     if max_states is not None and found > max_states:
         raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
-                           "(raise --max-configurations, or verify --from init)")
+                           "(raise `max_configurations`, or start `from` init)",
+                           "max_configurations")
     if deadline is not None and time.monotonic() > deadline:
-        raise LimitReached(f"limit reached: --timeout ran out after enumerating {found:,} "
-                           "world states")
+        raise LimitReached(f"limit reached: `timeout` ran out after enumerating {found:,} "
+                           "world states", "timeout")
 
 
 def reachable_states(task: GroundTask, failures: str = "none",

@@ -205,7 +205,8 @@ class _Explorer:
     def _limit_reached(self) -> LimitReached:
         return LimitReached(
             f"search limit reached: {self.limit} configurations explored without a "
-            f"verdict (raise --max-configurations, or verify from fewer start states)")
+            f"verdict (raise `max_configurations`, or verify from fewer start states)",
+            "max_configurations")
 
     def intern(self, mem) -> int:
         mid = self.memory_ids.get(mem)
@@ -225,8 +226,8 @@ class _Explorer:
         if c >= self.limit:
             raise self._limit_reached()
         if not c & 0xFFF and self.deadline is not None and time.monotonic() > self.deadline:
-            raise LimitReached(f"limit reached: --timeout ran out after {c:,} configurations "
-                               "explored, without a verdict")
+            raise LimitReached(f"limit reached: `timeout` ran out after {c:,} configurations "
+                               "explored, without a verdict", "timeout")
         self.world.append(w)
         self.memory_id.append(mid)
         if self.disturbance_moves:

@@ -10,7 +10,8 @@ from btsynth.task.ground import GroundTask
 
 
 def synthesize_backchain(task: GroundTask, request: Request) -> Synthesis:
-    for flag, value in (("--planner", request.engine), ("--shape", request.shape)):
+    for option, value in (("planner", request.engine), ("shape", request.shape)):
         if value is not None:
-            raise InputError(f"{flag} applies to --method planner, not --method backchain")
-    return synthesize(task, complete=request.complete, timeout=request.timeout)
+            raise InputError(f"`{option}` applies to `method` planner, not `method` backchain")
+    return synthesize(task, complete=request.complete, max_nodes=request.max_search_nodes,
+                      timeout=request.timeout)

@@ -35,9 +35,10 @@ class Budget:
         self.spent += nodes
         if self.spent > self.max_nodes:
             raise LimitReached(f"search limit reached: more than {self.max_nodes} search nodes "
-                               "(raise max_nodes)")
+                               "(raise `max_search_nodes`)", "max_search_nodes")
         if self.deadline is not None and self.spent % 64 == 0 and time.monotonic() > self.deadline:
-            raise LimitReached(f"search limit reached: timeout after {self.timeout:g} s")
+            raise LimitReached(f"search limit reached: `timeout` after {self.timeout:g} s",
+                               "timeout")
 
 
 @dataclass(frozen=True)

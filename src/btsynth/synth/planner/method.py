@@ -52,8 +52,27 @@ class Deadline:
             return None
         remaining = self.end - time.monotonic()
         if remaining <= 0:
-            raise ToolError(f"planner {engine} timed out: the --timeout budget is spent")
+            raise ToolError(f"planner {engine} timed out: the `timeout` budget is spent")
         return remaining
+
+    def passed(self) -> bool:
+        return self.end is not None and time.monotonic() >= self.end
+
+
+def plan_within(task: GroundTask, engine: str, deadline: Deadline, start: int | None = None,
+                goal: tuple[Literal, ...] | None = None) -> planners.Plan:
+    """One planner call in what is left of the deadline. When the call times out because
+    the deadline passed, the message says that the whole synthesis' budget ran out (not
+    only the planner's own time)."""
+    left = deadline.left(engine)
+    try:
+        return planners.plan(task, engine=engine, start=start, goal=goal, timeout=left)
+    except ToolError as error:
+        if left is not None and deadline.passed():
+            raise ToolError(f"planner {engine} timed out: the `timeout` budget of the "
+                            f"synthesis ran out during this call ({left:.3g} s of it were "
+                            "left)") from error
+        raise
 
 
 @dataclass(frozen=True)
@@ -121,8 +140,7 @@ def cover(task: GroundTask, target: tuple[Literal, ...], states, first: tuple[tu
             continue
         calls += 1
         try:
-            found = planners.plan(task, engine=engine, start=state, goal=target,
-                                  timeout=deadline.left(engine))
+            found = plan_within(task, engine, deadline, start=state, goal=target)
         except NoTreeError:
             unrecoverable += 1
             continue
@@ -172,7 +190,7 @@ class PlannerParts:
 def check_request(request: Request) -> None:
     registry.load(registry.SHAPES, request.planner_shape, "shape")
     if request.complete and request.planner_shape != "rldc":
-        raise InputError(f"--complete needs --shape rldc (found --shape "
+        raise InputError(f"`complete` needs `shape` rldc (found `shape` "
                          f"{request.planner_shape})")
 
 
@@ -180,7 +198,7 @@ def first_round(task: GroundTask, request: Request, deadline: Deadline) -> Plann
     """One plan, its neighbourhood's recoveries (or with `complete`, every reachable
     state's), and for an RLDC the mission planned on from where the recoveries end."""
     engine, shape = request.planner, request.planner_shape
-    first = planners.plan(task, engine=engine, timeout=deadline.left(engine))
+    first = plan_within(task, engine, deadline)
     plans: tuple[tuple, ...] = (first.steps,)
     calls, unrecoverable = 1, 0
     states = covered_states(task) if request.complete else neighbourhood(task, first.steps)

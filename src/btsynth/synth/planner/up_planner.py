@@ -161,7 +161,7 @@ def _kill_group(process) -> None:
 def run_engine(problem, engine: str = DEFAULT_ENGINE, timeout: float | None = None) -> RawPlan:
     """Solve a unified-planning Problem with the named engine, in a child process."""
     if timeout is not None and timeout <= 0:
-        raise InputError(f"--timeout must be a positive number of seconds, got {timeout}")
+        raise InputError(f"`timeout` must be a positive number of seconds, got {timeout}")
     known = installed_planners(problem.environment)
     if engine not in known:
         raise ToolError(f"planner engine {engine!r} is not installed; installed OneshotPlanner "

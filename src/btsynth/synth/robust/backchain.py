@@ -23,7 +23,6 @@ from dataclasses import dataclass, replace
 
 from btsynth.bt.nodes import Node, control
 from btsynth.errors import InputError
-from btsynth.limits import MAX_SEARCH_NODES
 from btsynth.synth import idioms as build
 from btsynth.synth.backchain import regression
 from btsynth.synth.backchain.expander import synthesize
@@ -57,13 +56,14 @@ class BackchainState:
 
 
 def begin(task: GroundTask, request, regime) -> BackchainState:
-    for flag, value in (("--planner", request.engine), ("--shape", request.shape)):
+    for option, value in (("planner", request.engine), ("shape", request.shape)):
         if value is not None:
-            raise InputError(f"{flag} applies to --method planner, not --method backchain")
-    base = synthesize(task, complete=request.complete, timeout=request.timeout,
+            raise InputError(f"`{option}` applies to `method` planner, not `method` backchain")
+    base = synthesize(task, complete=request.complete, max_nodes=request.max_search_nodes,
+                      timeout=request.timeout,
                       failures=regime.failures, disturbances=regime.disturbances)
     return BackchainState(base, regime.failures, mutexes(task),
-                          Budget(MAX_SEARCH_NODES, request.timeout))
+                          Budget(request.max_search_nodes, request.timeout))
 
 
 def _split(task: GroundTask, tree: Node) -> tuple[Node, tuple[Node, ...]]:

@@ -171,11 +171,12 @@ def _situations(loop: _Loop, tree: Node, result: Verification) -> Situations:
 def _check_limits(loop: _Loop, number: int, result: Verification, worlds) -> None:
     if number >= loop.max_rounds:
         raise LimitReached(_stop_message(loop.task, loop.label, f"limit reached: "
-                                         f"{_plural(loop.max_rounds, 'round')} (--max-rounds)",
-                                         result, worlds))
+                                         f"{_plural(loop.max_rounds, 'round')} (`max_rounds`)",
+                                         result, worlds), "max_rounds")
     if loop.deadline is not None and time.monotonic() > loop.deadline:
         raise LimitReached(_stop_message(loop.task, loop.label, "limit reached: the "
-                                         "--timeout budget is spent", result, worlds))
+                                         "`timeout` budget is spent", result, worlds),
+                           "timeout")
 
 
 def _with_growth(r: Round, situations: Situations, growth: Growth, nodes_after: int) -> Round:
@@ -223,7 +224,7 @@ def synthesize_robust(task: GroundTask, request,
     method: RobustMethod = registry.load(registry.ROBUST_METHODS, request.method, "method")
     max_rounds = MAX_ROUNDS if request.max_rounds is None else request.max_rounds
     if max_rounds < 0:
-        raise InputError(f"--max-rounds must be 0 or more; found {max_rounds}")
+        raise InputError(f"`max_rounds` must be 0 or more; found {max_rounds}")
     began = time.perf_counter()
     regime = request_regime(task, request)
     deadline = None if request.timeout is None else time.monotonic() + request.timeout

@@ -45,7 +45,7 @@ def begin(task: GroundTask, request: Request, regime) -> PlannerState:
     mission planned on from where they end; with `complete`, every reachable state)."""
     del regime  # round 0 is the plain planner method; the loop brings in the regime
     if request.planner_shape != "rldc":
-        raise InputError(f"--robust with --method planner needs --shape rldc (found --shape "
+        raise InputError(f"`robust` with `method` planner needs `shape` rldc (found `shape` "
                          f"{request.planner_shape}): only an RLDC can take in plans from "
                          "more states")
     deadline = gen.Deadline.after(request.timeout)

@@ -1,0 +1,37 @@
+"""Library messages name settings in the library's own words, never a command-line option:
+the command line translates them (`btsynth_cli.arguments.with_options`)."""
+
+from __future__ import annotations
+
+import ast
+import re
+
+from btsynth_cli.arguments import OPTIONS, with_options
+from tests.support.catalogue import REPO
+
+OPTION = re.compile(r"(?<![\w`-])--[a-z]")
+
+
+def _docstrings(tree: ast.AST) -> set[int]:
+    return {id(node.body[0].value) for node in ast.walk(tree)
+            if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef)) and node.body
+            and isinstance(node.body[0], ast.Expr) and isinstance(node.body[0].value, ast.Constant)}
+
+
+def test_no_library_string_names_an_option():
+    found = []
+    for path in sorted((REPO / "src" / "btsynth").rglob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        docs = _docstrings(tree)
+        found += [f"{path.name}:{node.lineno}: {node.value!r}" for node in ast.walk(tree)
+                  if isinstance(node, ast.Constant) and isinstance(node.value, str)
+                  and id(node) not in docs and OPTION.search(node.value)]
+    assert found == []
+
+
+def test_the_command_line_writes_settings_as_its_options():
+    assert with_options("more than `max_nodes` 20") == "more than --max-nodes 20"
+    assert with_options("`robust` with `method` planner needs `shape` rldc") == \
+        "--robust with --method planner needs --shape rldc"
+    assert with_options("see `btsynth check`") == "see `btsynth check`"  # not a setting
+    assert all(flag == "--" + name.replace("_", "-") for name, flag in OPTIONS.items())
