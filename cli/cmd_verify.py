@@ -8,6 +8,7 @@ import time
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
+from btsynth.verify.text import run_text
 from btsynth_cli.arguments import positive_float
 
 
@@ -43,15 +44,6 @@ def split_paths(paths: list[str]) -> tuple[list[str], str]:
     return paths[:-1], paths[-1]
 
 
-def format_step(number: int, step) -> str:
-    world = ", ".join(step.world) or "(nothing true)"
-    if step.event == "disturbance":
-        return f"  {number:>3}. [{world}]\n       disturbance {step.action}"
-    pairs = zip(step.action.split(" | "), step.outcome.split(" | "), strict=True)
-    what = "; ".join(f"{a}: {o}" for a, o in pairs) if step.action else "no action ticked"
-    return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
-
-
 def format_verification(result) -> str:
     lines = [f"verdict: {result.verdict}",
              f"regime: {result.regime.describe()}",
@@ -70,7 +62,7 @@ def format_verification(result) -> str:
         lines.append(f"violation: {violation.kind} ({violation.count} found)")
         lines.append(f"  {violation.explanation}")
         lines.append(f"  shortest counterexample, {len(violation.counterexample)} step(s):")
-        lines += [format_step(i, s) for i, s in enumerate(violation.counterexample, 1)]
+        lines += run_text(violation.counterexample)
     return "\n".join(lines)
 
 

@@ -63,6 +63,7 @@ from btsynth.io import write_atomic
 from btsynth.task.ground import GroundTask, ground
 from btsynth.task.regime import Regime, regime_for
 from btsynth.task.regime import weakenings as regime_weakenings
+from btsynth.verify.text import run_text
 from btsynth.verify.verifier import CONVERGES, Verification, verify
 
 # the manifest and the outputs --update may write: `btsynth.app.manifest`
@@ -124,13 +125,7 @@ def counterexample_text(result: Verification) -> str:
     lines = [v.explanation for v in result.violations]
     if result.counterexample:
         lines.append("shortest counterexample run:")
-    for number, step in enumerate(result.counterexample, 1):
-        world = ", ".join(step.world) or "(nothing true)"
-        if step.event == "disturbance":
-            lines.append(f"  {number:3}. [{world}] disturbance {step.action} fires")
-        else:
-            ticked = f"tick {step.action}: {step.outcome}" if step.action else "tick"
-            lines.append(f"  {number:3}. [{world}] {ticked} -> root {step.status}")
+    lines += run_text(result.counterexample)
     return "\n".join(lines) + "\n"
 
 
