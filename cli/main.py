@@ -11,6 +11,7 @@ import os
 import sys
 from typing import NoReturn
 
+from btsynth import __version__
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
 from btsynth_cli import (
     cmd_check,
@@ -39,7 +40,11 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.")
+    parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.",
+                     epilog="`btsynth COMMAND --help` describes each command. The spec language "
+                            "is described in docs/spec.md, the words btsynth prints in "
+                            "docs/glossary.md.")
+    parser.add_argument("--version", action="version", version=f"btsynth {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                 parser_class=_Parser)
     for command in COMMANDS:
