@@ -7,11 +7,10 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from btsynth import registry
 from btsynth.app.compare import Recipe
 from btsynth.domain.source import read_text
+from btsynth.domain.yaml_tree import MAPPING, SCALAR, SEQUENCE, YNode, parse_yaml
 from btsynth.errors import InputError
 from btsynth.io import check_output
 from btsynth.task.regime import SETTINGS
@@ -67,21 +66,22 @@ class Manifest:
 
 
 class _Reader:
-    """Reads the manifest's YAML node tree, reporting errors at file:line."""
+    """Reads the manifest's nodes (parsed as the domain readers parse a spec), reporting
+    errors at file:line."""
 
     def __init__(self, file: str):
         self.file = file
 
-    def fail(self, node: yaml.Node | None, message: str) -> InputError:
-        line = node.start_mark.line + 1 if node is not None else None
+    def fail(self, node: YNode | None, message: str) -> InputError:
+        line = node.where.line if node is not None else None
         return InputError(message, self.file, line)
 
-    def mapping(self, node: yaml.Node, what: str, allowed: tuple[str, ...],
-                required: tuple[str, ...] = ()) -> dict[str, yaml.Node]:
-        if not isinstance(node, yaml.MappingNode):
-            raise self.fail(node, f"{what}: expected a mapping, found {_kind(node)}")
-        items: dict[str, yaml.Node] = {}
-        for key_node, value_node in node.value:
+    def mapping(self, node: YNode, what: str, allowed: tuple[str, ...],
+                required: tuple[str, ...] = ()) -> dict[str, YNode]:
+        if node.kind != MAPPING:
+            raise self.fail(node, f"{what}: expected a mapping, found {node.describe()}")
+        items: dict[str, YNode] = {}
+        for _, key_node, value_node in node.entries:
             key = self.scalar(key_node, f"a key of {what}")
             if key in items:
                 raise self.fail(key_node, f"{what}: duplicate key '{key}'")
@@ -94,23 +94,24 @@ class _Reader:
                 raise self.fail(node, f"{what}: missing key '{key}'")
         return items
 
-    def sequence(self, node: yaml.Node, what: str) -> list[yaml.Node]:
-        if not isinstance(node, yaml.SequenceNode):
-            raise self.fail(node, f"{what}: expected a list, found {_kind(node)}")
-        return list(node.value)
+    def sequence(self, node: YNode, what: str) -> list[YNode]:
+        if node.kind != SEQUENCE:
+            raise self.fail(node, f"{what}: expected a list, found {node.describe()}")
+        return list(node.items)
 
-    def scalar(self, node: yaml.Node, what: str) -> str:
-        if not isinstance(node, yaml.ScalarNode) or node.value == "":
-            raise self.fail(node, f"{what}: expected a non-empty string, found {_kind(node)}")
-        return str(node.value)
+    def scalar(self, node: YNode, what: str) -> str:
+        if node.kind != SCALAR or node.raw == "":
+            raise self.fail(node, f"{what}: expected a non-empty string, found "
+                                  f"{node.describe()}")
+        return node.raw
 
-    def choice(self, node: yaml.Node, what: str, options) -> str:
+    def choice(self, node: YNode, what: str, options) -> str:
         value = self.scalar(node, what)
         if value not in options:
             raise self.fail(node, f"{what}: expected one of {', '.join(options)}, found '{value}'")
         return value
 
-    def integer(self, node: yaml.Node, what: str, minimum: int) -> int:
+    def integer(self, node: YNode, what: str, minimum: int) -> int:
         text = self.scalar(node, what)
         try:
             value = int(text)
@@ -120,8 +121,8 @@ class _Reader:
             raise self.fail(node, f"{what}: expected at least {minimum}, found {value}")
         return value
 
-    def domain(self, node: yaml.Node) -> tuple[str, ...]:
-        if isinstance(node, yaml.ScalarNode):
+    def domain(self, node: YNode) -> tuple[str, ...]:
+        if node.kind == SCALAR:
             return (self.scalar(node, "domain"),)
         paths = tuple(self.scalar(n, "domain") for n in self.sequence(node, "domain"))
         if len(paths) not in (1, 2):
@@ -130,17 +131,7 @@ class _Reader:
         return paths
 
 
-def _kind(node: yaml.Node | None) -> str:
-    if isinstance(node, yaml.MappingNode):
-        return "a mapping"
-    if isinstance(node, yaml.SequenceNode):
-        return "a list"
-    if isinstance(node, yaml.ScalarNode):
-        return f"'{node.value}'" if node.value != "" else "nothing"
-    return "nothing"
-
-
-def _read_recipe(reader: _Reader, node: yaml.Node) -> Recipe:
+def _read_recipe(reader: _Reader, node: YNode) -> Recipe:
     items = reader.mapping(node, "generate", ("method", "planner", "shape", "complete", "robust"),
                            ("method",))
     method = reader.choice(items["method"], "generate.method", METHODS)
@@ -153,7 +144,7 @@ def _read_recipe(reader: _Reader, node: yaml.Node) -> Recipe:
     return Recipe(method, planner, shape, complete, robust)
 
 
-def _read_verify(reader: _Reader, node: yaml.Node) -> tuple[tuple[str, str], ...]:
+def _read_verify(reader: _Reader, node: YNode) -> tuple[tuple[str, str], ...]:
     items = reader.mapping(node, "verify", tuple(VERIFY_KEYS))
     values = dict(SETTINGS)
     return tuple((VERIFY_KEYS[key], reader.choice(value, f"verify.{key}",
@@ -161,7 +152,7 @@ def _read_verify(reader: _Reader, node: yaml.Node) -> tuple[tuple[str, str], ...
                  for key, value in items.items())
 
 
-def _read_tree(reader: _Reader, node: yaml.Node) -> TreeEntry:
+def _read_tree(reader: _Reader, node: YNode) -> TreeEntry:
     items = reader.mapping(node, "trees entry",
                            ("tree", "domain", "generate", "picture", "verify", "weaker_because"),
                            ("tree", "domain"))
@@ -173,10 +164,10 @@ def _read_tree(reader: _Reader, node: yaml.Node) -> TreeEntry:
         verify=_read_verify(reader, items["verify"]) if "verify" in items else (),
         weaker_because=(reader.scalar(items["weaker_because"], "weaker_because")
                         if "weaker_because" in items else None),
-        line=node.start_mark.line + 1)
+        line=node.where.line)
 
 
-def _read_picture(reader: _Reader, node: yaml.Node) -> str:
+def _read_picture(reader: _Reader, node: YNode) -> str:
     name = reader.scalar(node, "picture")
     if not name.lower().endswith(".svg"):
         raise reader.fail(node, f"picture: expected an .svg file (SVG pictures are "
@@ -184,7 +175,7 @@ def _read_picture(reader: _Reader, node: yaml.Node) -> str:
     return name
 
 
-def _read_report(reader: _Reader, node: yaml.Node) -> ReportEntry:
+def _read_report(reader: _Reader, node: YNode) -> ReportEntry:
     items = reader.mapping(node, "reports entry", ("report", "domain", "runs", "seed"),
                            ("report", "domain"))
     return ReportEntry(
@@ -192,7 +183,7 @@ def _read_report(reader: _Reader, node: yaml.Node) -> ReportEntry:
         domain=reader.domain(items["domain"]),
         runs=reader.integer(items["runs"], "runs", 1) if "runs" in items else DEFAULT_RUNS,
         seed=reader.integer(items["seed"], "seed", 0) if "seed" in items else DEFAULT_SEED,
-        line=node.start_mark.line + 1)
+        line=node.where.line)
 
 
 def load_manifest(directory: str | Path, domains_root: str | Path | None = None) -> Manifest:
@@ -206,12 +197,11 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
         raise InputError(f"expected a manifest {MANIFEST_NAME} listing the trees to check "
                          f"(the help of `btsynth check` shows its format), found none", str(file))
     reader = _Reader(str(file))
-    try:
-        root = yaml.compose(read_text(str(file)))
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        raise InputError(f"not valid YAML: {getattr(error, 'problem', error)}", str(file),
-                         mark.line + 1 if mark else None) from None
+    try:  # the domain readers' parser: positions kept, duplicate keys, aliases and
+        root = parse_yaml(read_text(str(file)), str(file))  # nesting bounded
+    except InputError as error:
+        raise InputError(f"not valid YAML: {error.message}", error.file, error.line,
+                         error.column) from None
     if root is None:
         raise InputError("expected a manifest with a 'trees:' list, found an empty file",
                          str(file))
