@@ -7,6 +7,7 @@ import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth_cli.arguments import GLOSSARY, add_regime_options, positive_float
+from btsynth_cli.progress import progress_display
 
 
 def register(sub) -> None:
@@ -110,8 +111,9 @@ def run(args) -> int:
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
-    result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
-                    timeout=left)
+    with progress_display("verify") as progress:  # a large search reports on stderr
+        result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
+                        timeout=left, progress=progress)
     if args.json:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))

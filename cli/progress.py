@@ -15,7 +15,9 @@ from btsynth.progress import Progress, Step, silent
 
 def _lines(command: str, stream) -> Progress:
     def show(step: Step) -> None:
-        if step.done < step.total:
+        if not step.total:
+            print(f"{command}: {step.message}", file=stream, flush=True)
+        elif step.done < step.total:
             print(f"{command}: [{step.done + 1}/{step.total}] {step.message}", file=stream,
                   flush=True)
     return show
@@ -42,6 +44,7 @@ def progress_display(command: str, quiet: bool = False, stream=None) -> Iterator
         task = bar.add_task("", total=None)
 
         def show(step: Step) -> None:
-            bar.update(task, completed=step.done, total=step.total, description=step.message)
+            bar.update(task, completed=step.done, total=step.total or None,
+                       description=step.message)
 
         yield show

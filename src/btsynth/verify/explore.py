@@ -39,9 +39,11 @@ from typing import NamedTuple
 
 from btsynth.bt.nodes import Status
 from btsynth.errors import LimitReached
+from btsynth.progress import Progress, Step
 
 NO_PARENT = -1
 UNSEEN = -2
+PROGRESS_EVERY = 0x10000  # configurations between two progress reports (65,536)
 
 
 class _Replay:
@@ -170,8 +172,10 @@ class _Explorer:
     configuration is added inline."""
 
     def __init__(self, exe, task, with_disturbances: bool, max_configurations: int,
-                 deadline: float | None = None):
+                 deadline: float | None = None, progress: Progress | None = None):
         self.deadline = deadline  # time.monotonic() at which the search gives up
+        self.progress = progress  # told every PROGRESS_EVERY configurations
+        self.next_report = PROGRESS_EVERY
         self.tick = exe.tick
         self.tick_reads = getattr(exe, "tick_reads", None)
         self.replay = _Replay()
@@ -224,9 +228,13 @@ class _Explorer:
         c = self.key_to_config[key] = len(self.world)
         if c >= self.limit:
             raise self._limit_reached()
-        if not c & 0xFFF and self.deadline is not None and time.monotonic() > self.deadline:
-            raise LimitReached(f"limit reached: --timeout ran out after {c:,} configurations "
-                               "explored, without a verdict")
+        if not c & 0xFFF:
+            if self.deadline is not None and time.monotonic() > self.deadline:
+                raise LimitReached(f"limit reached: --timeout ran out after {c:,} "
+                                   "configurations explored, without a verdict")
+            if self.progress is not None and c >= self.next_report:
+                self.next_report = c + PROGRESS_EVERY
+                self.progress(Step(c, 0, f"{c:,} configurations explored"))
         self.world.append(w)
         self.memory_id.append(mid)
         if self.disturbance_moves:
@@ -291,6 +299,8 @@ class _Explorer:
         self.node_label.extend(_NO_LABEL_PAIR * n)
         self.node_depth.extend((0, -1) * n)
         self.starts = [ids[w] for w in worlds]
+        if self.progress is not None and n >= PROGRESS_EVERY:
+            self.progress(Step(n, 0, f"{n:,} start configurations"))
         return deque(range(0, 2 * n, 2))
 
     def run(self, start_worlds: Iterable[int]) -> None:
@@ -400,11 +410,13 @@ _NO_LABEL_PAIR = (-1, -1)
 
 
 def explore(exe, task, start_worlds: Iterable[int], with_disturbances: bool,
-            max_configurations: int, deadline: float | None = None) -> ConfigGraph:
+            max_configurations: int, deadline: float | None = None,
+            progress: Progress | None = None) -> ConfigGraph:
     """Breadth-first search of R from the start worlds (each with fresh memory).
 
     LimitReached as soon as more than `max_configurations` configurations are found, or
-    when `deadline` (time.monotonic()) has passed."""
-    explorer = _Explorer(exe, task, with_disturbances, max_configurations, deadline)
+    when `deadline` (time.monotonic()) has passed. `progress` hears of every
+    PROGRESS_EVERY configurations (the total is not known ahead: `Step.total` is 0)."""
+    explorer = _Explorer(exe, task, with_disturbances, max_configurations, deadline, progress)
     explorer.run(start_worlds)
     return explorer.graph()

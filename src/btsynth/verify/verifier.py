@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from itertools import accumulate, pairwise
 
 from btsynth.bt.nodes import Node, Status
+from btsynth.progress import Progress
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
@@ -136,23 +137,26 @@ def regime_space(task: GroundTask, regime: Regime, max_states: int | None = None
 
 def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
            max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
-           source: str | None = None, timeout: float | None = None) -> Verification:
+           source: str | None = None, timeout: float | None = None,
+           progress: Progress | None = None) -> Verification:
     """Prove that `tree` converges in `task` under `regime`, or find the shortest violation.
 
     `source` names the tree file in error messages. LimitReached when R has more than
     `max_configurations` configurations, or after `timeout` seconds (no verdict is claimed).
+    `progress` hears how many configurations a large search has explored so far.
     """
     began = time.perf_counter()
     deadline = None if timeout is None else time.monotonic() + timeout
     exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
     left = None if deadline is None else deadline - time.monotonic()
-    return verify_executable(exe, task, regime, max_configurations, began, left)
+    return verify_executable(exe, task, regime, max_configurations, began, left, progress)
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
                       max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
                       began: float | None = None,
-                      timeout: float | None = None) -> Verification:
+                      timeout: float | None = None,
+                      progress: Progress | None = None) -> Verification:
     """`verify` for an already compiled tree (anything with the `compile_tree` interface).
 
     Every start world state needs a configuration of its own, so `max_configurations` also
@@ -169,7 +173,7 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
                                                                      max_configurations,
                                                                      deadline)
         graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
-                        deadline)
+                        deadline, progress)
         result = _analyse(exe, task, regime, graph, recoverability)
     seconds = time.perf_counter() - began
     return Verification(seconds=seconds, **result)

@@ -1,0 +1,37 @@
+"""A large search reports how far it got through the progress callback, and the verdict does
+not depend on it."""
+
+from __future__ import annotations
+
+from btsynth.bt.xml import read_xml
+from btsynth.progress import Step
+from btsynth.task.regime import Regime
+from btsynth.verify import explore
+from btsynth.verify.verifier import verify
+from tests.support.catalogue import DOMAINS_DIR, REPO, load_task
+
+
+def test_the_search_reports_configurations_explored(monkeypatch):
+    task = load_task((DOMAINS_DIR / "warehouse.yaml",))
+    tree = read_xml(REPO / "generated" / "warehouse.backchain.xml")
+    regime = Regime(start="all")
+    quiet = verify(task, tree, regime)
+    assert quiet.configurations > 4096 > quiet.states_considered
+    monkeypatch.setattr(explore, "PROGRESS_EVERY", 1)  # at every check (each 4,096)
+    steps: list[Step] = []
+    heard = verify(task, tree, regime, progress=steps.append)
+    assert (heard.verdict, heard.configurations) == (quiet.verdict, quiet.configurations)
+    starts = quiet.states_considered
+    expected = [starts] + [c for c in range(4096, quiet.configurations, 4096)]
+    assert [s.done for s in steps] == expected
+    assert steps[0].message == f"{starts:,} start configurations"
+    assert all(s.total == 0 and s.message == f"{s.done:,} configurations explored"
+               for s in steps[1:])
+
+
+def test_a_small_search_reports_nothing():
+    task = load_task((DOMAINS_DIR / "warehouse.yaml",))
+    tree = read_xml(REPO / "generated" / "warehouse.backchain.xml")
+    steps: list[Step] = []
+    verify(task, tree, Regime(start="all"), progress=steps.append)
+    assert steps == []
