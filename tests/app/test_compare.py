@@ -223,3 +223,21 @@ def test_progress_goes_to_stderr(tmp_path, capsys):
 def test_bad_options_exit_2(tmp_path, capsys, argv, message):
     assert main(["compare", str(spec_path("two_rooms")), *argv]) == 2
     assert message in capsys.readouterr().err
+
+
+def test_recommendation_names_a_tree_with_a_wider_region():
+    def method(key, nodes, region):
+        results = tuple(comparison.RegimeResult(r.name, "converges", 3, region, 10, "x")
+                        for r in comparison.REGIMES)
+        return comparison.MethodReport(key, key, "", 0.1, comparison.TreeFigures(nodes, 2, 1, 1),
+                                       results, 1.0, 3.0)
+
+    report = comparison.CompareReport("d", "d.yaml", comparison.Settings(),
+                                      (method("small", 5, 4), method("universal", 50, 10)))
+    text = comparison.recommend(report).text
+    assert text.startswith("recommended: small, because")
+    assert text.endswith("If runs may start in any reachable world state: universal reaches "
+                         "the goal from 10/10 of them (small: 4/10).")
+    same = comparison.CompareReport("d", "d.yaml", comparison.Settings(),
+                                    (method("small", 5, 10), method("universal", 50, 10)))
+    assert "If runs may start" not in comparison.recommend(same).text

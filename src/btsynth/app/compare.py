@@ -433,7 +433,32 @@ def recommend(report: CompareReport) -> Recommendation:
         reason += (f"; of the {len(ties) + 1} trees of that size, it needs the fewest "
                    f"worst-case ticks")
     reason += f"; worst-case ticks: {_ticks_word(result)}"
-    return Recommendation(best.key, f"recommended: {best.title}, because it is {reason}.")
+    text = f"recommended: {best.title}, because it is {reason}."
+    wider = _wider_region(report, regime, best, [c[3] for c in candidates])
+    if wider is not None:
+        other, own = wider
+        text += (f" If runs may start in any reachable world state: {other.title} reaches "
+                 f"the goal from {_roa_cell(other.regime(regime.name))} of them ({best.title}: "
+                 f"{own}).")
+    return Recommendation(best.key, text)
+
+
+def _wider_region(report: CompareReport, regime: RegimeSpec, best: MethodReport,
+                  converging: list[MethodReport]) -> tuple[MethodReport, str] | None:
+    """The converging tree that reaches the goal from the most start states of the region
+    start (every reachable world state), when that is more than the recommended tree's."""
+    if report.settings.region_start == report.settings.mission_start:
+        return None
+
+    def region(method: MethodReport) -> int:
+        result = method.regime(regime.name)
+        return -1 if result is None or result.region_of_attraction is None \
+            else result.region_of_attraction
+
+    widest = max(converging, key=region)  # the first of the widest, in report order
+    if region(widest) <= region(best):
+        return None
+    return widest, _roa_cell(best.regime(regime.name))
 
 
 def _ticks_word(result: RegimeResult) -> str:
