@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+import sys
+
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth_cli.arguments import GLOSSARY, add_regime_options
 from btsynth_cli.cmd_verify import split_paths
+from btsynth_cli.progress import progress_display
+
+BAR_FROM_RUNS = 200  # fewer runs finish before a bar would be worth drawing
 
 
 def register(sub) -> None:
@@ -72,7 +77,8 @@ def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
     from btsynth.io import refuse_input_as_output
-    from btsynth.sim.montecarlo import Probabilities, ProgressBar, make_engine, simulate
+    from btsynth.progress import Step
+    from btsynth.sim.montecarlo import Probabilities, make_engine, simulate
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
 
@@ -87,10 +93,13 @@ def run(args) -> int:
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     probabilities = Probabilities(args.failure_probability, args.disturbance_probability)
     engine = make_engine(args.engine, tree, task, regime, probabilities, source=tree_path)
-    bar = ProgressBar(args.runs)
-    report = simulate(engine, task, regime, runs=args.runs, seed=args.seed,
-                      probabilities=probabilities, max_ticks=args.max_ticks,
-                      trace=args.trace or bool(args.btlog), progress=bar.update)
+    # a bar for long batches on a terminal only: a line per run would drown the report
+    quiet = args.runs < BAR_FROM_RUNS or not sys.stderr.isatty()
+    with progress_display("simulate", quiet=quiet) as progress:
+        report = simulate(engine, task, regime, runs=args.runs, seed=args.seed,
+                          probabilities=probabilities, max_ticks=args.max_ticks,
+                          trace=args.trace or bool(args.btlog),
+                          progress=lambda done: progress(Step(done, args.runs, "runs")))
     if args.trace:
         for result in report.runs:
             print(format_run(result))

@@ -41,3 +41,20 @@ def test_a_bar_on_a_terminal(capsys):
     assert "work" in stream.getvalue()
     assert "work: [1/3]" not in stream.getvalue()
     assert capsys.readouterr().out == ""
+
+
+def test_simulate_draws_a_bar_for_a_long_batch_on_a_terminal(monkeypatch, capsys):
+    from btsynth_cli.main import main
+    from tests.support.catalogue import TREES_DIR, spec_path
+
+    paths = [str(spec_path("two_rooms")), str(TREES_DIR / "two_rooms_rldc.xml")]
+    for runs, drawn in (("250", True), ("20", False)):
+        terminal = Terminal()
+        monkeypatch.setattr("sys.stderr", terminal)
+        main(["simulate", *paths, "--runs", runs])
+        assert ("simulate" in terminal.getvalue()) is drawn
+        assert capsys.readouterr().out.startswith("engine: ours")  # the report alone
+    piped = io.StringIO()
+    monkeypatch.setattr("sys.stderr", piped)
+    main(["simulate", *paths, "--runs", "250"])
+    assert piped.getvalue() == ""  # not a terminal: no line per run

@@ -126,20 +126,3 @@ def test_from_all_starts_from_reachable_states():
     assert len({r.start for r in report.runs}) > 1
 
 
-def test_progress_bar_draws_on_a_terminal_only():
-    import io
-
-    from btsynth.sim.montecarlo import ProgressBar
-
-    class Terminal(io.StringIO):
-        def isatty(self):
-            return True
-
-    shown = Terminal()
-    bar = ProgressBar(400, shown)
-    for done in range(1, 401):
-        bar.update(done)
-    assert shown.getvalue().endswith("400/400 runs\n")
-    hidden = io.StringIO()
-    ProgressBar(400, hidden).update(400)
-    assert hidden.getvalue() == ""

@@ -13,7 +13,6 @@ draw the same numbers in the same order, so their traces are identical.
 from __future__ import annotations
 
 import random
-import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -225,28 +224,6 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
     session.halt()
     return RunResult(index, TIMEOUT, max_ticks, task.describe(start), task.describe(world),
                      tuple(records), start, world)
-
-
-class ProgressBar:
-    """A one-line progress bar on a stream (stderr), shown only for long batches."""
-
-    def __init__(self, total: int, stream=None, width: int = 30, minimum: int = 200):
-        self.total, self.width = total, width
-        self.stream = stream if stream is not None else sys.stderr
-        self.enabled = total >= minimum and getattr(self.stream, "isatty", lambda: False)()
-        self.shown = -1
-
-    def update(self, done: int) -> None:
-        if not self.enabled:
-            return
-        filled = self.width * done // self.total
-        if filled != self.shown or done == self.total:
-            self.shown = filled
-            bar = "#" * filled + "." * (self.width - filled)
-            self.stream.write(f"\r[{bar}] {done}/{self.total} runs")
-            if done == self.total:
-                self.stream.write("\n")
-            self.stream.flush()
 
 
 def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: int = 100,
