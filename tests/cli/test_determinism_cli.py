@@ -10,11 +10,11 @@ import sys
 
 import pytest
 
-from tests.support.catalogue import ALL_DOMAINS, DOMAINS_DIR, domain_id, pddl_pair
+from tests.support.catalogue import ALL_DOMAINS, DOMAINS_DIR, domain_id
 
-# the default run checks a YAML spec and a PDDL pair; every other shipped domain (office
-# delivery: YAML over PDDL) is checked by the slow test below, which CI runs
-DOMAINS = [(DOMAINS_DIR / "pick_place.yaml",), pddl_pair("blocksworld", "sussman")]
+# the default run checks the running example; every other shipped domain (PDDL pairs, YAML
+# over PDDL) is checked by the slow test below, which CI runs
+DOMAINS = [(DOMAINS_DIR / "pick_place.yaml",)]
 
 # every command of the run, in one process per hash seed (the seed is fixed per process)
 SCRIPT = """
