@@ -27,7 +27,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from btsynth.domain.load import load_domain
-    from btsynth.domain.pddl_export import export_pddl
+    from btsynth.domain.pddl_export import export_pddl  # unified-planning: only when asked
 
     spec = load_domain(args.domain)
     paths, renames = export_pddl(spec, args.output, inputs=tuple(args.domain))

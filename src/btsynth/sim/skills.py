@@ -28,14 +28,8 @@ from types import ModuleType
 
 from btsynth.domain.model import Atom, Predicate, Skill, Spec
 from btsynth.errors import InputError
-from btsynth.sim.montecarlo import (
-    Probabilities,
-    disturbance_weights,
-    draw_disturbance,
-    draw_index,
-    outcome_names,
-    outcome_weights,
-)
+from btsynth.sim.montecarlo import disturbance_weights, draw_disturbance
+from btsynth.sim.outcomes import Probabilities, draw_index, outcome_names, outcome_weights
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 

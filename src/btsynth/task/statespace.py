@@ -4,7 +4,7 @@ The verifier needs two facts about world states that do not depend on any tree: 
 the closed loop can ever see (the start set of `--from all`: reachable from the initial
 state by skill successes, declared failure outcomes and disturbances, as the regime allows),
 and the states from which the goal can still be reached with the domain's skills
-(recoverable, DESIGN §6). One breadth-first search over integer bitsets gives both.
+(recoverable, docs/design.md §6). One breadth-first search over integer bitsets gives both.
 """
 
 from __future__ import annotations
@@ -156,10 +156,11 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
 def _check_bounds(found: int, max_states: int | None, deadline: float | None) -> None:
     if max_states is not None and found > max_states:
         raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
-                           "(raise --max-configurations, or verify --from init)")
+                           "(raise `max_configurations`, or start `from` init)",
+                           "max_configurations")
     if deadline is not None and time.monotonic() > deadline:
-        raise LimitReached(f"limit reached: --timeout ran out after enumerating {found:,} "
-                           "world states")
+        raise LimitReached(f"limit reached: `timeout` ran out after enumerating {found:,} "
+                           "world states", "timeout")
 
 
 def reachable_states(task: GroundTask, failures: str = "none",

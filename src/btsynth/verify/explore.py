@@ -1,4 +1,4 @@
-"""The closed-loop configuration graph of one tree in one world (DESIGN §6).
+"""The closed-loop configuration graph of one tree in one world (docs/design.md §6).
 
 A configuration is (world state, tree memory). Its edges are ticks, one per combination of
 outcomes of the actions that complete during the tick (found by re-running the tick with a
@@ -209,7 +209,8 @@ class _Explorer:
     def _limit_reached(self) -> LimitReached:
         return LimitReached(
             f"search limit reached: {self.limit} configurations explored without a "
-            f"verdict (raise --max-configurations, or verify from fewer start states)")
+            f"verdict (raise `max_configurations`, or verify from fewer start states)",
+            "max_configurations")
 
     def intern(self, mem) -> int:
         mid = self.memory_ids.get(mem)
@@ -230,8 +231,8 @@ class _Explorer:
             raise self._limit_reached()
         if not c & 0xFFF:
             if self.deadline is not None and time.monotonic() > self.deadline:
-                raise LimitReached(f"limit reached: --timeout ran out after {c:,} "
-                                   "configurations explored, without a verdict")
+                raise LimitReached(f"limit reached: `timeout` ran out after {c:,} "
+                                   "configurations explored, without a verdict", "timeout")
             if self.progress is not None and c >= self.next_report:
                 self.next_report = c + PROGRESS_EVERY
                 self.progress(Step(c, 0, f"{c:,} configurations explored"))
