@@ -1,7 +1,7 @@
 """The household task list: backward-chaining time, tree size and plan cost against an optimal
 planner.
 
-    python benchmarks/household.py [--domain domains/household.yaml] [--tasks 1-120]
+    python -m benchmarks.household [--domain domains/household.yaml] [--tasks 1-120]
                                    [--planner fast-downward-opt] [--planner-timeout S]
                                    [--no-planner] [--json FILE]
 

@@ -29,7 +29,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from btsynth.domain.load import load_domain
-    from btsynth.domain.pddl_export import export_pddl
+    from btsynth.domain.pddl_export import export_pddl  # unified-planning: only when asked
 
     spec = with_task(load_domain(args.domain), args.task)
     paths, renames = export_pddl(spec, args.output, inputs=tuple(args.domain))

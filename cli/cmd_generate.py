@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import sys
 import time
 
 from btsynth.errors import EXIT_OK, InputError
-from btsynth.synth.result import DEFAULT_MAX_NODES, DEFAULT_MAX_ROUNDS, Synthesis
+from btsynth.limits import MAX_CONFIGURATIONS, MAX_ROUNDS, MAX_SEARCH_NODES, MAX_TREE_NODES
+from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
 from btsynth_cli.arguments import (
     GLOSSARY,
     add_task_argument,
@@ -34,9 +36,13 @@ def register(sub) -> None:
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="seconds allowed for synthesis, planner calls included (default: no "
                         "time limit)")
-    p.add_argument("--max-nodes", type=positive_int, metavar="N", default=DEFAULT_MAX_NODES,
+    p.add_argument("--max-nodes", type=positive_int, metavar="N", default=MAX_TREE_NODES,
                    help=f"stop (exit 1) rather than build a tree of more than N nodes "
-                        f"(default {DEFAULT_MAX_NODES:,})")
+                        f"(default {MAX_TREE_NODES:,})")
+    p.add_argument("--max-search-nodes", type=positive_int, metavar="N",
+                   default=MAX_SEARCH_NODES,
+                   help=f"backchain: stop (exit 1) after expanding N search nodes "
+                        f"(default {MAX_SEARCH_NODES:,})")
     p.add_argument("--complete", action="store_true",
                    help="backchain: complete search; planner: also plan from every reachable "
                         "state the plan does not cover (default: off)")
@@ -46,19 +52,22 @@ def register(sub) -> None:
     robust.add_argument("--robust", action="store_true",
                         help="counterexample-guided: verify, extend, verify again (default: "
                              "off)")
-    robust.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+    robust.add_argument("--from", dest="start", choices=STARTS, default=None,
                         help="robust: converge from the initial state (init), or from every "
                              "recoverable world state (all) (default: the domain's verify: "
                              "block, else init)")
-    robust.add_argument("--failures", choices=("none", "declared", "any"), default=None,
+    robust.add_argument("--failures", choices=FAILURES, default=None,
                         help="robust: skill outcomes to withstand: none, declared (the spec's "
                              "failures), any (default: the domain's verify: block, else "
                              "declared)")
-    robust.add_argument("--disturbances", choices=("none", "declared"), default=None,
+    robust.add_argument("--disturbances", choices=DISTURBANCES, default=None,
                         help="robust: disturbances to withstand (default: the domain's "
                              "verify: block, else declared)")
+    robust.add_argument("--max-configurations", type=positive_int, metavar="N", default=None,
+                        help=f"robust: configurations each verification may explore "
+                             f"(default {MAX_CONFIGURATIONS:,})")
     robust.add_argument("--max-rounds", type=int, metavar="N", default=None,
-                        help=f"robust: extension rounds allowed (default {DEFAULT_MAX_ROUNDS})")
+                        help=f"robust: extension rounds allowed (default {MAX_ROUNDS})")
     p.add_argument("-o", "--output", required=True, metavar="TREE.xml",
                    help="the BehaviorTree.CPP v4 XML file to write; - writes it to standard "
                         "output (required)")
@@ -66,7 +75,8 @@ def register(sub) -> None:
 
 
 ROBUST_ONLY = (("--from", "start"), ("--failures", "failures"),
-               ("--disturbances", "disturbances"), ("--max-rounds", "max_rounds"))
+               ("--disturbances", "disturbances"), ("--max-rounds", "max_rounds"),
+               ("--max-configurations", "max_configurations"))
 
 
 def _check_robust_flags(args) -> None:
@@ -78,17 +88,8 @@ def _check_robust_flags(args) -> None:
                              "--robust)")
 
 
-def _run_robust(task, request) -> Synthesis:
-    import sys
-
-    from btsynth.synth.robust.loop import describe_result, describe_round, synthesize_robust
-
-    def report(r) -> None:
-        print(describe_round(task, r), file=sys.stderr, flush=True)
-
-    result = synthesize_robust(task, request, on_round=report)
-    print(describe_result(task, result), file=sys.stderr)
-    return result.synthesis
+def _progress(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
 
 
 def _seconds_left(timeout: float | None, started: float) -> float | None:
@@ -98,8 +99,6 @@ def _seconds_left(timeout: float | None, started: float) -> float | None:
 
 
 def run(args) -> int:
-    import sys
-
     from btsynth.bt.xml import write_xml
     from btsynth.domain.load import load_domain
     from btsynth.io import STDIO, check_output, write_atomic
@@ -115,8 +114,11 @@ def run(args) -> int:
                       timeout=_seconds_left(args.timeout, started), complete=args.complete,
                       robust=args.robust, start=args.start, failures=args.failures,
                       disturbances=args.disturbances, max_rounds=args.max_rounds,
-                      max_nodes=args.max_nodes)
-    result = _run_robust(task, request) if args.robust else generate(task, request)
+                      max_nodes=args.max_nodes, max_search_nodes=args.max_search_nodes,
+                      max_configurations=args.max_configurations or MAX_CONFIGURATIONS)
+    result = generate(task, request, progress=_progress)
+    for line in result.report:
+        print(line, file=sys.stderr)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
     print(summary(result), file=sys.stderr if args.output == STDIO else sys.stdout)
     for note in notes(task):

@@ -6,6 +6,7 @@ import json
 import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth_cli.arguments import (
     GLOSSARY,
     add_regime_options,
@@ -13,11 +14,10 @@ from btsynth_cli.arguments import (
     positive_float,
     with_task,
 )
+from btsynth_cli.progress import progress_display
 
 
 def register(sub) -> None:
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS
-
     p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
                        description="Explore every run of the tree in the symbolic world (all "
                                    "outcomes, all disturbances) and decide whether it "
@@ -32,7 +32,7 @@ def register(sub) -> None:
                    help="also write the result as JSON (default: none)")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,
                    help="stop (exit 1, no verdict) after exploring N configurations "
-                        f"(default {DEFAULT_MAX_CONFIGURATIONS:,})")
+                        f"(default {MAX_CONFIGURATIONS:,})")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="stop (exit 1, no verdict) after S seconds (default: no time limit)")
     p.add_argument("--btlog", metavar="FILE", default=None,
@@ -49,15 +49,6 @@ def split_paths(paths: list[str]) -> tuple[list[str], str]:
     return paths[:-1], paths[-1]
 
 
-def format_step(number: int, step) -> str:
-    world = ", ".join(step.world) or "(nothing true)"
-    if step.event == "disturbance":
-        return f"  {number:>3}. [{world}]\n       disturbance {step.action}"
-    pairs = zip(step.action.split(" | "), step.outcome.split(" | "), strict=True)
-    what = "; ".join(f"{a}: {o}" for a, o in pairs) if step.action else "no action ticked"
-    return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
-
-
 VERDICTS = {
     "converges": "converges: every run from every recoverable start state ends in SUCCESS "
                  "with the goal holding",
@@ -67,6 +58,8 @@ VERDICTS = {
 
 
 def format_verification(result) -> str:
+    from btsynth.verify.text import run_text
+
     regime = result.regime
     lines = [f"verdict: {VERDICTS.get(result.verdict, result.verdict)}",
              f"regime: start from {regime.start}, skill failures {regime.failures}, "
@@ -90,7 +83,7 @@ def format_verification(result) -> str:
         lines.append(f"violation: {violation.kind} ({violation.count} found)")
         lines.append(f"  {violation.explanation}")
         lines.append(f"  shortest counterexample, {len(violation.counterexample)} step(s):")
-        lines += [format_step(i, s) for i, s in enumerate(violation.counterexample, 1)]
+        lines += run_text(violation.counterexample)
     return "\n".join(lines)
 
 
@@ -100,14 +93,14 @@ def run(args) -> int:
     from btsynth.io import check_output, write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
+    from btsynth.verify.verifier import verify
 
     started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
     if args.btlog:
         check_output(args.btlog, tuple(args.paths))
     limit = args.max_configurations if args.max_configurations is not None \
-        else DEFAULT_MAX_CONFIGURATIONS
+        else MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
     if args.json:
@@ -117,8 +110,9 @@ def run(args) -> int:
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
-    result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
-                    timeout=left)
+    with progress_display("verify") as progress:  # a large search reports on stderr
+        result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
+                        timeout=left, progress=progress)
     if args.json:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))

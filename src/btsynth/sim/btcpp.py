@@ -1,7 +1,7 @@
 """BehaviorTree.CPP (through `behaviortreepy`) ticking our trees in the symbolic world.
 
 BehaviorTree.CPP's control nodes, decorators and Parallel do the ticking; our Python
-callbacks implement the leaves with the world model of DESIGN §5 (conditions read the world
+callbacks implement the leaves with the world model of docs/design.md §5 (conditions read the world
 state; an action of duration d returns RUNNING on d ticks and completes on the next, failing
 with no effect when its preconditions do not hold at start or at completion; a halted action
 loses its progress). `behaviortreepy` registers Python nodes without ports, so the tree is
@@ -20,7 +20,7 @@ from xml.sax.saxutils import quoteattr
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.domain.model import Atom, Spec
 from btsynth.errors import InputError, ToolError
-from btsynth.sim.montecarlo import EVENT_WORDS, Draw, Probabilities, outcome_names, outcome_weights
+from btsynth.sim.outcomes import EVENT_WORDS, Draw, Probabilities, outcome_names, outcome_weights
 from btsynth.task.ground import GroundSkill, GroundTask
 from btsynth.task.regime import Regime
 
@@ -146,7 +146,7 @@ class BtcppEngine:
         try:
             import behaviortreepy
         except ImportError as error:  # pragma: no cover - the package is a test dependency
-            raise ToolError(f"--engine btcpp needs the behaviortreepy package: {error}") from error
+            raise ToolError(f"`engine` btcpp needs the behaviortreepy package: {error}") from error
         self.bt = behaviortreepy
         self.task = task
         self.xml, nodes = btcpp_xml(tree)

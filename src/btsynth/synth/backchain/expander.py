@@ -37,6 +37,7 @@ from functools import partial
 
 from btsynth.bt.nodes import depth, size
 from btsynth.errors import InputError, LimitReached, NoTreeError
+from btsynth.limits import MAX_SEARCH_NODES
 from btsynth.synth.backchain import ppa_tree, regression
 from btsynth.synth.backchain.analysis import WorldAnalysis, analysis_for
 from btsynth.synth.backchain.contingency import (
@@ -48,7 +49,6 @@ from btsynth.synth.backchain.contingency import (
     with_recoveries,
 )
 from btsynth.synth.backchain.literals import (
-    FAILURE_REGIMES,
     GLit,
     lit_holds,
     skill_preconditions,
@@ -75,10 +75,9 @@ from btsynth.synth.backchain.reachability import (
 from btsynth.synth.backchain.relevance import relevant_skills
 from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
+from btsynth.task.regime import DISTURBANCES, FAILURES, Regime
 
-DEFAULT_MAX_NODES = 500_000
 RECOVERABILITY_STATES = 20_000  # exact search size for deciding that a state is unrecoverable
-DISTURBANCE_REGIMES = ("none", "declared")
 UNREACHABLE = "goal unreachable from the initial state (proven)"
 # Atom-level chaining ranks alternatives by a delete relaxation over every ground skill in
 # each state it expands; above this many ground skills it is not tried.
@@ -87,14 +86,6 @@ ATOM_LEVEL_SKILLS = 1000
 # search): few where atom-level chaining is tried (the chain only checks the PPA tree's cost),
 # many where the chain is the tree.
 CHEAPEST_CHAIN_NODES = {"with atom level": 5_000, "chain only": 50_000}
-
-
-@dataclass(frozen=True)
-class Regime:
-    """What the tree must withstand: failures none|declared|any, disturbances none|declared."""
-
-    failures: str = "declared"
-    disturbances: str = "declared"
 
 
 @dataclass(frozen=True)
@@ -421,16 +412,15 @@ def _prove_reachable(task: GroundTask, mutex: Mutexes, analysis: WorldAnalysis) 
                           "reachable state holds together)")
 
 
-def _check_regime(regime: Regime) -> None:
-    if regime.failures not in FAILURE_REGIMES:
-        raise InputError(f"failures must be one of {', '.join(FAILURE_REGIMES)}, "
-                         f"found {regime.failures!r}")
-    if regime.disturbances not in DISTURBANCE_REGIMES:
-        raise InputError(f"disturbances must be one of {', '.join(DISTURBANCE_REGIMES)}, "
-                         f"found {regime.disturbances!r}")
+def _check_regime(failures: str, disturbances: str) -> None:
+    if failures not in FAILURES:
+        raise InputError(f"failures must be one of {', '.join(FAILURES)}, found {failures!r}")
+    if disturbances not in DISTURBANCES:
+        raise InputError(f"disturbances must be one of {', '.join(DISTURBANCES)}, "
+                         f"found {disturbances!r}")
 
 
-def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEFAULT_MAX_NODES,
+def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = MAX_SEARCH_NODES,
                timeout: float | None = None, failures: str | None = None,
                disturbances: str | None = None,
                analysis: WorldAnalysis | None = None) -> Synthesis:
@@ -456,8 +446,8 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = DEF
     asked = task.spec.verify
     failures = failures or (asked.failures if asked else "declared")
     disturbances = disturbances or (asked.disturbances if asked else "declared")
-    regime = Regime(failures, disturbances)
-    _check_regime(regime)
+    _check_regime(failures, disturbances)
+    regime = Regime(failures=failures, disturbances=disturbances)  # what the tree withstands
     budget = Budget(max_nodes, timeout)
     world = analysis_for(task, analysis)
     mutex = world.mutexes
