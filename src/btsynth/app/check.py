@@ -292,9 +292,10 @@ def manifest_inputs(manifest: Manifest) -> tuple[tuple[Path, str, int], ...]:
     """(path, what it is, manifest line) of every file the manifest reads and `--update`
     must never write: the manifest, every domain file, every hand-written tree."""
     inputs = [(manifest.file, "the manifest", 1)]
-    for entry in (*manifest.trees, *manifest.reports):
-        inputs += [(Path(p), "a domain file", entry.line)
-                   for p in manifest.domain_paths(entry.domain)]
+    uses = [(e.domain, e.line) for e in manifest.trees] + \
+        [(r.domain, r.line) for r in manifest.reports]
+    for domain, line in uses:
+        inputs += [(Path(p), "a domain file", line) for p in manifest.domain_paths(domain)]
     inputs += [(manifest.tree_path(t), "a hand-written tree", t.line)
                for t in manifest.trees if t.hand_written]
     return tuple(inputs)

@@ -9,6 +9,7 @@ file and line.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from lxml import etree
@@ -93,7 +94,16 @@ def _split_attributes(element, skip: tuple[str, ...]):
     return ports, tuple(meta), name
 
 
+# one element to read: (element, the BehaviorTree IDs being expanded around it, its level)
+_Visit = tuple[object, tuple[str, ...], int]
+# how to make its Node once its children are made, and the children to read first
+_Plan = tuple[Callable[[tuple[Node, ...]], Node], list[_Visit]]
+
+
 class _Reader:
+    """Reads elements into Nodes with an explicit stack (a tree 400 levels deep, through
+    SubTree references, does not exhaust Python's recursion limit)."""
+
     def __init__(self, document: _Document):
         self.doc = document
 
@@ -101,6 +111,10 @@ class _Reader:
         return _error(self.doc.filename, element, message)
 
     def tree(self, tree_id: str, element, active: tuple[str, ...], level: int = 0) -> Node:
+        return self.build(self.root_of(tree_id, element, active, level))
+
+    def root_of(self, tree_id: str, element, active: tuple[str, ...], level: int) -> _Visit:
+        """The root element of BehaviorTree `tree_id`, referred to by `element`."""
         if tree_id in active:
             raise self.error(element, f"SubTree {tree_id} includes itself "
                                       f"({' -> '.join(active + (tree_id,))})")
@@ -112,9 +126,26 @@ class _Reader:
         if len(children) != 1:
             raise self.error(body, f"BehaviorTree {tree_id} must have exactly one root node, "
                                    f"found {len(children)}")
-        return self.node(children[0], active + (tree_id,), level)
+        return children[0], active + (tree_id,), level
 
-    def node(self, element, active: tuple[str, ...], level: int = 0) -> Node:
+    def build(self, visit: _Visit) -> Node:
+        """The Node of `visit`'s element: children are made first, in document order (so a
+        child's error is reported before its parent's)."""
+        made: list[Node] = []
+        stack: list[tuple[_Visit | None, Callable | None, int]] = [(visit, None, 0)]
+        while stack:
+            pending, make, count = stack.pop()
+            if pending is None:
+                children = tuple(made[len(made) - count:]) if count else ()
+                del made[len(made) - count:]
+                made.append(make(children))  # type: ignore[misc]
+                continue
+            make_node, children_to_read = self.plan(*pending)
+            stack.append((None, make_node, len(children_to_read)))
+            stack.extend((child, None, 0) for child in reversed(children_to_read))
+        return made[0]
+
+    def plan(self, element, active: tuple[str, ...], level: int) -> _Plan:
         if level > MAX_DEPTH:
             raise self.error(element, f"the tree is nested deeper than {MAX_DEPTH} levels")
         tag = element.tag
@@ -133,9 +164,10 @@ class _Reader:
         if declared is None:
             raise self.error(element, f"unknown node {kind}: not a built-in btsynth supports "
                                       f"and not declared in TreeNodesModel")
-        return self.domain(element, kind, declared, skip)
+        leaf = self.domain(element, kind, declared, skip)
+        return (lambda _: leaf), []
 
-    def builtin(self, element, kind: str, skip, active, level: int) -> Node:
+    def builtin(self, element, kind: str, skip, active, level: int) -> _Plan:
         category, allowed = BUILTINS[kind]
         ports, meta, name = _split_attributes(element, skip)
         order = {k: i for i, (k, _) in enumerate(allowed)}
@@ -150,15 +182,18 @@ class _Reader:
                     raise self.error(element, f"{kind}: port {key} must be an integer, "
                                               f"found {value!r}") from None
         ports.sort(key=lambda kv: order[kv[0]])
-        children = tuple(self.node(c, active, level + 1) for c in _elements(element))
-        if category is Category.DECORATOR and len(children) != 1:
-            raise self.error(element, f"decorator {kind} must have exactly one child, "
-                                      f"found {len(children)}")
-        if category is Category.CONTROL and not children:
-            raise self.error(element, f"control node {kind} must have at least one child")
-        if category is Category.ACTION and children:
-            raise self.error(element, f"{kind} is a leaf; found {len(children)} children")
-        return Node(kind, category, children, tuple(ports), name, meta, element.sourceline)
+
+        def make(children: tuple[Node, ...]) -> Node:
+            if category is Category.DECORATOR and len(children) != 1:
+                raise self.error(element, f"decorator {kind} must have exactly one child, "
+                                          f"found {len(children)}")
+            if category is Category.CONTROL and not children:
+                raise self.error(element, f"control node {kind} must have at least one child")
+            if category is Category.ACTION and children:
+                raise self.error(element, f"{kind} is a leaf; found {len(children)} children")
+            return Node(kind, category, children, tuple(ports), name, meta, element.sourceline)
+
+        return make, [(c, active, level + 1) for c in _elements(element)]
 
     def domain(self, element, kind: str, declared: _Declared, skip) -> Node:
         if _elements(element):
@@ -181,7 +216,7 @@ class _Reader:
         ordered = tuple((k, given[k]) for k in declared.ports)
         return Node(kind, declared.category, (), ordered, name, meta, element.sourceline)
 
-    def subtree(self, element, active, level: int) -> Node:
+    def subtree(self, element, active, level: int) -> _Plan:
         if _elements(element):
             raise self.error(element, "SubTree cannot have children; it refers to a "
                                       "BehaviorTree by ID")
@@ -189,9 +224,13 @@ class _Reader:
         if not tree_id:
             raise self.error(element, "SubTree needs an ID attribute")
         _, meta, name = _split_attributes(element, ("ID",))
-        body = self.tree(tree_id, element, active, level + 1)
-        return Node("SubTree", Category.SUBTREE, (body,), (("ID", tree_id),), name, meta,
-                    element.sourceline)
+        root = self.root_of(tree_id, element, active, level + 1)
+
+        def make(children: tuple[Node, ...]) -> Node:
+            return Node("SubTree", Category.SUBTREE, children, (("ID", tree_id),), name, meta,
+                        element.sourceline)
+
+        return make, [root]
 
 
 def _parse(text: str | bytes, filename: str):

@@ -128,7 +128,7 @@ def _check_nesting(text: str, file: str) -> None:
                 if event.anchor is not None:
                     anchored[event.anchor] = 1
             elif isinstance(event, yaml.AliasEvent):
-                size = anchored.get(event.anchor, 0)
+                size = anchored.get(event.anchor or "", 0)
                 total += size
             if open_sizes and size:
                 anchor, inner = open_sizes[-1]
