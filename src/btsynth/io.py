@@ -132,8 +132,8 @@ def check_output(path: PathLike, inputs: Iterable[PathLike] = ()) -> None:
     refuse_input_as_output(path, inputs)
     try:
         mode = os.stat(target).st_mode
-    except FileNotFoundError:
-        return
+    except (FileNotFoundError, NotADirectoryError):  # a new file (or a bad directory: the
+        return  # writer names it)
     except OSError as error:
         raise InputError(f"cannot write the file: {error.strerror or error}", str(path)) \
             from None

@@ -133,3 +133,25 @@ def test_render_command_reports_a_reduced_png(tmp_path, capsys, monkeypatch):
     assert err.startswith("btsynth: picture of ") and "exceeds the PNG limit" in err
     width, height = _png_size((tmp_path / "t.png").read_bytes())
     assert width * height <= 0.05e6 * 1.01
+
+
+def test_png_draws_dollar_signs_literally(monkeypatch):
+    """Names are text, not matplotlib mathtext: `$\\frac{$` (unbalanced mathtext) must not
+    raise, and no label is parsed as math."""
+    from matplotlib.axes import Axes
+
+    calls = []
+    real_text = Axes.text
+
+    def recording_text(self, x, y, s, *args, **kwargs):
+        calls.append((s, kwargs.get("parse_math", True), kwargs.get("usetex")))
+        return real_text(self, x, y, s, *args, **kwargs)
+
+    monkeypatch.setattr(Axes, "text", recording_text)
+    names = ("$\\frac{$", "$x^2$", "cost $5", "\\$")
+    hostile = control("Sequence", *(Node("Step", Category.ACTION, name=n) for n in names))
+    data = png_bytes(hostile)
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    drawn = {s for s, _, _ in calls}
+    assert set(names) <= drawn
+    assert all(parse_math is False and usetex is False for _, parse_math, usetex in calls)

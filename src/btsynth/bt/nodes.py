@@ -99,6 +99,11 @@ def size(node: Node) -> int:
 
 
 def depth(node: Node) -> int:
-    if not node.children:
-        return 1
-    return 1 + max(depth(c) for c in node.children)
+    """Levels of the tree (a leaf: 1); iterative, for trees hundreds of levels deep."""
+    deepest = 0
+    stack = [(node, 1)]
+    while stack:
+        current, level = stack.pop()
+        deepest = max(deepest, level)
+        stack.extend((child, level + 1) for child in current.children)
+    return deepest

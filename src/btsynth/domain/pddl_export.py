@@ -82,13 +82,13 @@ def _sorted_constants(domain_text: str) -> str:
 
 def export_pddl(spec: Spec, directory: str, inputs: tuple[str, ...] = ()) -> tuple[str, str]:
     """Write DIRECTORY/domain.pddl and DIRECTORY/problem.pddl (atomically); their paths."""
+    paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
+    for path in paths:  # refuse before any work and before writing anything
+        check_output(path, inputs)
     target = Path(directory)
     if target.exists() and not target.is_dir():
         raise InputError("expected an output directory, found a file", directory)
     domain_text, problem_text = pddl_texts(spec)
-    paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
-    for path in paths:  # refuse before writing anything: no half-written export
-        check_output(path, inputs)
     target.mkdir(parents=True, exist_ok=True)
     write_atomic_all(zip(paths, (domain_text, problem_text), strict=True), inputs)
     return paths

@@ -1,0 +1,75 @@
+"""Specs that validate must generate: a contingency whose trigger can never hold, a skill
+without effects (planners refuse an action with no `:effect`)."""
+
+from __future__ import annotations
+
+import pytest
+
+from btsynth.app.compare import compare
+from btsynth.domain.load import load_domain
+from btsynth.synth.generate import Request, generate, notes
+from btsynth.task.ground import ground
+from btsynth.verify.verifier import verify
+from btsynth_cli.main import main
+from tests.support.catalogue import DOMAINS_DIR
+
+NEVER_DRAINS = (DOMAINS_DIR / "pick_place.yaml").read_text().replace(
+    "  - name: battery_drains\n    preconditions: [battery_ok]\n    effects: [not battery_ok]\n",
+    "")
+
+
+@pytest.fixture(scope="module")
+def never_drains(tmp_path_factory):
+    assert "name: battery_drains" not in NEVER_DRAINS
+    path = tmp_path_factory.mktemp("spec") / "pick_place.yaml"
+    path.write_text(NEVER_DRAINS)
+    return ground(load_domain([str(path)]))
+
+
+@pytest.mark.parametrize("method, robust", [("backchain", False), ("planner", False),
+                                            ("backchain", True), ("planner", True)])
+def test_a_contingency_that_never_triggers_gets_no_branch(never_drains, method, robust):
+    task = never_drains
+    assert [c.name for c in task.spec.contingencies] == ["recharge"]
+    assert task.contingencies == ()  # battery_ok never becomes false
+    result = generate(task, Request(method=method, robust=robust))
+    assert not any(node.meta_value("_contingency") for node in result.tree.walk())
+    if method == "backchain" or robust:
+        assert verify(task, result.tree).converges
+    assert notes(task) == ("contingency 'recharge' never triggers (its condition can never "
+                           "hold): the tree has no branch for it",)
+
+
+def test_compare_runs_on_a_contingency_that_never_triggers(never_drains):
+    report = compare(never_drains, runs=3)
+    assert any(method.available for method in report.methods)
+
+
+def test_generate_notes_the_contingency_on_stderr(tmp_path, capsys):
+    spec = tmp_path / "spec.yaml"
+    spec.write_text(NEVER_DRAINS)
+    assert main(["generate", str(spec), "-o", str(tmp_path / "t.xml")]) == 0
+    assert "note: contingency 'recharge' never triggers" in capsys.readouterr().err
+
+
+NO_EFFECT = """\
+domain: waiting
+predicates:
+  done: {}
+skills:
+  wait:
+    effects: []
+  finish:
+    effects: [done]
+initial: []
+goal: [done]
+"""
+
+
+def test_the_planner_method_accepts_a_skill_without_effects(tmp_path):
+    path = tmp_path / "waiting.yaml"
+    path.write_text(NO_EFFECT)
+    task = ground(load_domain([str(path)]))
+    result = generate(task, Request(method="planner"))
+    assert verify(task, result.tree).converges
+    assert "Wait" not in {node.kind for node in result.tree.walk()}
