@@ -164,3 +164,17 @@ def test_an_input_over_the_size_limit_is_refused(tmp_path, capsys):
     assert code == 2 and "larger than the input size limit (16,777,216 bytes)" in err, err
     with pytest.raises(InputError, match="larger than the input size limit"):
         btio.read_input(spec_path("two_rooms"), limit=10)
+
+
+def test_dash_as_input_reads_standard_input(tmp_path):
+    spec = spec_path("two_rooms").read_text()
+    done = subprocess.run([sys.executable, "-m", "btsynth_cli", "validate", "-"], input=spec,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.startswith("domain two_rooms"), done
+    tree = subprocess.run([sys.executable, "-m", "btsynth_cli", "generate",
+                           str(spec_path("two_rooms")), "-o", "-"],
+                          capture_output=True, text=True, timeout=120)
+    verified = subprocess.run([sys.executable, "-m", "btsynth_cli", "verify",
+                               str(spec_path("two_rooms")), "-"], input=tree.stdout,
+                              capture_output=True, text=True, timeout=120)
+    assert verified.returncode == 0 and "verdict: converges" in verified.stdout, verified

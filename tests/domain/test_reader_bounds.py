@@ -173,3 +173,16 @@ def test_a_skill_without_effects_exports_a_valid_pddl_action(tmp_path):
     again = load_domain([domain, problem])  # our reader (unified-planning's) accepts it
     assert [s.name for s in again.skills] == ["wait", "finish"]
     assert again.skill("wait").effects == ()
+
+
+def test_yaml_specs_have_the_same_object_and_initial_fact_limits(tmp_path, monkeypatch):
+    from btsynth.domain import limits
+
+    spec = open("tests/specs/two_rooms.yaml").read()
+    rooms = ", ".join(f"r{i}" for i in range(limits.MAX_OBJECTS - 1))  # and room_a, room_b
+    error = yaml_error(tmp_path, spec.replace("room: [room_a, room_b]",
+                                              f"room: [room_a, room_b, {rooms}]"))
+    assert error.line == 7 and "more than 5,000 objects" in error.message
+    monkeypatch.setattr(limits, "MAX_INITIAL_FACTS", 1)
+    error = yaml_error(tmp_path, spec)
+    assert "more than 1 initial facts: the reading limit" in error.message

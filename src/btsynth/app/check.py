@@ -56,7 +56,7 @@ from btsynth.bt.render import svg_text
 from btsynth.bt.xml import read_xml, write_xml
 from btsynth.domain.load import load_domain
 from btsynth.domain.source import read_text
-from btsynth.errors import InputError, LimitReached, NoTreeError
+from btsynth.errors import InputError, LimitReached, NoTreeError, excerpt
 from btsynth.io import check_output, write_atomic
 from btsynth.task.ground import GroundTask, ground
 from btsynth.task.regime import Regime, regime_for
@@ -189,7 +189,7 @@ def _kind(node: yaml.Node | None) -> str:
     if isinstance(node, yaml.SequenceNode):
         return "a list"
     if isinstance(node, yaml.ScalarNode):
-        return f"'{node.value}'" if node.value != "" else "nothing"
+        return f"'{excerpt(node.value)}'" if node.value != "" else "nothing"
     return "nothing"
 
 

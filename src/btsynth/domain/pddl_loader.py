@@ -14,10 +14,11 @@ import pyparsing
 from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLReader
 
+from btsynth.domain import limits
 from btsynth.domain.model import Spec, Where
 from btsynth.domain.source import line_of, read_text
 from btsynth.domain.up_bridge import from_problem, not_supported, planning_environment
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")
 REFUSED_REQUIREMENTS = {
@@ -102,10 +103,8 @@ def _check_nesting(text: str, file: str) -> None:
                              f" deeper nesting", file, line_of(text, match.start()))
 
 
-# unified-planning's reader takes seconds per thousand objects or facts: these limits refuse
-# a larger problem at once rather than after minutes and gigabytes
-MAX_OBJECTS = 5_000  # objects of the problem and constants of the domain
-MAX_INIT_FACTS = 5_000  # facts of the problem's (:init ...)
+MAX_OBJECTS = limits.MAX_OBJECTS  # counted in the text, before unified-planning parses it
+MAX_INIT_FACTS = limits.MAX_INITIAL_FACTS
 
 
 def _section(text: str, keyword: str) -> tuple[int, str] | None:
@@ -251,7 +250,7 @@ def _parse(reader: PDDLReader, file: str, domain_text: str, problem_text: str | 
         elif isinstance(error, (AttributeError, TypeError, IndexError, AssertionError)):
             first = f"unified-planning's PDDL reader failed ({type(error).__name__}: {first})"
         text = problem_text if problem_text is not None else domain_text
-        raise InputError(f"PDDL error: {first}", file,
+        raise InputError(f"PDDL error: {excerpt(first, 160)}", file,
                          int(match.group(1)) if match else _line_of_named(first, text)) from None
 
 

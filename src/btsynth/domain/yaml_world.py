@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from btsynth.domain import limits
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.atoms import parse_literals
 from btsynth.domain.model import Atom, Literal, ObjectDecl, Predicate, TypeDecl, Where
@@ -67,6 +68,9 @@ def read_objects(node: YNode | None, types: tuple[TypeDecl, ...]) -> tuple[Objec
                                  f" {first[object_name]})", where.file, where.line)
             first[object_name] = where.line
             objects.append(ObjectDecl(object_name, type_name))
+            if len(objects) > limits.MAX_OBJECTS:
+                raise InputError(f"more than {limits.MAX_OBJECTS:,} objects: the reading limit "
+                                 f"on objects", where.file, where.line)
     return tuple(objects)
 
 
@@ -101,6 +105,11 @@ def read_initial(node: YNode, vocabulary: Vocabulary) -> tuple[Atom, ...]:
                              f" every other atom false), found '{literal}'",
                              where.file if where else None, where.line if where else None)
         atoms.add(literal.atom)
+        if len(atoms) > limits.MAX_INITIAL_FACTS:
+            where = literal.where
+            raise InputError(f"more than {limits.MAX_INITIAL_FACTS:,} initial facts: the "
+                             f"reading limit on initial facts", where.file if where else None,
+                             where.line if where else None)
     return tuple(sorted(atoms))
 
 
