@@ -27,6 +27,9 @@ def register(sub) -> None:
                    help="stop (exit 1, no verdict) after exploring N configurations")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="stop (exit 1, no verdict) after S seconds")
+    p.add_argument("--btlog", metavar="FILE", default=None,
+                   help="re-enact the counterexample in BehaviorTree.CPP and save it as a "
+                        "Groot2 replay file")
     p.set_defaults(run=run)
 
 
@@ -79,6 +82,8 @@ def run(args) -> int:
 
     started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
+    if args.btlog:
+        check_output(args.btlog, tuple(args.paths))
     limit = args.max_configurations if args.max_configurations is not None \
         else DEFAULT_MAX_CONFIGURATIONS
     if limit < 1:
@@ -96,4 +101,16 @@ def run(args) -> int:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))
     print(format_verification(result))
+    if args.btlog:
+        print(_record_counterexample(result, tree, task, regime, args.btlog, tuple(args.paths)))
     return EXIT_OK if result.converges else EXIT_NEGATIVE
+
+
+def _record_counterexample(result, tree, task, regime, path: str, inputs) -> str:
+    from btsynth.sim.btlog import record_replay, world_of
+
+    steps = result.counterexample
+    if not steps:
+        return f"Groot2 replay: no counterexample to record; {path} not written"
+    record_replay(tree, task, regime, world_of(task, steps[0].world), steps, path, inputs)
+    return f"Groot2 replay: the counterexample re-enacted in BehaviorTree.CPP, in {path}"
