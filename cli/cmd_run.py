@@ -41,7 +41,7 @@ def register(sub) -> None:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output, write_atomic
+    from btsynth.io import check_output, write_atomic
     from btsynth.sim.runtime import RunOptions, needed, run_tree, stop_on_interrupt
     from btsynth.sim.skills import SimWorld, load_module, module_binding, sim_binding
     from btsynth.sim.tick import compile_tree
@@ -51,7 +51,7 @@ def run(args) -> int:
     inputs = tuple(args.paths) + ((args.skills,) if args.skills != "sim" else ())
     for output in (args.btlog, args.drift_log):
         if output:
-            refuse_input_as_output(output, inputs)
+            check_output(output, inputs)
     spec = load_domain(domain)
     task = ground(spec)
     tree = read_xml(tree_path)

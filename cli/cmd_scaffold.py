@@ -24,10 +24,10 @@ def register(sub) -> None:
 def run(args) -> int:
     from btsynth.app.scaffold import scaffold
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output, write_atomic
+    from btsynth.io import check_output, write_atomic
 
     if args.output:
-        refuse_input_as_output(args.output, tuple(args.paths))
+        check_output(args.output, tuple(args.paths))
     spec = load_domain(args.paths)
     skills = shlex.quote(args.output) if args.output else "my_skills.py"
     command = f"btsynth run {' '.join(map(shlex.quote, args.paths))} TREE.xml --skills {skills}"

@@ -65,14 +65,14 @@ def format_run(run) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output
+    from btsynth.io import check_output
     from btsynth.sim.montecarlo import Probabilities, ProgressBar, make_engine, simulate
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
 
     domain, tree_path = split_paths(args.paths)
     if args.btlog:
-        refuse_input_as_output(args.btlog, tuple(args.paths))
+        check_output(args.btlog, tuple(args.paths))
     if args.runs < 1:
         raise InputError(f"--runs must be at least 1; found {args.runs}")
     spec = load_domain(domain)

@@ -23,7 +23,7 @@ from collections.abc import Sequence
 
 from btsynth.bt.nodes import Node
 from btsynth.errors import InputError, ToolError
-from btsynth.io import refuse_input_as_output, write_atomic
+from btsynth.io import check_output, write_atomic
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 
@@ -37,7 +37,7 @@ class BtlogRecorder:
     """A FileLogger2 on a BehaviorTree.CPP tree, writing `path` atomically when finished."""
 
     def __init__(self, bt, tree, path: str, inputs: tuple[str, ...] = ()):
-        refuse_input_as_output(path, inputs)
+        check_output(path, inputs)
         directory = os.path.dirname(path) or "."
         if not os.path.isdir(directory):
             raise InputError(f"cannot write {path}: directory {directory} does not exist", path)
