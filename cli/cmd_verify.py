@@ -6,30 +6,31 @@ import json
 import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth_cli.arguments import positive_float
+from btsynth_cli.arguments import GLOSSARY, add_regime_options, positive_float
 
 
 def register(sub) -> None:
+    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS
+
     p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
                        description="Explore every run of the tree in the symbolic world (all "
                                    "outcomes, all disturbances) and decide whether it "
-                                   "converges to the goal.")
+                                   "converges to the goal.",
+                       epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
-                   help="start from the initial state (default) or every reachable state")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default=None,
-                   help="which skill failures can happen (default: declared)")
-    p.add_argument("--disturbances", choices=("none", "declared"), default=None,
-                   help="whether declared disturbances fire between ticks (default: declared)")
-    p.add_argument("--json", metavar="FILE", default=None, help="also write the result as JSON")
+    add_regime_options(p, "start from the initial state (init), or from every world state "
+                          "reachable in the domain (all)")
+    p.add_argument("--json", metavar="FILE", default=None,
+                   help="also write the result as JSON (default: none)")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,
-                   help="stop (exit 1, no verdict) after exploring N configurations")
+                   help="stop (exit 1, no verdict) after exploring N configurations "
+                        f"(default {DEFAULT_MAX_CONFIGURATIONS:,})")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
-                   help="stop (exit 1, no verdict) after S seconds")
+                   help="stop (exit 1, no verdict) after S seconds (default: no time limit)")
     p.add_argument("--btlog", metavar="FILE", default=None,
                    help="re-enact the counterexample in BehaviorTree.CPP and save it as a "
-                        "Groot2 replay file")
+                        "Groot2 replay file (default: none)")
     p.set_defaults(run=run)
 
 
@@ -50,18 +51,32 @@ def format_step(number: int, step) -> str:
     return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
 
 
+VERDICTS = {
+    "converges": "converges: every run from every recoverable start state ends in SUCCESS "
+                 "with the goal holding",
+    "does_not_converge": "does not converge: some run ends without the goal (see the "
+                         "violations below)",
+}
+
+
 def format_verification(result) -> str:
-    lines = [f"verdict: {result.verdict}",
-             f"regime: {result.regime.describe()}",
-             f"configurations explored: {result.configurations} "
-             f"({result.configurations_per_second:,.0f}/s)",
-             f"world states in R: {result.world_states}",
-             f"region of attraction: {result.region_of_attraction} of "
-             f"{result.states_considered} start state(s)",
-             f"unrecoverable states met: {result.unrecoverable_states}"]
+    regime = result.regime
+    lines = [f"verdict: {VERDICTS.get(result.verdict, result.verdict)}",
+             f"regime: start from {regime.start}, skill failures {regime.failures}, "
+             f"disturbances {regime.disturbances}",
+             f"start states from which the tree always reaches the goal: "
+             f"{result.region_of_attraction} of {result.states_considered} (region of "
+             f"attraction)",
+             f"world states the runs can reach (R): {result.world_states}",
+             f"configurations explored (a world state with the tree's memory): "
+             f"{result.configurations} ({result.configurations_per_second:,.0f}/s)",
+             f"unrecoverable world states met (the skills cannot reach the goal from them): "
+             f"{result.unrecoverable_states}"]
     ticks = result.worst_case_ticks
     lines.append("worst-case ticks to goal: " + (
-        str(ticks) if ticks is not None else "unbounded, fair" if result.converges
+        str(ticks) if ticks is not None
+        else "unbounded, fair (every run ends, but a failure or disturbance may repeat any "
+             "finite number of times first)" if result.converges
         else "n/a (the tree does not converge)"))
     lines.append(f"time: {result.seconds:.3f} s")
     for violation in result.violations:

@@ -167,9 +167,9 @@ def test_a_skill_without_effects_exports_a_valid_pddl_action(tmp_path):
     spec_file = tmp_path / "waiting.yaml"
     spec_file.write_text(NO_EFFECT)
     spec = load_domain([str(spec_file)])
-    domain_text, _ = pddl_texts(spec)
+    domain_text = pddl_texts(spec).domain
     assert " (:action wait\n  :parameters ()\n  :effect (and))" in domain_text
-    domain, problem = export_pddl(spec, str(tmp_path / "out"))
+    (domain, problem), _ = export_pddl(spec, str(tmp_path / "out"))
     again = load_domain([domain, problem])  # our reader (unified-planning's) accepts it
     assert [s.name for s in again.skills] == ["wait", "finish"]
     assert again.skill("wait").effects == ()
