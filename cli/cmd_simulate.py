@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth.limits import MAX_TICKS
 from btsynth_cli.arguments import GLOSSARY, add_regime_options
 from btsynth_cli.cmd_verify import split_paths
 
 
 def register(sub) -> None:
-    from btsynth.sim.montecarlo import (
-        DEFAULT_DISTURBANCE_PROBABILITY,
-        DEFAULT_FAILURE_PROBABILITY,
-        DEFAULT_MAX_TICKS,
-    )
+    from btsynth.sim.outcomes import DEFAULT_DISTURBANCE_PROBABILITY, DEFAULT_FAILURE_PROBABILITY
 
     p = sub.add_parser("simulate", help="Monte-Carlo runs of a tree in the symbolic world",
                        description="Tick the tree in the symbolic world with seeded random "
@@ -29,9 +26,9 @@ def register(sub) -> None:
     p.add_argument("--engine", choices=("ours", "btcpp"), default="ours",
                    help="tick with btsynth's engine or with BehaviorTree.CPP (behaviortreepy) "
                         "(default ours)")
-    p.add_argument("--max-ticks", type=int, default=DEFAULT_MAX_TICKS, metavar="N",
+    p.add_argument("--max-ticks", type=int, default=MAX_TICKS, metavar="N",
                    help=f"a run still RUNNING after N ticks is a timeout "
-                        f"(default {DEFAULT_MAX_TICKS})")
+                        f"(default {MAX_TICKS})")
     p.add_argument("--failure-probability", type=float, default=DEFAULT_FAILURE_PROBABILITY,
                    metavar="P", help="probability that an action fails, for failures the "
                                      "spec gives no probability (shared among them) "
@@ -72,7 +69,8 @@ def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
     from btsynth.io import check_output
-    from btsynth.sim.montecarlo import Probabilities, ProgressBar, make_engine, simulate
+    from btsynth.sim.montecarlo import ProgressBar, make_engine, simulate
+    from btsynth.sim.outcomes import Probabilities
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
 

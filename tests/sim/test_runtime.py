@@ -272,7 +272,8 @@ def test_a_constructor_that_raises_is_refused_before_the_first_tick(tmp_path):
 
 @pytest.mark.parametrize("seed", [0, 1, 2, 3, 4, 5])
 def test_the_symbolic_world_runs_as_simulate_does_for_the_same_seed(seed):
-    from btsynth.sim.montecarlo import Probabilities, make_engine, simulate
+    from btsynth.sim.montecarlo import make_engine, simulate
+    from btsynth.sim.outcomes import Probabilities
     from btsynth.task.regime import Regime
 
     task, tree = pick_place()

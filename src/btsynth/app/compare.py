@@ -248,7 +248,7 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
     `start` (default every reachable world state).
     """
     if runs < 1:
-        raise InputError(f"--runs: expected at least 1 run, found {runs}")
+        raise InputError(f"`runs`: expected at least 1 run, found {runs}")
     declared = regime_for(task.spec)
     settings = Settings(declared.start, Regime(start=start).start, runs, seed,
                         declared.failures, declared.disturbances)

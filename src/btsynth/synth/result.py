@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from btsynth.bt.nodes import Node, size
 from btsynth.errors import LimitReached
-
-DEFAULT_MAX_NODES = 200_000  # `generate --max-nodes`: the largest tree synthesis may build
-DEFAULT_MAX_ROUNDS = 20  # robust synthesis: extension rounds allowed
 
 
 @dataclass(frozen=True)
@@ -18,6 +15,10 @@ class Synthesis:
     seconds: float
     # e.g. (("planner", "fast-downward"), ("plan_length", "4"))
     details: tuple[tuple[str, str], ...] = field(default=())
+    report: tuple[str, ...] = ()  # lines for the user after the tree (robust synthesis)
+
+    def with_report(self, *lines: str) -> Synthesis:
+        return replace(self, report=self.report + lines)
 
 
 def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> Node:
@@ -25,5 +26,5 @@ def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> 
     nodes = size(tree)
     if max_nodes is not None and nodes > max_nodes:
         raise LimitReached(f"limit reached: {stage} built a tree of {nodes:,} nodes, more than "
-                           f"--max-nodes {max_nodes:,}")
+                           f"`max_nodes` {max_nodes:,}", "max_nodes")
     return tree
