@@ -12,6 +12,7 @@ from btsynth.bt.nodes import Category, Node, control, size
 from btsynth.errors import LimitReached
 from btsynth.sim.tick import compile_tree
 from btsynth.synth import generate as gen
+from btsynth.synth.planner import method as planner_method
 from btsynth.synth.robust.loop import synthesize_robust
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import recoverable
@@ -48,14 +49,15 @@ def test_the_state_space_of_covering_plans_is_drawn_from_the_budget(two_rooms, m
     states = (two_rooms.initial,)
     with pytest.raises(LimitReached):
         recoverable(two_rooms, states, deadline=time.monotonic() + PASSED)
-    spent = gen.Deadline(time.monotonic() + PASSED)
+    spent = planner_method.Deadline(time.monotonic() + PASSED)
     with pytest.raises(LimitReached):
-        gen._hopeful(two_rooms, states, spent)
+        planner_method._hopeful(two_rooms, states, spent)
+    unlimited = planner_method.Deadline(None)
     # too many states to decide up front, with time left: the planner decides each one
-    monkeypatch.setattr(gen, "MAX_STATES", 1)
-    assert gen._hopeful(two_rooms, states, gen.Deadline(None)) is None
+    monkeypatch.setattr(planner_method, "MAX_COVERED_STATES", 1)
+    assert planner_method._hopeful(two_rooms, states, unlimited) is None
     monkeypatch.undo()
-    assert two_rooms.initial in gen._hopeful(two_rooms, states, gen.Deadline(None))
+    assert two_rooms.initial in planner_method._hopeful(two_rooms, states, unlimited)
 
 
 def test_robust_rounds_draw_on_the_one_budget(two_rooms):
