@@ -26,9 +26,9 @@ from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 from btsynth.errors import InputError
+from btsynth.limits import MAX_INPUT_BYTES
 
 STDIO = "-"  # an input read from standard input, an output written to standard output
-MAX_INPUT_BYTES = 16 * 1024 * 1024  # every spec, PDDL, XML or manifest file read
 DEFAULT_NAME_MAX = 255  # bytes in one file name, where the file system does not say
 # signals that would kill the process between a temporary file and its rename: they wait
 # (blocked) until the rename or the clean-up is done, then take effect

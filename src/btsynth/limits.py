@@ -14,3 +14,13 @@ MAX_ROUNDS = 20  # rounds of robust synthesis after the method's own tree
 MAX_TICKS = 1000  # ticks of one simulated run
 MAX_COVERED_STATES = 100_000  # reachable world states the planner method covers with plans
 MAX_INSTANCES = 100_000  # ground instances of one lifted skill or disturbance
+
+# Reading limits: an input beyond them is refused as bad input (file:line, exit 2) when it is
+# read, before the stages after it spend minutes and gigabytes on it.
+MAX_INPUT_BYTES = 16 * 1024 * 1024  # bytes of one input file (spec, PDDL, tree, manifest)
+MAX_YAML_NODES = 1_000_000  # nodes of a YAML document once its aliases are expanded
+MAX_READ_TREE_NODES = 1_000_000  # nodes of a tree file once its SubTrees are expanded
+MAX_OBJECTS = 5_000  # objects of a spec (PDDL: the problem's and the domain's constants)
+MAX_INITIAL_FACTS = 5_000  # atoms of a spec's initial state
+MAX_SKILL_DURATION = 1_000_000  # ticks one skill may run
+MAX_SKILL_COST = 1e9  # cost of one skill (plan costs add skills' costs up)

@@ -39,14 +39,14 @@ def test_an_exponential_subtree_expansion_is_refused_before_expanding(n):
         read_xml_text(diamond(n), "dag.xml")
     error = caught.value
     assert error.file == "dag.xml" and error.line is not None
-    assert f"more than {xml_read.MAX_TREE_NODES:,} nodes" in error.message
+    assert f"more than {xml_read.MAX_READ_TREE_NODES:,} nodes" in error.message
 
 
 def test_a_diamond_under_the_limit_expands_to_its_full_size(monkeypatch):
     tree = read_xml_text(diamond(8), "dag.xml")
     # size(T7) = 1 and size(Ti) = 3 + 2 size(Ti+1) (a Sequence, two SubTree nodes, two copies)
     assert size(tree) == 2 ** 9 - 3
-    monkeypatch.setattr(xml_read, "MAX_TREE_NODES", size(tree) - 1)
+    monkeypatch.setattr(xml_read, "MAX_READ_TREE_NODES", size(tree) - 1)
     with pytest.raises(InputError, match="expands to more than"):
         read_xml_text(diamond(8), "dag.xml")
 

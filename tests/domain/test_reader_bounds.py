@@ -176,7 +176,7 @@ def test_a_skill_without_effects_exports_a_valid_pddl_action(tmp_path):
 
 
 def test_yaml_specs_have_the_same_object_and_initial_fact_limits(tmp_path, monkeypatch):
-    from btsynth.domain import limits
+    from btsynth import limits
 
     spec = open("tests/specs/two_rooms.yaml").read()
     rooms = ", ".join(f"r{i}" for i in range(limits.MAX_OBJECTS - 1))  # and room_a, room_b

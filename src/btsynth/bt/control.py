@@ -655,8 +655,8 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
     def build(node: Node) -> Compiled:
         built[0] += 1
         if deadline is not None and not built[0] & 0x3FF and time.monotonic() > deadline:
-            raise LimitReached(f"limit reached: the time allowed ran out while compiling the "
-                               f"tree (after {built[0]:,} of its nodes)")
+            raise LimitReached(f"limit reached: `timeout` ran out while compiling the tree "
+                               f"(after {built[0]:,} of its nodes)", "timeout")
         if node.kind not in BUILTINS:
             if node.children or node.category not in (Category.CONDITION, Category.ACTION):
                 raise InputError(f"unknown node kind {node.kind}")

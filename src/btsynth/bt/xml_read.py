@@ -18,13 +18,13 @@ from btsynth.bt.control import MAX_DEPTH
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.errors import InputError
 from btsynth.io import read_input
+from btsynth.limits import MAX_READ_TREE_NODES
 
 _EXPLICIT_TAGS = {"Action": Category.ACTION, "Condition": Category.CONDITION,
                   "Control": Category.CONTROL, "Decorator": Category.DECORATOR}
 _MODEL_CATEGORIES = {"Action": Category.ACTION, "Condition": Category.CONDITION}
 _PORT_TAGS = ("input_port", "output_port", "inout_port")
 _INTEGER_PORTS = frozenset({"success_count", "failure_count", "num_attempts", "num_cycles"})
-MAX_TREE_NODES = 1_000_000  # nodes of the tree once every SubTree reference is expanded
 
 
 @dataclass(frozen=True)
@@ -304,7 +304,7 @@ def _body(element) -> _Body:
 
 
 def _check_expansion(document: _Document, main: str, root) -> None:
-    """Refuse a tree whose SubTree expansion is larger than MAX_TREE_NODES nodes or deeper
+    """Refuse a tree whose SubTree expansion is larger than MAX_READ_TREE_NODES nodes or deeper
     than MAX_DEPTH levels, before expanding it: each definition's expanded size and depth are
     counted once, from the definitions it refers to (time proportional to the file, however
     often a definition is referred to). A reference to a missing tree or a cycle is left to
@@ -335,12 +335,12 @@ def _check_expansion(document: _Document, main: str, root) -> None:
         size, depth = body.size, body.depth
         for _, ref, level in body.references:
             ref_size, ref_depth = expanded.get(ref, (0, 0))
-            size = min(size + ref_size, MAX_TREE_NODES + 1)
+            size = min(size + ref_size, MAX_READ_TREE_NODES + 1)
             depth = max(depth, level + ref_depth)
         expanded[tree_id] = (size, depth)
-        if size > MAX_TREE_NODES:
+        if size > MAX_READ_TREE_NODES:
             raise _error(document.filename, document.trees[tree_id],
-                         f"BehaviorTree {tree_id} expands to more than {MAX_TREE_NODES:,} "
+                         f"BehaviorTree {tree_id} expands to more than {MAX_READ_TREE_NODES:,} "
                          f"nodes through its SubTree references (the size limit of a tree)")
         if depth > MAX_DEPTH:
             raise _error(document.filename, document.trees[tree_id],

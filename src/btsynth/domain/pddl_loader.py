@@ -14,7 +14,7 @@ import pyparsing
 from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLReader
 
-from btsynth.domain import limits
+from btsynth import limits
 from btsynth.domain.model import Spec, Where
 from btsynth.domain.source import line_of, read_text
 from btsynth.domain.up_bridge import from_problem, not_supported, planning_environment

@@ -20,11 +20,12 @@ from btsynth.domain.vocabulary import Vocabulary
 from btsynth.domain.yaml_tree import SCALAR, YNode
 from btsynth.domain.yaml_world import read_ground_literals, unique
 from btsynth.errors import InputError
+from btsynth.limits import MAX_SKILL_COST, MAX_SKILL_DURATION
 
 SKILL_KEYS = ("parameters", "preconditions", "effects", "duration", "cost", "failures", "node_id")
 OVERLAY_SKILL_KEYS = ("duration", "cost", "failures", "node_id")
-MAX_DURATION = 1_000_000  # ticks a skill may run
-MAX_COST = 1e9  # of one skill; plan costs add up skills' costs
+MAX_DURATION = MAX_SKILL_DURATION
+MAX_COST = MAX_SKILL_COST
 FAILURE_KEYS = ("name", "effects", "probability")
 DISTURBANCE_KEYS = ("name", "parameters", "preconditions", "effects", "probability")
 CONTINGENCY_KEYS = ("name", "when", "achieve")

@@ -15,10 +15,11 @@ import yaml
 
 from btsynth.domain.model import Where
 from btsynth.errors import InputError, excerpt
+from btsynth.limits import MAX_YAML_NODES
 
 SCALAR, SEQUENCE, MAPPING = "scalar", "sequence", "mapping"
 MAX_NESTING = 100  # lists and mappings within each other; a spec needs about 6
-MAX_NODES = 1_000_000  # scalars, lists and mappings once aliases are expanded
+MAX_NODES = MAX_YAML_NODES  # scalars, lists and mappings once aliases are expanded
 _NULL_TAG = "tag:yaml.org,2002:null"
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from btsynth.domain import limits
+from btsynth import limits
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.atoms import parse_literals
 from btsynth.domain.model import Atom, Literal, ObjectDecl, Predicate, TypeDecl, Where
