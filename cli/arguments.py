@@ -65,3 +65,19 @@ def add_regime_options(parser, start: str) -> None:
     parser.add_argument("--disturbances", choices=DISTURBANCES, default=None,
                         help="whether the spec's disturbances may fire between ticks "
                              "(default: the domain's verify: block, else declared)")
+
+
+def add_task_argument(parser) -> None:
+    """`--task N`: the goal of task N of the domain's task list instead of its `goal:`."""
+    parser.add_argument("--task", type=positive_int, metavar="N", default=None,
+                        help="use the goal of task N (from 1) of the domain's tasks: list "
+                             "(default: its goal:)")
+
+
+def with_task(spec, number: int | None):
+    """The spec with the goal of task `number`, or the spec itself when none is asked."""
+    if number is None:
+        return spec
+    from btsynth.domain.tasks import select_task
+
+    return select_task(spec, number)

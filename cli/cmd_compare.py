@@ -6,7 +6,7 @@ import json
 import sys
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth_cli.arguments import GLOSSARY
+from btsynth_cli.arguments import GLOSSARY, add_task_argument, with_task
 from btsynth_cli.progress import progress_display
 
 WIDTH = 100  # columns of the table unless --wide
@@ -31,6 +31,7 @@ def register(sub) -> None:
         epilog=GLOSSARY)
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
+    add_task_argument(p)
     p.add_argument("--json", metavar="FILE", help="also write the report as JSON (default: none)")
     p.add_argument("--markdown", metavar="FILE",
                    help="also write the report as Markdown (default: none)")
@@ -72,7 +73,7 @@ def run(args) -> int:
     from btsynth.task.ground import ground
 
     _check_outputs(args)
-    task = ground(load_domain(args.domain))
+    task = ground(with_task(load_domain(args.domain), args.task))
 
     with progress_display("compare", quiet=args.quiet) as progress:
         report = comparison.compare(task, runs=args.runs, seed=args.seed, start=args.start,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 
 from btsynth.errors import EXIT_OK
+from btsynth_cli.arguments import add_task_argument, with_task
 
 
 def register(sub) -> None:
@@ -19,6 +20,7 @@ def register(sub) -> None:
                               "here in docs/glossary.md.")
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
+    add_task_argument(p)
     p.add_argument("-o", "--output", required=True, metavar="DIR",
                    help="directory for domain.pddl and problem.pddl, created if missing "
                         "(required)")
@@ -29,7 +31,7 @@ def run(args) -> int:
     from btsynth.domain.load import load_domain
     from btsynth.domain.pddl_export import export_pddl  # unified-planning: only when asked
 
-    spec = load_domain(args.domain)
+    spec = with_task(load_domain(args.domain), args.task)
     paths, renames = export_pddl(spec, args.output, inputs=tuple(args.domain))
     for rename in renames:
         print(f"export-pddl: {rename.describe()}", file=sys.stderr)

@@ -8,7 +8,13 @@ import time
 from btsynth.errors import EXIT_OK, InputError
 from btsynth.limits import MAX_CONFIGURATIONS, MAX_ROUNDS, MAX_SEARCH_NODES, MAX_TREE_NODES
 from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
-from btsynth_cli.arguments import GLOSSARY, positive_float, positive_int
+from btsynth_cli.arguments import (
+    GLOSSARY,
+    add_task_argument,
+    positive_float,
+    positive_int,
+    with_task,
+)
 
 
 def register(sub) -> None:
@@ -18,6 +24,7 @@ def register(sub) -> None:
                        epilog=GLOSSARY)
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
+    add_task_argument(p)
     p.add_argument("--method", choices=("backchain", "planner"), default="backchain",
                    help="backchain: grow a PPA tree backwards from the goal; planner: turn a "
                         "PDDL planner's plan into a tree (default backchain)")
@@ -101,7 +108,7 @@ def run(args) -> int:
     started = time.monotonic()  # --timeout is the budget of the whole command
     _check_robust_flags(args)
     check_output(args.output, tuple(args.domain))
-    spec = load_domain(args.domain)
+    spec = with_task(load_domain(args.domain), args.task)
     task = ground(spec)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
                       timeout=_seconds_left(args.timeout, started), complete=args.complete,

@@ -7,7 +7,13 @@ import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_CONFIGURATIONS
-from btsynth_cli.arguments import GLOSSARY, add_regime_options, positive_float
+from btsynth_cli.arguments import (
+    GLOSSARY,
+    add_regime_options,
+    add_task_argument,
+    positive_float,
+    with_task,
+)
 from btsynth_cli.progress import progress_display
 
 
@@ -19,6 +25,7 @@ def register(sub) -> None:
                        epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
+    add_task_argument(p)
     add_regime_options(p, "start from the initial state (init), or from every world state "
                           "reachable in the domain (all)")
     p.add_argument("--json", metavar="FILE", default=None,
@@ -98,7 +105,7 @@ def run(args) -> int:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
     if args.json:
         check_output(args.json, tuple(args.paths))
-    spec = load_domain(domain)
+    spec = with_task(load_domain(domain), args.task)
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)

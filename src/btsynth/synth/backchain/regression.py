@@ -7,8 +7,13 @@ pair). Every state satisfying c' reaches a state satisfying c by running a.
 
 The search is best-first on cost to the goal (plus, when a start state is given, twice the
 h_add estimate of the cost from the start: weighted A*, a working chain rather than the
-cheapest one). A condition that contains an already expanded
-condition is skipped (subsumption: the smaller one covers every state the larger one does).
+cheapest one). With `cheapest=True` it is A* proper (weight 1) with the FF estimate: the
+cost of a relaxed plan from the start to the condition, each skill counted once, from
+supporters computed once per world. The estimate may overestimate, so the chain is cheap,
+not proven cheapest (`benchmarks/household.py` compares it with an optimal planner: equal
+on 118 of the 120 household tasks, at most 4 % above on the other two).
+A condition that contains an already expanded condition is skipped (subsumption: the
+smaller one covers every state the larger one does).
 
 The tree (docs/design.md §4): `ReactiveFallback(goal, KeepRunningUntilFailure(ReactiveFallback(
 RSeq(c'_1, a_1), RSeq(c'_2, a_2), ...)))` with the steps in expansion order, so that each
@@ -23,6 +28,7 @@ from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node, control
 from btsynth.synth import idioms as build
+from btsynth.synth.backchain.analysis import WorldAnalysis
 from btsynth.synth.backchain.literals import (
     GLit,
     action_node,
@@ -94,6 +100,19 @@ def regress(task: GroundTask, c: Condition, k: int) -> Condition | None:
     return Condition(pos, neg)
 
 
+def _still_consistent(mutex: Mutexes, c: Condition, c2: Condition,
+                      pre: tuple[int, ...]) -> bool:
+    """`mutex.consistent(c2.pos, c2.neg)` for c2 regressed from the consistent c: only pairs
+    with the atoms c2 gains (the skill's preconditions c lacked) can be mutex (h2 pairs are
+    symmetric)."""
+    if c2.pos & c2.neg or c2.pos & ~mutex.reachable:
+        return False
+    for p in pre:
+        if not c.pos >> p & 1 and c2.pos & ~mutex.partners[p]:
+            return False
+    return True
+
+
 _Index = tuple[tuple[int, ...], ...]
 
 
@@ -108,6 +127,20 @@ def _relevant_index(task: GroundTask) -> tuple[_Index, _Index]:
         for i in bits(skill.delete):
             deleters[i].append(k)
     return tuple(map(tuple, adders)), tuple(map(tuple, deleters))
+
+
+class _Within:
+    """An atom -> skills index restricted to some skills, each atom's entry filtered once."""
+
+    def __init__(self, index: _Index, skills: frozenset[int]):
+        self.index, self.skills = index, skills
+        self.filtered: dict[int, tuple[int, ...]] = {}
+
+    def __getitem__(self, atom: int) -> tuple[int, ...]:
+        found = self.filtered.get(atom)
+        if found is None:
+            found = self.filtered[atom] = tuple(k for k in self.index[atom] if k in self.skills)
+        return found
 
 
 def _literal_codes(c: Condition) -> list[int]:
@@ -143,20 +176,35 @@ class _Closed:
 
 
 def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
-           start: int | None = None) -> Regression:
+           start: int | None = None, analysis: WorldAnalysis | None = None,
+           cheapest: bool = False, skills: frozenset[int] | None = None) -> Regression:
     """Regress from `goal`. With `start`: stop at the first condition the start satisfies and
-    keep only the chain from it to the goal. Without: expand everything (complete)."""
-    adders, deleters = _relevant_index(task)
-    costs = relaxed_costs(task, start) if start is not None else None
+    keep only the chain from it to the goal (`cheapest`: A*, see above). Without:
+    expand everything (complete). `analysis` (of the task's world) saves recomputing the
+    skill index and the cost estimates; `skills` restricts the search to those skills."""
+    adders: _Index | _Within
+    deleters: _Index | _Within
+    if analysis is not None:
+        adders, deleters = analysis.adders, analysis.deleters
+    else:
+        adders, deleters = _relevant_index(task)
+    if skills is not None:
+        adders, deleters = _Within(adders, skills), _Within(deleters, skills)
+    costs: tuple[float, ...] | None = None
+    if start is not None:
+        costs = analysis.costs_from(start) if analysis is not None \
+            else relaxed_costs(task, start)
+    weight = 1.0 if cheapest else HEURISTIC_WEIGHT
+    ff = (analysis or WorldAnalysis(task)) if cheapest else None
     closed = _Closed()
     best_g: dict[Condition, float] = {goal: 0.0}
     parent: dict[Condition, tuple[Condition, int]] = {}
     order: list[Condition] = []
     done: set[Condition] = set()
     counter = 0
-    queue: list[tuple[float, int, Condition, float]] = [(0.0, 0, goal, 0.0)]
+    queue: list[tuple[float, float, int, Condition, float]] = [(0.0, 0.0, 0, goal, 0.0)]
     while queue:
-        _, _, c, g = heapq.heappop(queue)
+        _, _, _, c, g = heapq.heappop(queue)
         if g > best_g.get(c, INF) or closed.subsumes(c):
             continue
         closed.add(c)
@@ -168,21 +216,28 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
                           | set(k for i in bits(c.neg) for k in deleters[i]))
         for k in relevant:
             c2 = regress(task, c, k)
-            if c2 is None or c2 in done or not mutex.consistent(c2.pos, c2.neg):
+            if c2 is None or c2 in done:
+                continue
+            if analysis is None:
+                if not mutex.consistent(c2.pos, c2.neg):
+                    continue
+            elif not _still_consistent(mutex, c, c2, analysis.preconditions(k)):
                 continue
             g2 = g + task.skills[k].cost
             if g2 >= best_g.get(c2, INF):
                 continue
             h = 0.0
-            if costs is not None:
-                h = conjunction_cost(costs, c2.pos)
+            if costs is not None and start is not None:
+                h = conjunction_cost(costs, c2.pos) if ff is None \
+                    else ff.relaxed_plan_cost(start, c2.pos)
                 if h == INF:
                     continue  # no state reachable from the start satisfies c2
             budget.spend()
             best_g[c2] = g2
             parent[c2] = (c, k)
             counter += 1
-            heapq.heappush(queue, (g2 + HEURISTIC_WEIGHT * h, counter, c2, g2))
+            tie = -g2 if cheapest else 0.0  # A*: among equal estimates, nearest the start first
+            heapq.heappush(queue, (g2 + weight * h, tie, counter, c2, g2))
     if start is not None:
         return Regression(goal, (), goal.holds(start), len(order), True)
     steps = tuple(Step(c, parent[c][1], parent[c][0], best_g[c]) for c in order if c != goal)
