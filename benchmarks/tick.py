@@ -1,10 +1,10 @@
 """Tick speed: our engine vs BehaviorTree.CPP (behaviortreepy) vs py_trees, same random trees.
 
-    python benchmarks/tick.py [--sizes 10,100,500,2000] [--seconds 0.3] [--seed 1] [--repeat 3]
+    python -m benchmarks.tick [--sizes 10,100,500,2000] [--seconds 0.3] [--seed 1] [--repeat 3]
 
 Columns (ticks per second; higher is better):
   ours/script   our engine, leaves are Python callbacks returning scripted statuses
-  ours/world    our engine, leaves are world-model bit tests and actions (DESIGN §5)
+  ours/world    our engine, leaves are world-model bit tests and actions (docs/design.md §5)
   btcpp/script  BehaviorTree.CPP through behaviortreepy, the same Python leaf callbacks
   py_trees      py_trees, the nearest equivalent node kinds, scripted leaves
   ours/builtin  our engine, tree whose leaves are only AlwaysSuccess/AlwaysFailure
@@ -40,8 +40,9 @@ class Script:
     def __init__(self, rng: random.Random, leaves: tuple[Node, ...]):
         self.table = []
         for leaf in leaves:
-            options = ((int(Status.SUCCESS), int(Status.FAILURE)) if leaf.category is Category.CONDITION
-                       else (int(Status.RUNNING),) * 2 + (int(Status.SUCCESS), int(Status.FAILURE)))
+            ends = (int(Status.SUCCESS), int(Status.FAILURE))
+            options = (ends if leaf.category is Category.CONDITION
+                       else (int(Status.RUNNING),) * 2 + ends)
             self.table.append([rng.choice(options) for _ in range(PERIOD)])
         self.position = [0] * len(self.table)
 
@@ -122,7 +123,8 @@ def py_trees_tree(tree: Node, script: Script):
     import py_trees
     from py_trees import behaviours, common, composites, decorators
 
-    status = {int(Status.SUCCESS): common.Status.SUCCESS, int(Status.FAILURE): common.Status.FAILURE,
+    status = {int(Status.SUCCESS): common.Status.SUCCESS,
+              int(Status.FAILURE): common.Status.FAILURE,
               int(Status.RUNNING): common.Status.RUNNING}
 
     class Leaf(py_trees.behaviour.Behaviour):

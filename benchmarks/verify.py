@@ -1,10 +1,10 @@
 """Verifier speed: configurations per second and seconds, per domain and per size, for the
 explicit and the symbolic engine on the same rows.
 
-    python benchmarks/verify.py                 # shipped domains, blocksworld 4-7 --from all
-    python benchmarks/verify.py --blocks 4 5 6  # choose the blocksworld sizes
-    python benchmarks/verify.py --repeat 3      # best of 3 runs per row
-    python benchmarks/verify.py --large 10 14   # then blocksworld 10..14 --from all, symbolic
+    python -m benchmarks.verify                 # shipped domains, blocksworld 4-7 --from all
+    python -m benchmarks.verify --blocks 4 5 6  # choose the blocksworld sizes
+    python -m benchmarks.verify --repeat 3      # best of 3 runs per row
+    python -m benchmarks.verify --large 10 14   # then blocksworld 10..14 --from all, symbolic
                                                 # only, each within --large-timeout seconds
 
 Trees come from backward chaining (`btsynth generate --method backchain`), the fastest
@@ -29,19 +29,17 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
-sys.path.insert(0, str(ROOT / "benchmarks"))
+from btsynth.domain.load import load_domain
+from btsynth.errors import LimitReached
+from btsynth.synth.generate import Request, generate
+from btsynth.task.ground import ground
+from btsynth.task.regime import regime_for
+from btsynth.verify.symbolic.engine import verify_symbolic
+from btsynth.verify.verifier import verify
+from tests.support.catalogue import ALL_DOMAINS, domain_id
+from tests.support.families import blocksworld, write_pair
 
-from btsynth.domain.load import load_domain  # noqa: E402
-from btsynth.errors import LimitReached  # noqa: E402
-from btsynth.synth.generate import Request, generate  # noqa: E402
-from btsynth.task.ground import ground  # noqa: E402
-from btsynth.task.regime import regime_for  # noqa: E402
-from btsynth.verify.symbolic.engine import verify_symbolic  # noqa: E402
-from btsynth.verify.verifier import verify  # noqa: E402
-from tests.support.catalogue import ALL_DOMAINS, domain_id  # noqa: E402
-from tests.support.families import blocksworld, write_pair  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 ENGINES = ("explicit", "symbolic")
 

@@ -2,40 +2,51 @@
 
 from __future__ import annotations
 
+import sys
+
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth.limits import MAX_TICKS
+from btsynth_cli.arguments import GLOSSARY, add_regime_options
 from btsynth_cli.cmd_verify import split_paths
+from btsynth_cli.progress import progress_display
+
+BAR_FROM_RUNS = 200  # fewer runs finish before a bar would be worth drawing
 
 
 def register(sub) -> None:
-    from btsynth.sim.montecarlo import (
-        DEFAULT_DISTURBANCE_PROBABILITY,
-        DEFAULT_FAILURE_PROBABILITY,
-        DEFAULT_MAX_TICKS,
-    )
+    from btsynth.sim.outcomes import DEFAULT_DISTURBANCE_PROBABILITY, DEFAULT_FAILURE_PROBABILITY
 
     p = sub.add_parser("simulate", help="Monte-Carlo runs of a tree in the symbolic world",
                        description="Tick the tree in the symbolic world with seeded random "
-                                   "skill outcomes and disturbances.")
+                                   "skill outcomes and disturbances.",
+                       epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
-    p.add_argument("--runs", type=int, default=100, metavar="N")
-    p.add_argument("--seed", type=int, default=0, metavar="S")
-    p.add_argument("--trace", action="store_true", help="print every tick of every run")
+    p.add_argument("--runs", type=int, default=100, metavar="N",
+                   help="number of runs (default 100)")
+    p.add_argument("--seed", type=int, default=0, metavar="S",
+                   help="random seed: the same seed gives the same runs (default 0)")
+    p.add_argument("--trace", action="store_true",
+                   help="print every tick of every run (default: off)")
     p.add_argument("--engine", choices=("ours", "btcpp"), default="ours",
-                   help="tick with btsynth's engine or with BehaviorTree.CPP (behaviortreepy)")
-    p.add_argument("--max-ticks", type=int, default=DEFAULT_MAX_TICKS, metavar="N",
-                   help="a run still RUNNING after N ticks is a timeout")
+                   help="tick with btsynth's engine or with BehaviorTree.CPP (behaviortreepy) "
+                        "(default ours)")
+    p.add_argument("--max-ticks", type=int, default=MAX_TICKS, metavar="N",
+                   help=f"a run still RUNNING after N ticks is a timeout "
+                        f"(default {MAX_TICKS})")
     p.add_argument("--failure-probability", type=float, default=DEFAULT_FAILURE_PROBABILITY,
                    metavar="P", help="probability that an action fails, for failures the "
-                                     "spec gives no probability (shared among them)")
+                                     "spec gives no probability (shared among them) "
+                                     f"(default {DEFAULT_FAILURE_PROBABILITY:g})")
     p.add_argument("--disturbance-probability", type=float,
                    default=DEFAULT_DISTURBANCE_PROBABILITY, metavar="P",
-                   help="per tick, per applicable disturbance without a spec probability")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
-                   help="start every run from the initial state (default) or a random "
-                        "reachable state")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default=None)
-    p.add_argument("--disturbances", choices=("none", "declared"), default=None)
+                   help="per tick, per applicable disturbance without a spec probability "
+                        f"(default {DEFAULT_DISTURBANCE_PROBABILITY:g})")
+    add_regime_options(p, "start every run from the initial state (init) or from a random "
+                          "world state reachable in the domain (all)")
+    p.add_argument("--btlog", metavar="FILE", default=None,
+                   help="re-enact the first failed run (else the first run) in "
+                        "BehaviorTree.CPP and save it as a Groot2 replay file (default: none)")
     p.set_defaults(run=run)
 
 
@@ -62,11 +73,16 @@ def format_run(run) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.sim.montecarlo import Probabilities, ProgressBar, make_engine, simulate
+    from btsynth.io import check_output
+    from btsynth.progress import Step
+    from btsynth.sim.montecarlo import make_engine, simulate
+    from btsynth.sim.outcomes import Probabilities
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
 
     domain, tree_path = split_paths(args.paths)
+    if args.btlog:
+        check_output(args.btlog, tuple(args.paths))
     if args.runs < 1:
         raise InputError(f"--runs must be at least 1; found {args.runs}")
     spec = load_domain(domain)
@@ -75,12 +91,28 @@ def run(args) -> int:
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     probabilities = Probabilities(args.failure_probability, args.disturbance_probability)
     engine = make_engine(args.engine, tree, task, regime, probabilities, source=tree_path)
-    bar = ProgressBar(args.runs)
-    report = simulate(engine, task, regime, runs=args.runs, seed=args.seed,
-                      probabilities=probabilities, max_ticks=args.max_ticks, trace=args.trace,
-                      progress=bar.update)
+    # a bar for long batches on a terminal only: a line per run would drown the report
+    quiet = args.runs < BAR_FROM_RUNS or not sys.stderr.isatty()
+    with progress_display("simulate", quiet=quiet) as progress:
+        report = simulate(engine, task, regime, runs=args.runs, seed=args.seed,
+                          probabilities=probabilities, max_ticks=args.max_ticks,
+                          trace=args.trace or bool(args.btlog),
+                          progress=lambda done: progress(Step(done, args.runs, "runs")))
     if args.trace:
         for result in report.runs:
             print(format_run(result))
     print(format_report(report))
+    if args.btlog:
+        print(_record_run(report, tree, task, regime, args.btlog, tuple(args.paths)))
     return EXIT_OK if report.count("success") == len(report.runs) else EXIT_NEGATIVE
+
+
+def _record_run(report, tree, task, regime, path: str, inputs) -> str:
+    from btsynth.sim.btlog import record_replay
+    from btsynth.sim.montecarlo import SUCCESS, recorded_steps
+
+    failed = [r for r in report.runs if r.outcome != SUCCESS]
+    chosen = failed[0] if failed else report.runs[0]
+    record_replay(tree, task, regime, chosen.start_world, recorded_steps(chosen), path, inputs)
+    return (f"Groot2 replay: run {chosen.index} ({chosen.outcome}) re-enacted in "
+            f"BehaviorTree.CPP, in {path}")

@@ -3,34 +3,47 @@
 from __future__ import annotations
 
 import json
+import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth_cli.arguments import positive_float
+from btsynth.limits import MAX_CONFIGURATIONS
+from btsynth_cli.arguments import (
+    GLOSSARY,
+    add_regime_options,
+    add_task_argument,
+    positive_float,
+    with_task,
+)
+from btsynth_cli.progress import progress_display
 
 
 def register(sub) -> None:
     p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
                        description="Explore every run of the tree in the symbolic world (all "
                                    "outcomes, all disturbances) and decide whether it "
-                                   "converges to the goal.")
+                                   "converges to the goal.",
+                       epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
-                   help="start from the initial state (default) or every reachable state")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default=None,
-                   help="which skill failures can happen (default: declared)")
-    p.add_argument("--disturbances", choices=("none", "declared"), default=None,
-                   help="whether declared disturbances fire between ticks (default: declared)")
-    p.add_argument("--json", metavar="FILE", default=None, help="also write the result as JSON")
+    add_task_argument(p)
+    add_regime_options(p, "start from the initial state (init), or from every world state "
+                          "reachable in the domain (all)")
+    p.add_argument("--json", metavar="FILE", default=None,
+                   help="also write the result as JSON (default: none)")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,
-                   help="stop (exit 1, no verdict) after exploring N configurations")
+                   help="stop (exit 1, no verdict) after exploring N configurations "
+                        f"(default {MAX_CONFIGURATIONS:,})")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
-                   help="stop (exit 1, no verdict) after S seconds")
+                   help="stop (exit 1, no verdict) after S seconds (default: no time limit)")
+    p.add_argument("--btlog", metavar="FILE", default=None,
+                   help="re-enact the counterexample in BehaviorTree.CPP and save it as a "
+                        "Groot2 replay file (default: none)")
     p.add_argument("--engine", choices=("explicit", "symbolic", "auto"), default="explicit",
                    help="explicit: one configuration at a time (default); symbolic: sets of "
-                        "configurations as BDDs, for state spaces beyond enumeration "
-                        "(--max-configurations does not bound it); auto: explicit, then "
-                        "symbolic if the explicit search reaches its limit")
+                        "configurations as binary decision diagrams, for state spaces beyond "
+                        "enumeration (--max-configurations does not bound it); auto: "
+                        "explicit, then symbolic if the explicit search reaches its "
+                        "configuration limit. The output says which one ran")
     p.set_defaults(run=run)
 
 
@@ -42,60 +55,88 @@ def split_paths(paths: list[str]) -> tuple[list[str], str]:
     return paths[:-1], paths[-1]
 
 
-def format_step(number: int, step) -> str:
-    world = ", ".join(step.world) or "(nothing true)"
-    if step.event == "disturbance":
-        return f"  {number:>3}. [{world}]\n       disturbance {step.action}"
-    pairs = zip(step.action.split(" | "), step.outcome.split(" | "))
-    what = "; ".join(f"{a}: {o}" for a, o in pairs) if step.action else "no action ticked"
-    return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
+VERDICTS = {
+    "converges": "converges: every run from every recoverable start state ends in SUCCESS "
+                 "with the goal holding",
+    "does_not_converge": "does not converge: some run ends without the goal (see the "
+                         "violations below)",
+}
 
 
 def format_verification(result, engine: str | None = None) -> str:
-    lines = [f"verdict: {result.verdict}"] + ([f"engine: {engine}"] if engine else []) + [
-             f"regime: {result.regime.describe()}",
-             f"configurations explored: {result.configurations} "
-             f"({result.configurations_per_second:,.0f}/s)",
-             f"world states in R: {result.world_states}",
-             f"region of attraction: {result.region_of_attraction} of "
-             f"{result.states_considered} start state(s)",
-             f"unrecoverable states met: {result.unrecoverable_states}"]
+    from btsynth.verify.text import run_text
+
+    regime = result.regime
+    lines = [f"verdict: {VERDICTS.get(result.verdict, result.verdict)}"]
+    if engine is not None:
+        lines.append(f"engine: {engine}")
+    lines += [
+             f"regime: start from {regime.start}, skill failures {regime.failures}, "
+             f"disturbances {regime.disturbances}",
+             f"start states from which the tree always reaches the goal: "
+             f"{result.region_of_attraction} of {result.states_considered} (region of "
+             f"attraction)",
+             f"world states the runs can reach (R): {result.world_states}",
+             f"configurations explored (a world state with the tree's memory): "
+             f"{result.configurations} ({result.configurations_per_second:,.0f}/s)",
+             f"unrecoverable world states met (the skills cannot reach the goal from them): "
+             f"{result.unrecoverable_states}"]
     ticks = result.worst_case_ticks
     lines.append("worst-case ticks to goal: " + (
-        str(ticks) if ticks is not None else "unbounded, fair" if result.converges
+        str(ticks) if ticks is not None
+        else "unbounded, fair (every run ends, but a failure or disturbance may repeat any "
+             "finite number of times first)" if result.converges
         else "n/a (the tree does not converge)"))
     lines.append(f"time: {result.seconds:.3f} s")
     for violation in result.violations:
         lines.append(f"violation: {violation.kind} ({violation.count} found)")
         lines.append(f"  {violation.explanation}")
         lines.append(f"  shortest counterexample, {len(violation.counterexample)} step(s):")
-        lines += [format_step(i, s) for i, s in enumerate(violation.counterexample, 1)]
+        lines += run_text(violation.counterexample)
     return "\n".join(lines)
 
 
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import write_atomic
+    from btsynth.io import check_output, write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
     from btsynth.verify.symbolic.engines import verify_with
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
+    if args.btlog:
+        check_output(args.btlog, tuple(args.paths))
     limit = args.max_configurations if args.max_configurations is not None \
-        else DEFAULT_MAX_CONFIGURATIONS
+        else MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
-    spec = load_domain(domain)
+    if args.json:
+        check_output(args.json, tuple(args.paths))
+    spec = with_task(load_domain(domain), args.task)
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
-    ran = verify_with(args.engine, task, tree, regime, max_configurations=limit,
-                      source=tree_path, timeout=args.timeout)
+    left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
+    with progress_display("verify") as progress:  # a large search reports on stderr
+        ran = verify_with(args.engine, task, tree, regime, max_configurations=limit,
+                          source=tree_path, timeout=left, progress=progress)
     result = ran.verification
     if args.json:
         write_atomic(args.json, json.dumps(ran.to_json(), indent=2) + "\n",
                      inputs=tuple(args.paths))
     print(format_verification(result, ran.engine))
+    if args.btlog:
+        print(_record_counterexample(result, tree, task, regime, args.btlog, tuple(args.paths)))
     return EXIT_OK if result.converges else EXIT_NEGATIVE
+
+
+def _record_counterexample(result, tree, task, regime, path: str, inputs) -> str:
+    from btsynth.sim.btlog import record_replay, world_of
+
+    steps = result.counterexample
+    if not steps:
+        return f"Groot2 replay: no counterexample to record; {path} not written"
+    record_replay(tree, task, regime, world_of(task, steps[0].world), steps, path, inputs)
+    return f"Groot2 replay: the counterexample re-enacted in BehaviorTree.CPP, in {path}"

@@ -9,7 +9,9 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from typing import NoReturn
 
+from btsynth import __version__
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
 from btsynth_cli import (
     cmd_check,
@@ -17,25 +19,32 @@ from btsynth_cli import (
     cmd_export_pddl,
     cmd_generate,
     cmd_render,
+    cmd_run,
+    cmd_scaffold,
     cmd_show,
     cmd_simulate,
     cmd_validate,
     cmd_verify,
 )
+from btsynth_cli.arguments import with_options
 
 COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, cmd_render,
-            cmd_show, cmd_export_pddl, cmd_check)
+            cmd_show, cmd_export_pddl, cmd_check, cmd_scaffold, cmd_run)
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse's own errors: usage + exit 2
+    def error(self, message: str) -> NoReturn:  # argparse's own errors: usage + exit 2
         self.print_usage(sys.stderr)
         print(f"{self.prog}: error: {message}", file=sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.")
+    parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.",
+                     epilog="`btsynth COMMAND --help` describes each command. The spec language "
+                            "is described in docs/spec.md, the words btsynth prints in "
+                            "docs/glossary.md.")
+    parser.add_argument("--version", action="version", version=f"btsynth {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                 parser_class=_Parser)
     for command in COMMANDS:
@@ -52,7 +61,8 @@ def main(argv: list[str] | None = None) -> int:
         code = args.run(args)
     except BtsynthError as error:
         # bad input reads `file:line: message`; everything else is prefixed with the program
-        print(error if isinstance(error, InputError) else f"btsynth: {error}", file=sys.stderr)
+        text = str(error) if isinstance(error, InputError) else f"btsynth: {error}"
+        print(with_options(text), file=sys.stderr)
         return error.exit_code
     except MemoryError:
         print("btsynth: limit reached: out of memory; lower the problem size or set a limit "

@@ -1,4 +1,4 @@
-"""Deterministic output (DESIGN §7, §8): the same input gives byte-identical trees, PDDL and
+"""Deterministic output (docs/design.md §7, §8): the same input gives byte-identical trees, PDDL and
 JSON (timings aside) across runs and across Python hash seeds."""
 
 from __future__ import annotations
@@ -10,10 +10,11 @@ import sys
 
 import pytest
 
-from tests.support.catalogue import ALL_DOMAINS, DOMAINS_DIR, domain_id, pddl_pair
+from tests.support.catalogue import ALL_DOMAINS, DOMAINS_DIR, domain_id
 
-DOMAINS = [(DOMAINS_DIR / "pick_place.yaml",), (DOMAINS_DIR / "office_delivery.yaml",),
-           pddl_pair("blocksworld", "sussman")]
+# the default run checks the running example; every other shipped domain (PDDL pairs, YAML
+# over PDDL) is checked by the slow test below, which CI runs
+DOMAINS = [(DOMAINS_DIR / "pick_place.yaml",)]
 
 # every command of the run, in one process per hash seed (the seed is fixed per process)
 SCRIPT = """
@@ -80,6 +81,7 @@ def test_json_timing_keys_are_the_only_ones_dropped():
                                      "counterexample": [{"world": ["a"]}]}
 
 
+@pytest.mark.slow
 def test_pddl_constants_do_not_follow_the_hash_seed(tmp_path):
     """unified-planning's writer keeps a domain's constants in a set; assembly_cell has two
     constants of one type, whose order would change with PYTHONHASHSEED."""

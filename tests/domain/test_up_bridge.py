@@ -16,9 +16,8 @@ from btsynth.domain.up_bridge import ALLOWED_FEATURES, to_problem, up_type_names
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
 from btsynth_cli.main import main
-from tests.domain.test_ground_up import plain
 from tests.support.catalogue import ALL_DOMAINS, domain_id, pddl_pair
-from tests.support.spec_examples import PICK_AND_PLACE
+from tests.support.spec_examples import PICK_AND_PLACE, plain
 
 
 def written(spec, directory):
@@ -28,7 +27,7 @@ def written(spec, directory):
         warnings.simplefilter("ignore")
         writer = PDDLWriter(to_problem(spec))
         writer.get_domain(), writer.get_problem()  # the writer names items as it writes
-    return writer, export_pddl(spec, str(directory))
+    return writer, export_pddl(spec, str(directory))[0]
 
 
 def ground_view(task, rename=lambda name: name):
@@ -61,7 +60,8 @@ def check_round_trip(spec, tmp_path):
     assert ground_view(ground(reread), back) == ground_view(ground(original))
     assert [back(s.name) for s in reread.skills] == [s.name for s in original.skills]
     types = up_type_names(original)
-    for before, after in zip(original.skills, reread.skills):  # the writer may rename params
+    # the writer may rename parameters
+    for before, after in zip(original.skills, reread.skills, strict=True):
         assert [types[p.type] for p in before.parameters] == [p.type for p in after.parameters]
     assert {(back(o.name), o.type) for o in reread.objects} == \
            {(o.name, types[o.type]) for o in original.objects}
@@ -138,7 +138,34 @@ def test_export_pddl_cli(tmp_path, capsys):
     assert (reread.domain, reread.problem) == ("pick_and_place", "pick_and_place")
     assert main(["export-pddl", str(spec_path), "-o", str(out)]) == 0
     assert (out / "domain.pddl").read_text() == first  # deterministic
-    assert "wrote" in capsys.readouterr().out
+    captured = capsys.readouterr()
+    assert "wrote" in captured.out and "written as" not in captured.out
+    assert "export-pddl: action 'MoveTo' is written as 'moveto'" in captured.err
+
+
+def test_export_pddl_reports_every_rename(tmp_path):
+    spec = load_domain([str(_write(tmp_path, "pp.yaml", PICK_AND_PLACE))])
+    paths, renames = export_pddl(spec, str(tmp_path / "pddl"))
+    described = {r.describe() for r in renames}
+    assert "type 'object' is written as 'object_type'" in described
+    assert {("action", s.name, s.name.lower()) for s in spec.skills} <= \
+        {(r.kind, r.spec_name, r.pddl_name) for r in renames}
+    text = "".join(open(path).read() for path in paths)
+    for rename in renames:  # each reported PDDL name is the one written
+        assert rename.pddl_name in text
+    unchanged = {o.name for o in spec.objects} - {r.spec_name for r in renames}
+    assert unchanged and all(name in text for name in unchanged)
+
+
+def test_export_pddl_of_lower_case_pddl_reports_nothing(tmp_path):
+    spec = load_domain([str(p) for p in pddl_pair("blocksworld", "sussman")])
+    assert export_pddl(spec, str(tmp_path / "pddl"))[1] == ()
+
+
+def _write(directory, name, text):
+    path = directory / name
+    path.write_text(text)
+    return path
 
 
 def test_export_pddl_refuses_a_file_as_directory(tmp_path, capsys):

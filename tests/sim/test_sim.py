@@ -7,17 +7,8 @@ import pytest
 from btsynth.bt.xml import read_xml
 from btsynth.domain.load import load_domain
 from btsynth.errors import InputError
-from btsynth.sim.montecarlo import (
-    FAILED,
-    SUCCESS,
-    TIMEOUT,
-    Probabilities,
-    draw_index,
-    make_engine,
-    outcome_names,
-    outcome_weights,
-    simulate,
-)
+from btsynth.sim.montecarlo import FAILED, SUCCESS, TIMEOUT, make_engine, simulate
+from btsynth.sim.outcomes import Probabilities, draw_index, outcome_names, outcome_weights
 from btsynth.task.ground import ground
 from btsynth.task.regime import Regime, regime_for
 from tests.support.catalogue import TREES_DIR, spec_path
@@ -126,20 +117,3 @@ def test_from_all_starts_from_reachable_states():
     assert len({r.start for r in report.runs}) > 1
 
 
-def test_progress_bar_draws_on_a_terminal_only():
-    import io
-
-    from btsynth.sim.montecarlo import ProgressBar
-
-    class Terminal(io.StringIO):
-        def isatty(self):
-            return True
-
-    shown = Terminal()
-    bar = ProgressBar(400, shown)
-    for done in range(1, 401):
-        bar.update(done)
-    assert shown.getvalue().endswith("400/400 runs\n")
-    hidden = io.StringIO()
-    ProgressBar(400, hidden).update(400)
-    assert hidden.getvalue() == ""

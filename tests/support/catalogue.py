@@ -1,10 +1,12 @@
 """The shared catalogue of domains and example specs that every test reuses.
 
-- `SHIPPED_YAML`: the YAML domains shipped in domains/ (sorted paths).
+- `SHIPPED_YAML`: the YAML domains shipped in domains/ (sorted paths), except the
+  benchmark-scale ones in `SCALE_DOMAINS` (`HOUSEHOLD`), which have tests of their own.
 - `PDDL_PAIRS`: the shipped classical PDDL (domain, problem) pairs.
 - `ALL_DOMAINS`: every shipped domain as the tuple of paths `load_domain` accepts.
-- `spec_path(name)`: a small example spec under tests/specs/ (hand-written trees: `TREES_DIR`, tests/trees/) (`two_rooms`, `unsolvable`,
-  `sussman`, `conflict`); `EXAMPLE_SPECS` lists their names.
+- `spec_path(name)`: a small example spec under tests/specs/ (`two_rooms`, `unsolvable`,
+  `sussman`, `conflict`); `EXAMPLE_SPECS` lists their names; hand-written trees are in
+  `TREES_DIR` (tests/trees/).
 - `world_states(task, ...)`, `goal_reachable(task, state)`: a plain breadth-first search over
   a `GroundTask`, independent of the library's own state-space code, for cross-checks.
 """
@@ -21,7 +23,12 @@ PDDL_DIR = DOMAINS_DIR / "pddl"
 SPECS_DIR = TESTS_DIR / "specs"
 TREES_DIR = TESTS_DIR / "trees"
 
-SHIPPED_YAML: list[Path] = sorted(DOMAINS_DIR.glob("*.yaml"))
+# Domains at benchmark scale (a thousand ground skills, a task list): their own tests
+# (tests/synth/test_household.py) rather than every per-domain test of the catalogue.
+HOUSEHOLD = DOMAINS_DIR / "household.yaml"
+SCALE_DOMAINS: list[Path] = [HOUSEHOLD]
+
+SHIPPED_YAML: list[Path] = sorted(p for p in DOMAINS_DIR.glob("*.yaml") if p not in SCALE_DOMAINS)
 
 
 def _pddl_pairs() -> list[tuple[Path, Path]]:

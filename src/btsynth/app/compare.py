@@ -1,22 +1,29 @@
-"""`btsynth compare`: backward chaining, the planner's RLDC and the good-weather sequence, side by side.
+"""`btsynth compare`: backward chaining, the planner's RLDC and the good-weather sequence,
+side by side.
 
 For one domain, each method's tree is synthesized, measured (nodes, depth, conditions,
 actions), verified under four regimes (nominal, declared failures, declared disturbances,
 both) and simulated Monte-Carlo (seeded, under both). `compare(...)` returns a frozen
 `CompareReport`; `as_json`, `as_text`, `as_markdown` and `plot_png` turn it into output.
 A method that cannot produce a tree (no tree exists, the planner is missing or fails, a
-search limit) is reported as unavailable with the reason, not raised.
+search limit) is reported as unavailable with the reason, not raised. `recommend` answers
+"which tree should I ship?": the smallest tree that converges under the regime the domain
+declares, then the fewest worst-case ticks.
 """
 
 from __future__ import annotations
 
 import io
+import textwrap
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import partial
+from typing import TypeVar
 
 from btsynth.bt.nodes import BUILTINS, Category, Node, depth, size
 from btsynth.errors import BtsynthError, InputError, LimitReached, NoTreeError, ToolError
+from btsynth.progress import Progress, Step, silent
 from btsynth.sim.montecarlo import OurEngine, simulate
 from btsynth.synth.generate import Request, generate
 from btsynth.synth.result import Synthesis
@@ -24,7 +31,7 @@ from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import CONVERGES, DOES_NOT_CONVERGE, verify
 
-Progress = Callable[[str], None]
+_T = TypeVar("_T")
 
 LIMIT = "limit_reached"
 
@@ -139,6 +146,8 @@ class Settings:
     region_start: str = "all"
     runs: int = 200
     seed: int = 1
+    declared_failures: str = "declared"  # the domain's verify: block, for the recommendation
+    declared_disturbances: str = "declared"
 
 
 @dataclass(frozen=True)
@@ -197,21 +206,28 @@ def monte_carlo(task: GroundTask, tree: Node, start: str, runs: int, seed: int,
     return report.success_rate, report.mean_ticks()
 
 
+STEPS_PER_METHOD = 2 + len(REGIMES)  # synthesize, verify under each regime, simulate
+
+
 def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
-                  progress: Progress) -> MethodReport:
-    progress(f"{method.key}: synthesizing ({method.recipe.describe()})")
+                  progress: Progress = silent, first_step: int = 0,
+                  total_steps: int = STEPS_PER_METHOD) -> MethodReport:
+    def step(number: int, message: str) -> None:
+        progress(Step(first_step + number, total_steps, f"{method.key}: {message}"))
+
+    step(0, f"synthesizing ({method.recipe.describe()})")
     began = time.perf_counter()
     try:
         synthesis = synthesize(task, method.recipe)
     except (NoTreeError, ToolError, LimitReached) as error:
-        progress(f"{method.key}: no tree: {error}")
+        step(0, f"no tree: {error}")
         return MethodReport(method.key, method.title, reason=_reason(error))
     seconds = synthesis.seconds if synthesis.seconds else time.perf_counter() - began
     results = []
-    for regime in REGIMES:
-        progress(f"{method.key}: verifying ({regime.name})")
+    for number, regime in enumerate(REGIMES, 1):
+        step(number, f"verifying ({regime.name})")
         results.append(regime_result(task, synthesis.tree, settings, regime))
-    progress(f"{method.key}: simulating {settings.runs} runs (seed {settings.seed})")
+    step(len(REGIMES) + 1, f"simulating {settings.runs} runs (seed {settings.seed})")
     rate, mean = monte_carlo(task, synthesis.tree, settings.mission_start, settings.runs,
                              settings.seed, SIMULATION_REGIME)
     return MethodReport(method.key, method.title, "", seconds, tree_figures(synthesis.tree),
@@ -224,7 +240,7 @@ def _reason(error: BtsynthError) -> str:
 
 
 def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all",
-            progress: Progress = lambda message: None) -> CompareReport:
+            progress: Progress = silent) -> CompareReport:
     """Every method of `COMPARED` on one ground task.
 
     Verdicts, worst-case ticks and the Monte-Carlo runs start where the domain's `verify:`
@@ -232,9 +248,14 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
     `start` (default every reachable world state).
     """
     if runs < 1:
-        raise InputError(f"--runs: expected at least 1 run, found {runs}")
-    settings = Settings(regime_for(task.spec).start, Regime(start=start).start, runs, seed)
-    methods = tuple(method_report(task, m, settings, progress) for m in COMPARED)
+        raise InputError(f"`runs`: expected at least 1 run, found {runs}")
+    declared = regime_for(task.spec)
+    settings = Settings(declared.start, Regime(start=start).start, runs, seed,
+                        declared.failures, declared.disturbances)
+    total = STEPS_PER_METHOD * len(COMPARED)
+    methods = tuple(method_report(task, m, settings, progress, i * STEPS_PER_METHOD, total)
+                    for i, m in enumerate(COMPARED))
+    progress(Step(total, total, "done"))
     return CompareReport(task.spec.domain, task.spec.source, settings, methods)
 
 
@@ -242,6 +263,7 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
 
 def as_json(report: CompareReport) -> dict:
     """{"domain": ..., "methods": {"backchain": {...}, "planner": {...}, "sequence": {...}}}."""
+    recommendation = recommend(report)
     return {
         "domain": report.domain,
         "source": report.source,
@@ -253,6 +275,7 @@ def as_json(report: CompareReport) -> dict:
                     for r in REGIMES},
         "simulation_regime": SIMULATION_REGIME.name,
         "methods": {m.key: _method_json(m) for m in report.methods},
+        "recommendation": {"method": recommendation.method, "reason": recommendation.text},
     }
 
 
@@ -320,26 +343,38 @@ def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
         rows.append(["tree", *("yes" if m.available else m.reason for m in methods)])
     if timings:
         row("synthesis seconds", lambda m: f"{m.synthesis_seconds:.3f}")
-    row("nodes", lambda m: str(m.figures.nodes))
-    row("depth", lambda m: str(m.figures.depth))
-    row("conditions", lambda m: str(m.figures.conditions))
-    row("actions", lambda m: str(m.figures.actions))
+    row("nodes", lambda m: str(_known(m.figures).nodes))
+    row("depth", lambda m: str(_known(m.figures).depth))
+    row("conditions", lambda m: str(_known(m.figures).conditions))
+    row("actions", lambda m: str(_known(m.figures).actions))
     mission, region = report.settings.mission_start, report.settings.region_start
     for regime in REGIMES:
         row(f"verdict ({regime.name}, from {mission})",
-            lambda m, r=regime.name: _verdict_cell(m.regime(r)))
+            partial(_regime_cell, _verdict_cell, regime.name))
     for regime in REGIMES:
         row(f"region of attraction ({regime.name}, from {region})",
-            lambda m, r=regime.name: _roa_cell(m.regime(r)))
+            partial(_regime_cell, _roa_cell, regime.name))
     for regime in REGIMES:
         row(f"worst-case ticks ({regime.name}, from {mission})",
-            lambda m, r=regime.name: _ticks_cell(m.regime(r)))
+            partial(_regime_cell, _ticks_cell, regime.name))
     sim = SIMULATION_REGIME.name
     row(f"mean ticks to goal ({sim}, Monte-Carlo from {mission})",
         lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success")
     row(f"success rate ({sim}, Monte-Carlo from {mission})",
-        lambda m: f"{100 * m.success_rate:.1f}%")
+        lambda m: f"{100 * _known(m.success_rate):.1f}%")
     return rows
+
+
+def _regime_cell(cell: Callable[[RegimeResult | None], str], regime: str,
+                 method: MethodReport) -> str:
+    return cell(method.regime(regime))
+
+
+def _known(value: _T | None) -> _T:
+    """A figure of an available method (the table asks only those for theirs)."""
+    if value is None:
+        raise ValueError("a figure of an available method is missing")
+    return value
 
 
 def _heading(report: CompareReport) -> str:
@@ -351,16 +386,220 @@ def _heading(report: CompareReport) -> str:
             f"{starts[settings.region_start]}")
 
 
-def as_text(report: CompareReport) -> str:
-    """A plain, aligned terminal table."""
-    rows = table_rows(report)
-    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-    lines = [_heading(report), ""]
-    for index, cells in enumerate(rows):
-        lines.append("  ".join(c.ljust(w) if i == 0 else c.rjust(w)
-                               for i, (c, w) in enumerate(zip(cells, widths))).rstrip())
-        if index == 0:
-            lines.append("  ".join("-" * w for w in widths))
+# --------------------------------------------------------------------------- recommendation
+
+@dataclass(frozen=True)
+class Recommendation:
+    method: str | None  # the key of the tree to ship; None when no tree qualifies
+    text: str  # "recommended: ... because ..." (or why nothing is recommended)
+
+
+def declared_regime(settings: Settings) -> RegimeSpec:
+    """The compared regime the domain's verify: block asks for (failures `any` is judged as
+    `declared`: compare verifies the declared failures only)."""
+    failures = "none" if settings.declared_failures == "none" else "declared"
+    for regime in REGIMES:
+        if (regime.failures, regime.disturbances) == (failures, settings.declared_disturbances):
+            return regime
+    return SIMULATION_REGIME
+
+
+def _ticks_key(result: RegimeResult) -> float:
+    return float("inf") if result.worst_case_ticks is None else result.worst_case_ticks
+
+
+def recommend(report: CompareReport) -> Recommendation:
+    """The smallest tree that converges under the regime the domain declares, from where the
+    domain's runs start; among equally small ones, the fewest worst-case ticks; then report
+    order."""
+    settings = report.settings
+    regime = declared_regime(settings)
+    wanted = (f"the regime {report.domain} declares (from {settings.mission_start}, "
+              f"failures {regime.failures}, disturbances {regime.disturbances})")
+    candidates = []
+    for order, method in enumerate(report.methods):
+        result = method.regime(regime.name)
+        if method.available and result is not None and result.verdict == CONVERGES:
+            candidates.append((_known(method.figures).nodes, _ticks_key(result), order, method,
+                               result))
+    if not candidates:
+        return Recommendation(None, f"recommended: none: no tree converges under {wanted}; "
+                                    "see the verdicts above")
+    candidates.sort(key=lambda c: c[:3])
+    nodes, ticks, _, best, result = candidates[0]
+    reason = f"the smallest tree ({nodes} nodes) that converges under {wanted}"
+    ties = [c for c in candidates[1:] if c[0] == nodes]
+    if ties:
+        reason += (f"; of the {len(ties) + 1} trees of that size, it needs the fewest "
+                   f"worst-case ticks")
+    reason += f"; worst-case ticks: {_ticks_word(result)}"
+    text = f"recommended: {best.title}, because it is {reason}."
+    wider = _wider_region(report, regime, best, [c[3] for c in candidates])
+    if wider is not None:
+        other, own = wider
+        text += (f" If runs may start in any reachable world state: {other.title} reaches "
+                 f"the goal from {_roa_cell(other.regime(regime.name))} of them ({best.title}: "
+                 f"{own}).")
+    return Recommendation(best.key, text)
+
+
+def _wider_region(report: CompareReport, regime: RegimeSpec, best: MethodReport,
+                  converging: list[MethodReport]) -> tuple[MethodReport, str] | None:
+    """The converging tree that reaches the goal from the most start states of the region
+    start (every reachable world state), when that is more than the recommended tree's."""
+    if report.settings.region_start == report.settings.mission_start:
+        return None
+
+    def region(method: MethodReport) -> int:
+        result = method.regime(regime.name)
+        return -1 if result is None or result.region_of_attraction is None \
+            else result.region_of_attraction
+
+    widest = max(converging, key=region)  # the first of the widest, in report order
+    if region(widest) <= region(best):
+        return None
+    return widest, _roa_cell(best.regime(regime.name))
+
+
+def _ticks_word(result: RegimeResult) -> str:
+    return str(result.worst_case_ticks) if result.worst_case_ticks is not None \
+        else "unbounded (every run ends, under fairness)"
+
+
+def totals_note(report: CompareReport) -> str:
+    """Why the number of start states differs between regimes and between the two starts."""
+    counts: dict[int, list[str]] = {}
+    for regime in REGIMES:
+        for method in report.methods:
+            result = method.regime(regime.name)
+            if result is not None and result.states_considered is not None:
+                counts.setdefault(result.states_considered, []).append(regime.name)
+                break
+    if not counts:
+        return ""
+    settings = report.settings
+    region = "; ".join(f"{n} ({', '.join(names)})" for n, names in sorted(counts.items()))
+    note = (f"Start states: from {settings.mission_start}: "
+            f"{'1 start state' if settings.mission_start == 'init' else 'every reachable state'}"
+            f"; from {settings.region_start}: {region}.")
+    if len(counts) > 1:
+        note += (" The totals differ between regimes because declared failures and "
+                 "disturbances can reach world states that the skills alone do not.")
+    return note
+
+
+# --------------------------------------------------------------------------- the terminal
+
+TEXT_WIDTH = 100  # columns of the terminal table, unless `wide`
+
+
+def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
+    """The terminal table as (section title, rows of [label, cell per method])."""
+    methods = report.methods
+    settings = report.settings
+    starts = {"init": "the initial state", "all": "every reachable world state"}
+
+    def rows(*specs: tuple[str, Callable[[MethodReport], str]]) -> list[list[str]]:
+        return [[label, *(cell(m) if m.available else "-" for m in methods)]
+                for label, cell in specs]
+
+    def per_regime(cell: Callable[[RegimeResult | None], str]) -> list[list[str]]:
+        return rows(*((r.name, partial(_regime_cell, cell, r.name)) for r in REGIMES))
+
+    return [
+        ("tree", rows(("synthesis seconds", lambda m: f"{_known(m.synthesis_seconds):.3f}"),
+                      ("nodes", lambda m: str(_known(m.figures).nodes)),
+                      ("depth", lambda m: str(_known(m.figures).depth)),
+                      ("conditions", lambda m: str(_known(m.figures).conditions)),
+                      ("actions", lambda m: str(_known(m.figures).actions)))),
+        (f"converges from {starts[settings.mission_start]}? (verdict, per regime)",
+         per_regime(_verdict_cell)),
+        (f"worst-case ticks to the goal from {starts[settings.mission_start]}",
+         per_regime(lambda r: "unbounded" if _ticks_cell(r) == "unbounded (fair)"
+                    else _ticks_cell(r))),
+        (f"start states from which the tree always reaches the goal, of "
+         f"{starts[settings.region_start]} (region of attraction)", per_regime(_roa_cell)),
+        (f"{settings.runs} Monte-Carlo runs from {starts[settings.mission_start]}, under "
+         f"{SIMULATION_REGIME.name} (seed {settings.seed})",
+         rows(("mean ticks to goal",
+               lambda m: f"{m.mean_ticks:.1f}" if m.mean_ticks is not None else "no success"),
+              ("success rate", lambda m: f"{100 * _known(m.success_rate):.1f}%"))),
+    ]
+
+
+def _column_lines(titles: list[str], cells: list[list[str]], wrap: bool) -> list[list[str]]:
+    """Each column's title as lines: wrapped to the column's cells (at least 9 wide)."""
+    if not wrap:
+        return [[t] for t in titles]
+    widths = [max([9, *(len(c) for c in column)]) for column in cells]
+    return [textwrap.wrap(t, w, break_long_words=False) or [""]
+            for t, w in zip(titles, widths, strict=True)]
+
+
+def _table(sections: list[tuple[str, list[list[str]]]], titles: list[str],
+           width: int | None) -> list[str]:
+    """Aligned columns; at most `width` characters a line (the label column repeated over
+    several blocks of columns if need be), or one block when `width` is None."""
+    labels = ["  " + row[0] for _, section in sections for row in section]
+    columns = [[row[i + 1] for _, section in sections for row in section]
+               for i in range(len(titles))]
+    heads = _column_lines(titles, columns, wrap=width is not None)
+    widths = [max([*(len(c) for c in column), *(len(h) for h in head)])
+              for column, head in zip(columns, heads, strict=True)]
+    label_width = max(len(label) for label in labels)
+    blocks: list[list[int]] = [[]]
+    for index, column_width in enumerate(widths):
+        used = label_width + sum(widths[i] + 2 for i in blocks[-1])
+        if width is not None and blocks[-1] and used + 2 + column_width > width:
+            blocks.append([])
+        blocks[-1].append(index)
+    lines: list[str] = []
+    for block in blocks:
+        if lines:
+            lines.append("")
+        height = max(len(heads[i]) for i in block)
+        for level in range(height):
+            lines.append((" " * label_width + "".join(
+                "  " + (heads[i][level] if level < len(heads[i]) else "").ljust(widths[i])
+                for i in block)).rstrip())
+        lines.append("-" * label_width + "".join("  " + "-" * widths[i] for i in block))
+        row_index = 0
+        for title, section in sections:
+            lines += textwrap.wrap(title, width) if width is not None else [title]
+            for _ in section:
+                lines.append((labels[row_index].ljust(label_width) + "".join(
+                    "  " + columns[i][row_index].rjust(widths[i]) for i in block)).rstrip())
+                row_index += 1
+    return lines
+
+
+def as_text(report: CompareReport, width: int | None = TEXT_WIDTH) -> str:
+    """The terminal report: the table (at most `width` columns; None: one line per row,
+    however wide), notes, and the recommendation with its reason."""
+    titles = [m.title for m in report.methods]
+
+    def wrapped(text: str) -> list[str]:
+        return textwrap.wrap(text, width) if width is not None else [text]
+
+    lines = wrapped(f"{report.domain}: which tree should I ship? {len(titles)} trees, each "
+                    f"verified under {len(REGIMES)} regimes: " + "; ".join(
+                        f"{r.name} = failures {r.failures}, disturbances {r.disturbances}"
+                        for r in REGIMES) + ".")
+    lines.append("")
+    lines += _table(_sections(report), titles, width)
+    lines.append("")
+    notes = []
+    if any(r.verdict == CONVERGES and r.worst_case_ticks is None
+           for m in report.methods for r in m.regimes):
+        notes.append("unbounded: every run reaches the goal, but a failure or a disturbance "
+                     "may repeat any finite number of times first (fair), so no tick count "
+                     "bounds it.")
+    notes.append(totals_note(report))
+    notes += [f"no tree from {m.title}: {m.reason}" for m in report.methods if not m.available]
+    for note in notes:
+        if note:
+            lines += wrapped(note)
+    lines += [""] + wrapped(recommend(report).text)
     return "\n".join(lines) + "\n"
 
 
@@ -380,6 +619,10 @@ def as_markdown(report: CompareReport) -> str:
         "Region of attraction: world states from which the tree converges, out of the "
         "states considered. Worst-case ticks: longest run to the goal when the closed loop "
         "is acyclic, else unbounded (every run still ends, under fairness).", ""]
+    note = totals_note(report)
+    if note:
+        out += [note, ""]
+    out += [f"**{recommend(report).text}**", ""]
     return "\n".join(out)
 
 
@@ -401,7 +644,7 @@ def plot_png(report: CompareReport) -> bytes:
             offsets = [g + (index - (len(methods) - 1) / 2) * width for g in range(len(groups))]
             values = _roa_percentages(method) + [_percent(method.success_rate)]
             bars = roa_axes.bar(offsets, [v or 0 for v in values], width, label=method.title)
-            for bar, value in zip(bars, values):
+            for bar, value in zip(bars, values, strict=True):
                 label = "no tree" if not method.available else (
                     "-" if value is None else f"{value:.0f}")
                 roa_axes.annotate(label,
@@ -410,8 +653,8 @@ def plot_png(report: CompareReport) -> bytes:
         roa_axes.set_xticks(range(len(groups)), groups)
         roa_axes.set_ylim(0, 110)
         roa_axes.set_ylabel("% of world states considered / of runs")
-        roa_axes.set_title(f"Region of attraction per regime (from {report.settings.region_start}), "
-                           "and Monte-Carlo success")
+        roa_axes.set_title("Region of attraction per regime "
+                           f"(from {report.settings.region_start}), and Monte-Carlo success")
 
         measures = ("nodes", "conditions", "actions", "depth")
         for index, method in enumerate(methods):

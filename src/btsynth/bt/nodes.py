@@ -1,4 +1,4 @@
-"""The immutable behavior-tree node model (DESIGN §4).
+"""The immutable behavior-tree node model (docs/design.md §4).
 
 One `Node` class for every kind. `kind` is the BehaviorTree.CPP node ID: a built-in
 ("Sequence", "ReactiveFallback", "Inverter", ...) or a domain node ID ("RobotAt", "MoveTo").
@@ -10,7 +10,7 @@ BehaviorTree.CPP ignores.
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 
 class Status(enum.IntEnum):
@@ -58,6 +58,8 @@ class Node:
     ports: tuple[tuple[str, str], ...] = ()
     name: str | None = None
     meta: tuple[tuple[str, str], ...] = ()
+    # where the node was read (its XML element's line); not part of what a node is
+    line: int | None = field(default=None, compare=False)
 
     @property
     def is_leaf(self) -> bool:
@@ -97,6 +99,11 @@ def size(node: Node) -> int:
 
 
 def depth(node: Node) -> int:
-    if not node.children:
-        return 1
-    return 1 + max(depth(c) for c in node.children)
+    """Levels of the tree (a leaf: 1); iterative, for trees hundreds of levels deep."""
+    deepest = 0
+    stack = [(node, 1)]
+    while stack:
+        current, level = stack.pop()
+        deepest = max(deepest, level)
+        stack.extend((child, level + 1) for child in current.children)
+    return deepest

@@ -1,9 +1,11 @@
 """Pictures of behavior trees: SVG written directly (deterministic bytes), PNG via matplotlib.
 
 Controls are small boxes with their symbol (→ sequence, ? fallback, ⇉ parallel, R→ / R?
-reactive, M→ with memory), decorators rounded yellow boxes with their name, conditions
-ellipses, negated conditions dashed red ellipses reading "not ...", actions filled boxes. A
-legend above the tree lists the symbols and shapes it uses. Both formats draw the same
+reactive, M→ with memory), decorators rounded yellow boxes with their name (or what they do:
+"retry until it succeeds"), conditions ellipses, negated conditions dashed red ellipses
+reading "not ...", actions filled boxes; in a wrapped picture, a parent continued in another
+strip is drawn again dashed grey. A legend above the tree lists the symbols and shapes it
+uses. Both formats draw the same
 `layout` (top-down or left-right, see `btsynth.bt.layout`).
 
 A PNG is drawn at `PNG_SCALE` pixels per layout unit, so labels are `FONT_SIZE * PNG_SCALE`
@@ -15,13 +17,15 @@ from __future__ import annotations
 
 import io
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from btsynth.bt.layout import AUTO, FONT_SIZE, Box, Layout, layout
 from btsynth.bt.nodes import Node
 from btsynth.errors import InputError
-from btsynth.io import refuse_input_as_output, write_atomic
+from btsynth.io import check_output, write_atomic
 
 FONT = "DejaVu Sans, Arial, Helvetica, sans-serif"
 STYLE = {  # shape -> (fill, stroke, dashed)
@@ -31,6 +35,7 @@ STYLE = {  # shape -> (fill, stroke, dashed)
     "negation": ("#fde7e7", "#c62828", True),
     "action": ("#dbe9fb", "#1f4e9a", False),
     "builtin": ("#eeeeee", "#666666", False),
+    "continued": ("#ffffff", "#999999", True),  # a parent drawn again in another strip
 }
 EDGE_COLOUR = "#555555"
 LEGEND_COLOUR = "#444444"
@@ -99,7 +104,7 @@ def svg_of_layout(lay: Layout) -> str:
     out.append(f'<g class="edges" fill="none" stroke="{EDGE_COLOUR}" stroke-width="1.2">')
     out += [_svg_route(route) for route in lay.routes]
     out.append("</g>")
-    for box in lay.boxes:
+    for box in lay.boxes + lay.continued:
         out.append(f'<g class="node"><title>{_esc(box.title)}</title>{_svg_shape(box)}'
                    f"{_svg_label(box)}</g>")
     out.append("</svg>")
@@ -156,8 +161,8 @@ def _patch(box: Box, linewidth: float):
     from matplotlib.patches import Ellipse, FancyBboxPatch
 
     fill, stroke, dashed = STYLE[box.shape]
-    style = dict(facecolor=fill, edgecolor=stroke, linewidth=linewidth, zorder=2,
-                 linestyle="--" if dashed else "-")
+    style: dict[str, Any] = dict(facecolor=fill, edgecolor=stroke, linewidth=linewidth,
+                                 zorder=2, linestyle="--" if dashed else "-")
     if box.shape in ("condition", "negation"):
         return Ellipse((box.x, box.y), box.width, box.height, **style)
     pad = {"decorator": 8, "control": 2}.get(box.shape, 0.5)
@@ -181,15 +186,16 @@ def png_of_layout(lay: Layout, size: PngSize) -> bytes:
     points = 72.0 / PNG_DPI * size.scale  # points per layout unit
     axes.add_collection(LineCollection([list(route) for route in lay.routes],
                                        colors=EDGE_COLOUR, linewidths=1.2 * points, zorder=1))
-    for box in lay.boxes + tuple(entry.sample for entry in lay.legend):
+    for box in lay.boxes + lay.continued + tuple(entry.sample for entry in lay.legend):
         axes.add_patch(_patch(box, 1.5 * points))
         if box.label:
             axes.text(box.x, box.y, box.label, ha="center", va="center",
-                      fontsize=FONT_SIZE * points, zorder=3,
+                      fontsize=FONT_SIZE * points, zorder=3, parse_math=False, usetex=False,
                       fontweight="bold" if box.shape == "control" else "normal")
     for entry in lay.legend:
         axes.text(entry.text_x, entry.sample.y, entry.text, ha="left", va="center",
-                  fontsize=FONT_SIZE * points, color=LEGEND_COLOUR, zorder=3)
+                  fontsize=FONT_SIZE * points, color=LEGEND_COLOUR, zorder=3,
+                  parse_math=False, usetex=False)  # names drawn as written, `$` included
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=PNG_DPI, facecolor="white",
                    metadata={"Software": None})
@@ -214,7 +220,8 @@ def _png_file(lay: Layout) -> tuple[bytes, tuple[str, ...]]:
     return png_of_layout(lay, size), png_notes(lay, size)
 
 
-RENDERERS = {".svg": _svg_file, ".png": _png_file}
+Renderer = Callable[[Layout], tuple[str | bytes, tuple[str, ...]]]
+RENDERERS: dict[str, Renderer] = {".svg": _svg_file, ".png": _png_file}
 
 
 def render(tree: Node, output: str, inputs: tuple[str, ...] = (),
@@ -226,7 +233,7 @@ def render(tree: Node, output: str, inputs: tuple[str, ...] = (),
     if renderer is None:
         raise InputError(f"output must end in .svg or .png, found {suffix or 'no suffix'!r}",
                          output)
-    refuse_input_as_output(output, inputs)  # before the work, not only at the write
+    check_output(output, inputs)  # before the work, not only at the write
     data, notes = renderer(layout(tree, orientation))
     write_atomic(output, data, inputs)
     return notes

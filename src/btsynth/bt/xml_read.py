@@ -1,4 +1,4 @@
-"""BehaviorTree.CPP v4 XML reader (DESIGN §7): writer output and hand-written trees.
+"""BehaviorTree.CPP v4 XML reader (docs/design.md §7): writer output and hand-written trees.
 
 Accepts the compact form (`<RobotAt l="goal"/>`) and the explicit form
 (`<Condition ID="RobotAt" l="goal"/>`), attributes in any order, several `<BehaviorTree>`s
@@ -9,6 +9,7 @@ file and line.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from lxml import etree
@@ -16,6 +17,8 @@ from lxml import etree
 from btsynth.bt.control import MAX_DEPTH
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.errors import InputError
+from btsynth.io import read_input
+from btsynth.limits import MAX_READ_TREE_NODES
 
 _EXPLICIT_TAGS = {"Action": Category.ACTION, "Condition": Category.CONDITION,
                   "Control": Category.CONTROL, "Decorator": Category.DECORATOR}
@@ -91,7 +94,16 @@ def _split_attributes(element, skip: tuple[str, ...]):
     return ports, tuple(meta), name
 
 
+# one element to read: (element, the BehaviorTree IDs being expanded around it, its level)
+_Visit = tuple[object, tuple[str, ...], int]
+# how to make its Node once its children are made, and the children to read first
+_Plan = tuple[Callable[[tuple[Node, ...]], Node], list[_Visit]]
+
+
 class _Reader:
+    """Reads elements into Nodes with an explicit stack (a tree 400 levels deep, through
+    SubTree references, does not exhaust Python's recursion limit)."""
+
     def __init__(self, document: _Document):
         self.doc = document
 
@@ -99,6 +111,10 @@ class _Reader:
         return _error(self.doc.filename, element, message)
 
     def tree(self, tree_id: str, element, active: tuple[str, ...], level: int = 0) -> Node:
+        return self.build(self.root_of(tree_id, element, active, level))
+
+    def root_of(self, tree_id: str, element, active: tuple[str, ...], level: int) -> _Visit:
+        """The root element of BehaviorTree `tree_id`, referred to by `element`."""
         if tree_id in active:
             raise self.error(element, f"SubTree {tree_id} includes itself "
                                       f"({' -> '.join(active + (tree_id,))})")
@@ -110,9 +126,26 @@ class _Reader:
         if len(children) != 1:
             raise self.error(body, f"BehaviorTree {tree_id} must have exactly one root node, "
                                    f"found {len(children)}")
-        return self.node(children[0], active + (tree_id,), level)
+        return children[0], active + (tree_id,), level
 
-    def node(self, element, active: tuple[str, ...], level: int = 0) -> Node:
+    def build(self, visit: _Visit) -> Node:
+        """The Node of `visit`'s element: children are made first, in document order (so a
+        child's error is reported before its parent's)."""
+        made: list[Node] = []
+        stack: list[tuple[_Visit | None, Callable | None, int]] = [(visit, None, 0)]
+        while stack:
+            pending, make, count = stack.pop()
+            if pending is None:
+                children = tuple(made[len(made) - count:]) if count else ()
+                del made[len(made) - count:]
+                made.append(make(children))  # type: ignore[misc]
+                continue
+            make_node, children_to_read = self.plan(*pending)
+            stack.append((None, make_node, len(children_to_read)))
+            stack.extend((child, None, 0) for child in reversed(children_to_read))
+        return made[0]
+
+    def plan(self, element, active: tuple[str, ...], level: int) -> _Plan:
         if level > MAX_DEPTH:
             raise self.error(element, f"the tree is nested deeper than {MAX_DEPTH} levels")
         tag = element.tag
@@ -131,9 +164,10 @@ class _Reader:
         if declared is None:
             raise self.error(element, f"unknown node {kind}: not a built-in btsynth supports "
                                       f"and not declared in TreeNodesModel")
-        return self.domain(element, kind, declared, skip)
+        leaf = self.domain(element, kind, declared, skip)
+        return (lambda _: leaf), []
 
-    def builtin(self, element, kind: str, skip, active, level: int) -> Node:
+    def builtin(self, element, kind: str, skip, active, level: int) -> _Plan:
         category, allowed = BUILTINS[kind]
         ports, meta, name = _split_attributes(element, skip)
         order = {k: i for i, (k, _) in enumerate(allowed)}
@@ -148,15 +182,18 @@ class _Reader:
                     raise self.error(element, f"{kind}: port {key} must be an integer, "
                                               f"found {value!r}") from None
         ports.sort(key=lambda kv: order[kv[0]])
-        children = tuple(self.node(c, active, level + 1) for c in _elements(element))
-        if category is Category.DECORATOR and len(children) != 1:
-            raise self.error(element, f"decorator {kind} must have exactly one child, "
-                                      f"found {len(children)}")
-        if category is Category.CONTROL and not children:
-            raise self.error(element, f"control node {kind} must have at least one child")
-        if category is Category.ACTION and children:
-            raise self.error(element, f"{kind} is a leaf; found {len(children)} children")
-        return Node(kind, category, children, tuple(ports), name, meta)
+
+        def make(children: tuple[Node, ...]) -> Node:
+            if category is Category.DECORATOR and len(children) != 1:
+                raise self.error(element, f"decorator {kind} must have exactly one child, "
+                                          f"found {len(children)}")
+            if category is Category.CONTROL and not children:
+                raise self.error(element, f"control node {kind} must have at least one child")
+            if category is Category.ACTION and children:
+                raise self.error(element, f"{kind} is a leaf; found {len(children)} children")
+            return Node(kind, category, children, tuple(ports), name, meta, element.sourceline)
+
+        return make, [(c, active, level + 1) for c in _elements(element)]
 
     def domain(self, element, kind: str, declared: _Declared, skip) -> Node:
         if _elements(element):
@@ -177,9 +214,9 @@ class _Reader:
             raise self.error(element, f"{kind} is declared as a {declared.category.value}, "
                                       f"used as <{tag}>")
         ordered = tuple((k, given[k]) for k in declared.ports)
-        return Node(kind, declared.category, (), ordered, name, meta)
+        return Node(kind, declared.category, (), ordered, name, meta, element.sourceline)
 
-    def subtree(self, element, active, level: int) -> Node:
+    def subtree(self, element, active, level: int) -> _Plan:
         if _elements(element):
             raise self.error(element, "SubTree cannot have children; it refers to a "
                                       "BehaviorTree by ID")
@@ -187,8 +224,13 @@ class _Reader:
         if not tree_id:
             raise self.error(element, "SubTree needs an ID attribute")
         _, meta, name = _split_attributes(element, ("ID",))
-        body = self.tree(tree_id, element, active, level + 1)
-        return Node("SubTree", Category.SUBTREE, (body,), (("ID", tree_id),), name, meta)
+        root = self.root_of(tree_id, element, active, level + 1)
+
+        def make(children: tuple[Node, ...]) -> Node:
+            return Node("SubTree", Category.SUBTREE, children, (("ID", tree_id),), name, meta,
+                        element.sourceline)
+
+        return make, [root]
 
 
 def _parse(text: str | bytes, filename: str):
@@ -233,15 +275,79 @@ def read_xml_text(text: str | bytes, filename: str = "<string>") -> Node:
             raise _error(filename, root, f"{len(trees)} BehaviorTrees and no "
                                          f"main_tree_to_execute attribute on <root>")
         main = next(iter(trees))
-    reader = _Reader(_Document(filename, trees, _read_models(filename, root)))
-    return reader.tree(main, root, ())
+    document = _Document(filename, trees, _read_models(filename, root))
+    _check_expansion(document, main, root)
+    return _Reader(document).tree(main, root, ())
+
+
+@dataclass(frozen=True)
+class _Body:
+    """One BehaviorTree definition before SubTree expansion."""
+
+    size: int  # its own elements, SubTree references included
+    depth: int  # its own nesting levels (its root node is level 1)
+    references: tuple[tuple[object, str, int], ...]  # (SubTree element, ID, its level)
+
+
+def _body(element) -> _Body:
+    size, depth, references = 0, 0, []
+    stack = [(child, 1) for child in _elements(element)]
+    while stack:
+        node, level = stack.pop()
+        size += 1
+        depth = max(depth, level)
+        kind = node.get("ID") if node.tag in _EXPLICIT_TAGS else node.tag
+        if kind == "SubTree" or node.tag == "SubTree":
+            references.append((node, node.get("ID") or "", level))
+        stack.extend((child, level + 1) for child in _elements(node))
+    return _Body(size, depth, tuple(references))
+
+
+def _check_expansion(document: _Document, main: str, root) -> None:
+    """Refuse a tree whose SubTree expansion is larger than MAX_READ_TREE_NODES nodes or deeper
+    than MAX_DEPTH levels, before expanding it: each definition's expanded size and depth are
+    counted once, from the definitions it refers to (time proportional to the file, however
+    often a definition is referred to). A reference to a missing tree or a cycle is left to
+    the reader, which names it."""
+    expanded: dict[str, tuple[int, int]] = {}  # ID -> (expanded size, expanded depth)
+    bodies: dict[str, _Body] = {}
+    stack: list[tuple[str, object]] = [(main, root)]
+    open_ids: set[str] = set()
+    while stack:
+        tree_id, where = stack[-1]
+        if tree_id in expanded or tree_id not in document.trees:
+            stack.pop()
+            continue
+        body = bodies.get(tree_id)
+        if body is None:
+            body = bodies[tree_id] = _body(document.trees[tree_id])
+        pending = [(ref, element) for element, ref, _ in body.references
+                   if ref not in expanded and ref in document.trees]
+        if tree_id not in open_ids and pending:
+            open_ids.add(tree_id)
+            for ref, element in pending:
+                if ref in open_ids:
+                    return  # a cycle: the reader reports it with the chain of IDs
+                stack.append((ref, element))
+            continue
+        stack.pop()
+        open_ids.discard(tree_id)
+        size, depth = body.size, body.depth
+        for _, ref, level in body.references:
+            ref_size, ref_depth = expanded.get(ref, (0, 0))
+            size = min(size + ref_size, MAX_READ_TREE_NODES + 1)
+            depth = max(depth, level + ref_depth)
+        expanded[tree_id] = (size, depth)
+        if size > MAX_READ_TREE_NODES:
+            raise _error(document.filename, document.trees[tree_id],
+                         f"BehaviorTree {tree_id} expands to more than {MAX_READ_TREE_NODES:,} "
+                         f"nodes through its SubTree references (the size limit of a tree)")
+        if depth > MAX_DEPTH:
+            raise _error(document.filename, document.trees[tree_id],
+                         f"BehaviorTree {tree_id} is nested deeper than {MAX_DEPTH} levels "
+                         f"once its SubTree references are expanded")
 
 
 def read_xml(path) -> Node:
     """Read a tree file; a missing or unreadable file is an InputError."""
-    try:
-        with open(path, "rb") as handle:
-            data = handle.read()
-    except OSError as error:
-        raise InputError(f"cannot read tree file: {error.strerror}", str(path)) from None
-    return read_xml_text(data, str(path))
+    return read_xml_text(read_input(path), str(path))

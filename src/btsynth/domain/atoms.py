@@ -1,4 +1,4 @@
-"""Atom lists in YAML: flow list, block list, or one comma-separated string (DESIGN §2).
+"""Atom lists in YAML: flow list, block list, or one comma-separated string (docs/design.md §3).
 
 YAML splits a flow list at every comma, so `[object_at(o, l)]` arrives as the two items
 `object_at(o` and `l)`; the pieces are rejoined here until their parentheses balance, and
@@ -9,15 +9,17 @@ from __future__ import annotations
 
 import re
 
-from btsynth.domain.model import EQUALITY, Atom, Literal, Where
+from btsynth.domain.model import ANY, EQUALITY, Atom, Literal, Where
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, YNode
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 _LITERAL = re.compile(
     r"\s*(?P<not>not\s+)?"
     r"(?P<name>=|[A-Za-z][A-Za-z0-9_\-]*)\s*"
     r"(?:\((?P<args>[^()]*)\))?\s*")
 _ARG = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*")
+_INEQUALITY = re.compile(r"\s*(?P<left>[A-Za-z][A-Za-z0-9_\-]*)\s*!=\s*"
+                         r"(?P<right>[A-Za-z][A-Za-z0-9_\-]*)\s*")
 
 
 def literal_texts(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...]:
@@ -31,6 +33,10 @@ def literal_texts(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...
                          node.where.file, node.where.line)
     pieces: list[tuple[str, Where]] = []
     for item in node.items:
+        if item.kind == MAPPING:  # `[robot_at(l: location)]`: YAML reads `key: value`
+            raise InputError(f"expected an atom such as 'robot_at(l)' in {what}, found a "
+                             f"mapping (a ':' inside an atom makes YAML read 'key: value')",
+                             item.where.file, item.where.line)
         if item.kind != SCALAR or item.is_null:
             raise InputError(f"expected an atom in {what}, found {item.describe()}",
                              item.where.file, item.where.line)
@@ -41,7 +47,9 @@ def literal_texts(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...
 def _rejoin(pieces: list[tuple[str, Where]], what: str) -> tuple[tuple[str, Where], ...]:
     joined: list[tuple[str, Where]] = []
     current: list[str] = []
-    start: Where | None = None
+    if not pieces:
+        return ()
+    start = pieces[0][1]
     depth = 0
     for text, where in pieces:
         if not current:
@@ -72,7 +80,7 @@ def _split_string(node: YNode) -> tuple[tuple[str, Where], ...]:
     one_line = node.where.line == node.end_line
     base = node.where.column + (1 if node.quoted else 0)
     pieces = []
-    for begin, end in zip(starts, ends):
+    for begin, end in zip(starts, ends, strict=True):
         piece = text[begin:end]
         if not piece.strip():
             raise InputError(f"expected an atom between commas, found nothing in '{text}'",
@@ -84,20 +92,33 @@ def _split_string(node: YNode) -> tuple[tuple[str, Where], ...]:
 
 
 def parse_literal(text: str, where: Where) -> Literal:
-    """`name(a, b)`, `name`, `not name(...)`, `=(x, y)`, `not =(x, y)` -> Literal."""
+    """`name(a, b)`, `name`, `not name(...)`, `=(x, y)`, `not =(x, y)`, `x != y` -> Literal.
+
+    An argument may be `_` (every object of the predicate parameter's type); the vocabulary
+    check allows it only where it means something (deletes)."""
+    inequality = _INEQUALITY.fullmatch(text)
+    if inequality is not None:
+        return Literal(Atom(EQUALITY, (inequality.group("left"), inequality.group("right"))),
+                       positive=False, where=where)
+    if "!=" in text:
+        raise InputError(f"expected 'x != y' with two parameter or object names, found"
+                         f" '{text}'", where.file, where.line, where.column)
     match = _LITERAL.fullmatch(text)
     if match is None:
         raise InputError(f"expected an atom like 'name(arg, ...)' or 'not name(...)',"
-                         f" found '{text}'", where.file, where.line, where.column)
+                         f" found '{excerpt(text)}'", where.file, where.line, where.column)
     name, args_text = match.group("name"), match.group("args")
     args: tuple[str, ...] = ()
     if args_text is not None and args_text.strip():
         args = tuple(a.strip() for a in args_text.split(","))
         for arg in args:
-            if _ARG.fullmatch(arg) is None:
+            if arg != ANY and _ARG.fullmatch(arg) is None:
                 raise InputError(f"expected a parameter or object name as argument of"
-                                 f" '{name}', found '{arg}' in '{text}'",
+                                 f" '{name}', found '{excerpt(arg)}' in '{excerpt(text)}'",
                                  where.file, where.line, where.column)
+    if name == EQUALITY and ANY in args:
+        raise InputError(f"'_' is not allowed in an equality, found '{text}'",
+                         where.file, where.line, where.column)
     if name == EQUALITY and len(args) != 2:
         raise InputError(f"expected two arguments to '=', found {len(args)} in '{text}'",
                          where.file, where.line, where.column)

@@ -1,20 +1,21 @@
 """Instantiating lifted skills and disturbances over typed objects (the first half of
 grounding; `btsynth.task.ground` numbers atoms, folds statics and prunes by reachability).
 
-Two parameters may take the same object. Preconditions on static predicates (no skill,
+Two parameters may take the same object. A delete with `_` arguments is expanded over every
+object of the predicate parameter's type. Preconditions on static predicates (no skill,
 failure or disturbance changes them) and equality literals are decided during enumeration,
 as soon as their arguments are bound, so impossible instances are never built.
 """
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
-from btsynth.domain.model import EQUALITY, Atom, Literal, Parameter, Spec
+from btsynth.domain.model import ANY, EQUALITY, Atom, Literal, Parameter, Spec
 from btsynth.domain.vocabulary import Vocabulary
 from btsynth.errors import LimitReached
-
-MAX_INSTANCES = 100_000  # ground instances of one lifted skill or disturbance (bounded work)
+from btsynth.limits import MAX_INSTANCES
 
 
 @dataclass(frozen=True)
@@ -38,9 +39,9 @@ class Instance:
 
 def static_predicates(spec: Spec) -> frozenset[str]:
     """Predicates that no skill, failure outcome or disturbance changes."""
-    changed = {l.atom.predicate for s in spec.skills for l in s.effects}
-    changed |= {l.atom.predicate for s in spec.skills for f in s.failures for l in f.effects}
-    changed |= {l.atom.predicate for d in spec.disturbances for l in d.effects}
+    changed = {lit.atom.predicate for s in spec.skills for lit in s.effects}
+    changed |= {lit.atom.predicate for s in spec.skills for f in s.failures for lit in f.effects}
+    changed |= {lit.atom.predicate for d in spec.disturbances for lit in d.effects}
     return frozenset(p.name for p in spec.predicates) - changed
 
 
@@ -79,23 +80,24 @@ def _instances(order, name, parameters: tuple[Parameter, ...], preconditions, ef
             decided.append(literal)
         else:
             fluent_pre.append(literal)
-    checks = [[] for _ in range(len(names) + 1)]  # checks[k]: decidable once k params bound
+    checks: list[list[Literal]] = [[] for _ in range(len(names) + 1)]  # checks[k]: decidable
+    # once k parameters are bound
     for literal in decided:
         bound_at = max((names.index(a) + 1 for a in literal.atom.args if a in names), default=0)
         checks[bound_at].append(literal)
     domains = [vocabulary.objects_of(p.type) for p in parameters]
-    found = []
+    found: list[Instance] = []
     for binding in _bindings(names, domains, checks, initial):
         if len(found) == MAX_INSTANCES:
             raise _too_many(name, parameters, domains)
-        pre = [(_ground(l.atom, binding), l.positive) for l in fluent_pre]
+        pre = [(_ground(lit.atom, binding), lit.positive) for lit in fluent_pre]
         pos = tuple(sorted({a for a, positive in pre if positive}))
         neg = tuple(sorted({a for a, positive in pre if not positive}))
         if set(pos) & set(neg):
             continue  # asks for an atom and its negation: never applicable
         found.append(Instance(order, name, tuple(binding[n] for n in names), pos, neg,
-                              _effects(effects, binding),
-                              tuple(_effects(e, binding) for e in failure_effects)))
+                              _effects(effects, binding, vocabulary),
+                              tuple(_effects(e, binding, vocabulary) for e in failure_effects)))
     return sorted(found, key=lambda i: i.args)
 
 
@@ -103,7 +105,7 @@ def _too_many(name: str, parameters: tuple[Parameter, ...], domains) -> LimitRea
     bindings = 1
     for domain in domains:
         bindings *= len(domain)
-    sizes = " x ".join(f"{len(d)} {p.type}" for p, d in zip(parameters, domains))
+    sizes = " x ".join(f"{len(d)} {p.type}" for p, d in zip(parameters, domains, strict=True))
     return LimitReached(f"grounding limit reached: '{name}' has more than {MAX_INSTANCES}"
                         f" ground instances ({bindings} bindings: {sizes}); use fewer objects"
                         f" or static preconditions that rule bindings out")
@@ -112,7 +114,7 @@ def _too_many(name: str, parameters: tuple[Parameter, ...], domains) -> LimitRea
 def _bindings(names, domains, checks, initial):
     """Depth-first enumeration of parameter bindings, checking decided literals early."""
     binding: dict[str, str] = {}
-    if not all(_holds(l, binding, initial) for l in checks[0]):
+    if not all(_holds(lit, binding, initial) for lit in checks[0]):
         return
 
     def extend(depth: int):
@@ -121,7 +123,7 @@ def _bindings(names, domains, checks, initial):
             return
         for obj in domains[depth]:
             binding[names[depth]] = obj
-            if all(_holds(l, binding, initial) for l in checks[depth + 1]):
+            if all(_holds(lit, binding, initial) for lit in checks[depth + 1]):
                 yield from extend(depth + 1)
         binding.pop(names[depth], None)
 
@@ -141,9 +143,22 @@ def _ground(atom: Atom, binding: dict[str, str]) -> Atom:
     return Atom(atom.predicate, tuple(binding.get(a, a) for a in atom.args))
 
 
-def _effects(effects: tuple[Literal, ...], binding: dict[str, str]) -> GroundEffects:
-    """Ground add and delete lists; when two parameters alias one object and an atom is both
-    added and deleted, the add wins (PDDL semantics: deletes first, then adds)."""
-    add = {_ground(l.atom, binding) for l in effects if l.positive}
-    delete = {_ground(l.atom, binding) for l in effects if not l.positive} - add
+def _effects(effects: tuple[Literal, ...], binding: dict[str, str],
+             vocabulary: Vocabulary) -> GroundEffects:
+    """Ground add and delete lists; when two parameters alias one object, or a `_` delete
+    covers an added atom, the add wins (PDDL semantics: deletes first, then adds)."""
+    add = {_ground(lit.atom, binding) for lit in effects if lit.positive}
+    delete = {atom for lit in effects if not lit.positive
+              for atom in expand_any(_ground(lit.atom, binding), vocabulary)} - add
     return GroundEffects(tuple(sorted(add)), tuple(sorted(delete)))
+
+
+def expand_any(atom: Atom, vocabulary: Vocabulary) -> tuple[Atom, ...]:
+    """The atom with every `_` argument replaced by each object of the parameter's type."""
+    if ANY not in atom.args:
+        return (atom,)
+    predicate = vocabulary.find_predicate(atom.predicate)
+    assert predicate is not None  # the readers checked every literal's predicate
+    choices = [vocabulary.objects_of(formal.type) if arg == ANY else (arg,)
+               for arg, formal in zip(atom.args, predicate.parameters, strict=True)]
+    return tuple(Atom(atom.predicate, args) for args in itertools.product(*choices))

@@ -1,7 +1,8 @@
 """Spec <-> unified_planning Problem.
 
 `to_problem(spec)` builds a plain STRIPS problem (typed objects, boolean fluents,
-instantaneous actions, initial state, goals) any UP planner engine can solve; durations,
+instantaneous actions, initial state, goals; a `_` delete becomes a `forall` effect) any UP
+planner engine can solve; durations,
 costs, failures, contingencies and disturbances stay in the Spec. `from_problem` reads a UP
 problem back into a Spec and refuses, by name, every feature btsynth does not model.
 
@@ -16,10 +17,11 @@ import warnings
 from collections import OrderedDict
 
 from unified_planning.environment import Environment, get_environment
-from unified_planning.model import Fluent, InstantaneousAction, Object, Problem
+from unified_planning.model import Fluent, InstantaneousAction, Object, Problem, Variable
 from unified_planning.model.fnode import FNode
 
 from btsynth.domain.model import (
+    ANY,
     EQUALITY,
     Atom,
     Literal,
@@ -32,10 +34,10 @@ from btsynth.domain.model import (
     Where,
 )
 from btsynth.domain.names import node_id_of
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 ALLOWED_FEATURES = frozenset({"ACTION_BASED", "FLAT_TYPING", "HIERARCHICAL_TYPING",
-                              "NEGATIVE_CONDITIONS", "EQUALITIES"})
+                              "NEGATIVE_CONDITIONS", "EQUALITIES", "FORALL_EFFECTS"})
 
 # UP problem-kind feature -> what a user calls it
 FEATURE_NAMES = {
@@ -98,7 +100,7 @@ def _build_problem(spec: Spec, env: Environment) -> Problem:
 
 def up_type_names(spec: Spec) -> dict[str, str]:
     """Spec type name -> UP type name. PDDL's `object` is the root of every type; a spec
-    type called `object` that is not that root (DESIGN §2's example has `location` beside
+    type called `object` that is not that root (docs/design.md §3's example has `location` beside
     it) gets another name, or PDDL would make every location an `object` too."""
     names = {t.name: t.name for t in spec.types}
     roots = [t.name for t in spec.types if t.parent is None]
@@ -136,9 +138,24 @@ def _action(skill: Skill, types, objects, fluents, env) -> InstantaneousAction:
         action.add_precondition(_expression(literal, params, objects, fluents, env))
     for literal in skill.effects:
         atom = literal.atom
-        args = [params.get(a) or objects[a] for a in atom.args]
-        action.add_effect(fluents[atom.predicate](*args), literal.positive)
+        fluent = fluents[atom.predicate]
+        variables = [Variable(_free_name(fluent.signature[i].name, skill), fluent.signature[i].type,
+                              env)
+                     for i, a in enumerate(atom.args) if a == ANY]
+        quantified = iter(variables)
+        args = [next(quantified) if a == ANY else params.get(a) or objects[a]
+                for a in atom.args]
+        action.add_effect(fluent(*args), literal.positive, forall=variables)
     return action
+
+
+def _free_name(name: str, skill: Skill) -> str:
+    """A name for a quantified variable that no parameter of the skill has."""
+    taken = {p.name for p in skill.parameters}
+    candidate, n = name, 1
+    while candidate in taken:
+        candidate, n = f"{name}_{n}", n + 1
+    return candidate
 
 
 def _expression(literal: Literal, params, objects, fluents, env) -> FNode:
@@ -154,6 +171,11 @@ def _expression(literal: Literal, params, objects, fluents, env) -> FNode:
 # ---------------------------------------------------------------- UP Problem -> Spec
 
 
+# features unified-planning adds along with another one (time, along with timed initial
+# literals or durative actions): the other one is what the user wrote and is named first
+IMPLIED_FEATURES = frozenset({"CONTINUOUS_TIME", "DISCRETE_TIME"})
+
+
 def not_supported(feature: str) -> str:
     """`numeric fluents are not supported`, `contingent planning is not supported`."""
     singular = feature.split(" (")[0].endswith(("ing", "ADL"))
@@ -163,13 +185,15 @@ def not_supported(feature: str) -> str:
 def check_kind(problem: Problem, file: str, locate_feature=None) -> None:
     """Refuse, by name, every problem feature outside STRIPS + typing + negation + equality."""
     refused = sorted(set(problem.kind.features) - ALLOWED_FEATURES,
-                     key=lambda feature: (feature not in FEATURE_NAMES, feature))
+                     key=lambda feature: (feature not in FEATURE_NAMES,
+                                          feature in IMPLIED_FEATURES, feature))
     if refused:
         feature = refused[0]
         name = FEATURE_NAMES.get(feature, feature.lower().replace("_", " "))
         where = locate_feature(feature) if locate_feature else None
         raise InputError(f"{not_supported(name)} (btsynth reads STRIPS with :typing,"
-                         f" :negative-preconditions, :equality and constants)", file, where)
+                         f" :negative-preconditions, :equality and constants)",
+                         where.file if where else file, where.line if where else None)
 
 
 def from_problem(problem: Problem, source: str, domain: str | None = None, locate=None,
@@ -177,7 +201,7 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     """A UP problem as a Spec.
 
     `locate(kind, name)` -> Where | None gives items (kind "action", "predicate", "goal")
-    their file position; `locate_feature(feature)` -> line | None places a refused feature.
+    their file position; `locate_feature(feature)` -> Where | None places a refused feature.
     """
     check_kind(problem, source, locate_feature)
     where = locate or (lambda kind, name: None)
@@ -189,9 +213,13 @@ def from_problem(problem: Problem, source: str, domain: str | None = None, locat
     initial = tuple(sorted(_atom(k, source, None) for k, v in
                            problem.explicit_initial_values.items() if v.is_true()))
     goal = tuple(_literals(g, source, where("goal", "")) for g in problem.goals)
+    if not any(goal):
+        place = where("goal", "")
+        raise InputError("expected at least one literal in the goal, found none",
+                         place.file if place else source, place.line if place else None)
     return Spec(domain=domain or problem.name, source=source, types=types, objects=objects,
                 predicates=predicates, skills=skills, initial=initial,
-                goal=tuple(l for part in goal for l in part), problem=problem.name)
+                goal=tuple(lit for part in goal for lit in part), problem=problem.name)
 
 
 def _predicate(fluent: Fluent, where: Where | None, source: str) -> Predicate:
@@ -212,21 +240,21 @@ def _skill(action, where: Where | None, source: str) -> Skill:
     if shadowed:
         raise InputError(f"action '{action.name}' has a parameter and a constant both named"
                          f" '{sorted(shadowed)[0]}'; rename the parameter", source, line)
-    pre = tuple(l for c in action.preconditions for l in _literals(c, source, where))
+    pre = tuple(lit for c in action.preconditions for lit in _literals(c, source, where))
     effects = []
     for effect in action.effects:
         if effect.is_conditional():
             raise InputError(f"conditional effects are not supported (action"
                              f" '{action.name}')", source, line)
         if effect.is_forall():
-            raise InputError(f"quantified effects (forall) are not supported (action"
-                             f" '{action.name}')", source, line)
+            effects.append(_forall_delete(action.name, effect, source, where))
+            continue
         if not effect.is_assignment() or not effect.value.is_bool_constant():
             raise InputError(f"only add and delete effects are supported; action"
-                             f" '{action.name}' has '{effect}'", source, line)
+                             f" '{action.name}' has '{excerpt(str(effect))}'", source, line)
         effects.append(Literal(_atom(effect.fluent, source, where), effect.value.is_true(),
                                where=where))
-    added = {l.atom for l in effects if l.positive}
+    added = {lit.atom for lit in effects if lit.positive}
     for literal in effects:
         if not literal.positive and literal.atom in added:
             raise InputError(f"the effects of action '{action.name}' both add and delete"
@@ -234,10 +262,38 @@ def _skill(action, where: Where | None, source: str) -> Skill:
     return Skill(action.name, params, pre, tuple(effects), node_id_of(action.name), where=where)
 
 
+def _forall_delete(action: str, effect, source: str, where: Where | None) -> Literal:
+    """`(forall (?y - t) (not (p ?x ?y)))` -> `not p(x, _)`: each quantified variable is one
+    argument, of the predicate parameter's own type (anything else has no `_` form)."""
+    line = where.line if where else None
+    source = where.file if where else source  # the action's own file (the domain file)
+    if not effect.is_assignment() or not effect.value.is_false():
+        raise InputError(f"only deletes may be quantified (forall (...) (not ...)); action"
+                         f" '{action}' has '{effect}'", source, line)
+    fluent = effect.fluent.fluent()
+    variables = {v.name: v for v in effect.forall}
+    args: list[str] = []
+    for position, arg in enumerate(effect.fluent.args):
+        if arg.is_variable_exp() and arg.variable().name in variables:
+            variable = variables.pop(arg.variable().name)
+            formal = fluent.signature[position]
+            if variable.type != formal.type:
+                raise InputError(f"forall over ?{variable.name} - {variable.type} in action"
+                                 f" '{action}': only a variable of the predicate's own type"
+                                 f" '{formal.type}' is supported", source, line)
+            args.append(ANY)
+        else:
+            args.append(_argument(arg, source, where))
+    if variables:
+        raise InputError(f"forall variable ?{sorted(variables)[0]} of action '{action}' must"
+                         f" be an argument of the deleted atom, once", source, line)
+    return Literal(Atom(fluent.name, tuple(args)), False, where=where)
+
+
 def _literals(expression: FNode, source: str, where: Where | None) -> tuple[Literal, ...]:
     """A conjunction of literals, flattened."""
     if expression.is_and():
-        return tuple(l for arg in expression.args for l in _literals(arg, source, where))
+        return tuple(lit for arg in expression.args for lit in _literals(arg, source, where))
     if expression.is_true():
         return ()
     positive = True
@@ -248,7 +304,7 @@ def _literals(expression: FNode, source: str, where: Where | None) -> tuple[Lite
     elif expression.is_fluent_exp():
         atom = _atom(expression, source, where)
     else:
-        raise InputError(f"expected a conjunction of literals, found '{expression}'"
+        raise InputError(f"expected a conjunction of literals, found '{excerpt(str(expression))}'"
                          f" (disjunctions, quantifiers and nested formulas are not supported)",
                          source, where.line if where else None)
     return (Literal(atom, positive, where=where),)
@@ -264,7 +320,8 @@ def _argument(expression: FNode, source: str, where: Where | None) -> str:
         return expression.parameter().name
     if expression.is_object_exp():
         return expression.object().name
-    raise InputError(f"expected a parameter or an object as argument, found '{expression}'",
+    raise InputError(f"expected a parameter or an object as argument, "
+                     f"found '{excerpt(str(expression))}'",
                      source, where.line if where else None)
 
 

@@ -5,31 +5,36 @@ from __future__ import annotations
 from btsynth.domain.model import Parameter, Where
 from btsynth.domain.names import check_name
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, SEQUENCE, YNode
-from btsynth.errors import InputError
+from btsynth.errors import InputError, excerpt
 
 
 def fail(node: YNode, message: str) -> InputError:
     return InputError(message, node.where.file, node.where.line, node.where.column)
 
 
-def expect_mapping(node: YNode, what: str) -> YNode:
+def expect_mapping(node: YNode, what: str, example: str = "") -> YNode:
+    """The node, if it is a mapping; `example` shows the expected form in the error."""
     if node.kind != MAPPING:
-        raise fail(node, f"expected a mapping for {what}, found {node.describe()}")
+        form = f"a mapping such as `{example}`" if example else "a mapping"
+        raise fail(node, f"{what}: expected {form}, found {node.describe()}" if example
+                   else f"expected a mapping for {what}, found {node.describe()}")
     return node
 
 
-def mapping_or_empty(node: YNode | None, what: str) -> tuple[tuple[str, YNode, YNode], ...]:
+def mapping_or_empty(node: YNode | None, what: str,
+                     example: str = "") -> tuple[tuple[str, YNode, YNode], ...]:
     """Entries of a mapping; nothing for an absent or empty value."""
     if node is None or node.is_null:
         return ()
-    return expect_mapping(node, what).entries
+    return expect_mapping(node, what, example).entries
 
 
-def list_or_empty(node: YNode | None, what: str) -> tuple[YNode, ...]:
+def list_or_empty(node: YNode | None, what: str, example: str = "") -> tuple[YNode, ...]:
     if node is None or node.is_null:
         return ()
     if node.kind != SEQUENCE:
-        raise fail(node, f"expected a list for {what}, found {node.describe()}")
+        raise fail(node, f"{what}: expected a list such as `{example}`, found {node.describe()}"
+                   if example else f"expected a list for {what}, found {node.describe()}")
     return node.items
 
 
@@ -65,35 +70,39 @@ def names(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...]:
     return tuple((name(item, what), item.where) for item in list_or_empty(node, what))
 
 
-def integer(node: YNode, what: str, minimum: int) -> int:
+def integer(node: YNode, what: str, minimum: int, maximum: int) -> int:
     value = node.value
     if node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, int) \
-            or value < minimum:
-        raise fail(node, f"expected an integer >= {minimum} for {what}, found {node.describe()}")
+            or not minimum <= value <= maximum:
+        raise fail(node, f"expected a whole number between {minimum:,} and {maximum:,} for "
+                         f"{what}, found {node.describe()}")
     return value
 
 
-def number(node: YNode, what: str, minimum: float, maximum: float | None = None) -> float:
+def number(node: YNode, what: str, minimum: float, maximum: float) -> float:
+    """A finite number in [minimum, maximum] (never .inf, .nan or a number too large for a
+    float)."""
     value = node.value
-    bad = node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
-    if bad or value < minimum or (maximum is not None and value > maximum) or value != value:
-        bound = f"between {minimum:g} and {maximum:g}" if maximum is not None \
-            else f">= {minimum:g}"
-        raise fail(node, f"expected a number {bound} for {what}, found {node.describe()}")
+    if (node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, (int, float))
+            or not minimum <= value <= maximum):  # NaN compares false: refused too
+        raise fail(node, f"expected a number between {minimum:g} and {maximum:g} for {what}, "
+                         f"found {node.describe()}")
     return float(value)
 
 
 def choice(node: YNode, what: str, options: tuple[str, ...]) -> str:
     value = text(node, what)
     if value not in options:
-        raise fail(node, f"expected one of {', '.join(options)} for {what}, found '{value}'")
+        raise fail(node, f"expected one of {', '.join(options)} for {what}, "
+                         f"found '{excerpt(value)}'")
     return value
 
 
 def parameters(node: YNode | None, what: str, type_check) -> tuple[Parameter, ...]:
     """`{name: type, ...}` in order; `type_check(type, what, where)` validates each type."""
     result = []
-    for key, key_node, value in mapping_or_empty(node, f"the parameters of {what}"):
+    for key, key_node, value in mapping_or_empty(node, f"the parameters of {what}",
+                                                 "{l: location}"):
         check_name(key, f"parameter of {what}", key_node.where)
         type_name = text(value, f"the type of parameter '{key}' of {what}")
         type_check(type_name, f"parameter '{key}' of {what}", value.where)

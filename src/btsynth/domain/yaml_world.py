@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from btsynth import limits
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.atoms import parse_literals
 from btsynth.domain.model import Atom, Literal, ObjectDecl, Predicate, TypeDecl, Where
@@ -9,6 +10,11 @@ from btsynth.domain.names import check_name, node_id_of
 from btsynth.domain.vocabulary import Vocabulary
 from btsynth.domain.yaml_tree import MAPPING, YNode
 from btsynth.errors import InputError
+
+# the expected forms, shown in the first error about a wrong one
+TYPES_EXAMPLE = "[location, object]"
+OBJECTS_EXAMPLE = "{location: [kitchen, hall], object: [box]}"
+PREDICATES_EXAMPLE = "robot_at: {l: location}"
 
 
 def read_types(node: YNode | None, objects_node: YNode | None) -> tuple[TypeDecl, ...]:
@@ -21,7 +27,7 @@ def read_types(node: YNode | None, objects_node: YNode | None) -> tuple[TypeDecl
         entries = node.entries
     else:
         entries = ()
-        for item in f.list_or_empty(node, "types"):
+        for item in f.list_or_empty(node, "types", TYPES_EXAMPLE):
             if item.kind == MAPPING:
                 entries += item.entries
             else:
@@ -59,7 +65,7 @@ def read_objects(node: YNode | None, types: tuple[TypeDecl, ...]) -> tuple[Objec
     vocabulary = Vocabulary(types, (), ())
     objects: list[ObjectDecl] = []
     first: dict[str, int] = {}
-    for type_name, key_node, value in f.mapping_or_empty(node, "objects"):
+    for type_name, key_node, value in f.mapping_or_empty(node, "objects", OBJECTS_EXAMPLE):
         vocabulary.check_type(type_name, "objects", key_node.where)
         for object_name, where in f.names(value, f"object of type '{type_name}'"):
             if object_name in first:
@@ -67,6 +73,9 @@ def read_objects(node: YNode | None, types: tuple[TypeDecl, ...]) -> tuple[Objec
                                  f" {first[object_name]})", where.file, where.line)
             first[object_name] = where.line
             objects.append(ObjectDecl(object_name, type_name))
+            if len(objects) > limits.MAX_OBJECTS:
+                raise InputError(f"more than {limits.MAX_OBJECTS:,} objects: the reading limit "
+                                 f"on objects", where.file, where.line)
     return tuple(objects)
 
 
@@ -76,15 +85,17 @@ _PREDICATE_LONG_KEYS = ("parameters", "node_id")
 def read_predicates(node: YNode, vocabulary: Vocabulary) -> tuple[Predicate, ...]:
     """`name: {param: type}`, or `name: {parameters: {param: type}, node_id: Id}`."""
     predicates = []
-    for key, key_node, value in f.expect_mapping(node, "predicates").entries:
+    for key, key_node, value in f.expect_mapping(node, "predicates",
+                                                 PREDICATES_EXAMPLE).entries:
         check_name(key, "predicate", key_node.where)
         what = f"predicate '{key}'"
-        body, node_id = value, node_id_of(key)
+        body: YNode | None = value
+        node_id = node_id_of(key)
         if value.kind == MAPPING and value.entries and \
                 all(k in _PREDICATE_LONG_KEYS for k in value.keys()):
             body = value.get("parameters")
             if value.get("node_id") is not None:
-                node_id = f.text(value.get("node_id"), f"the node_id of {what}")
+                node_id = f.text(value.at("node_id"), f"the node_id of {what}")
         params = f.parameters(body, what, vocabulary.check_type)
         predicates.append(Predicate(key, params, node_id, where=key_node.where))
     return tuple(predicates)
@@ -95,10 +106,16 @@ def read_initial(node: YNode, vocabulary: Vocabulary) -> tuple[Atom, ...]:
     for literal in parse_literals(node, "initial"):
         vocabulary.check_literal(literal, (), "initial", allow_equality=False)
         if not literal.positive:
+            where = literal.where
             raise InputError(f"expected only true atoms in initial (the closed world makes"
                              f" every other atom false), found '{literal}'",
-                             literal.where.file, literal.where.line)
+                             where.file if where else None, where.line if where else None)
         atoms.add(literal.atom)
+        if len(atoms) > limits.MAX_INITIAL_FACTS:
+            where = literal.where
+            raise InputError(f"more than {limits.MAX_INITIAL_FACTS:,} initial facts: the "
+                             f"reading limit on initial facts", where.file if where else None,
+                             where.line if where else None)
     return tuple(sorted(atoms))
 
 
@@ -127,7 +144,7 @@ def unique(literals: tuple[Literal, ...]) -> tuple[Literal, ...]:
 
 
 def _check_consistent(literals: tuple[Literal, ...], what: str) -> None:
-    positive = {l.atom for l in literals if l.positive}
+    positive = {lit.atom for lit in literals if lit.positive}
     for literal in literals:
         if not literal.positive and literal.atom in positive:
             raise InputError(f"{what} asks for both '{literal.atom}' and '{literal}'",

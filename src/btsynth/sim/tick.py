@@ -1,4 +1,4 @@
-"""The world-model binding of the tick engine (DESIGN §5) against a GroundTask.
+"""The world-model binding of the tick engine (docs/design.md §5) against a GroundTask.
 
     exe = compile_tree(tree, task, failures="declared")
     status, world, memory = exe.tick(world, exe.initial_memory, choose, log)
@@ -28,8 +28,8 @@ from btsynth.bt.nodes import Category, Node, Status
 from btsynth.domain.model import Atom
 from btsynth.errors import InputError
 from btsynth.task.ground import GroundSkill, GroundTask
+from btsynth.task.regime import FAILURES
 
-FAILURE_REGIMES = ("none", "declared", "any")
 SUCCESS_OUTCOME = "success"
 NO_EFFECT_OUTCOME = "failed_no_effect"
 STATUS = (Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE)
@@ -74,7 +74,7 @@ def _args(node: Node, parameters, what: str, source: str | None) -> tuple[str, .
     given = tuple(k for k, _ in node.ports)
     if given != expected:
         raise InputError(f"node {node.kind} ({what}) needs ports ({', '.join(expected)}) "
-                         f"in this order, found ({', '.join(given)})", source)
+                         f"in this order, found ({', '.join(given)})", source, node.line)
     return tuple(v for _, v in node.ports)
 
 
@@ -93,7 +93,8 @@ class _WorldBinding:
         for value in args:
             if value not in self.objects:
                 raise InputError(f"node {node.kind} {node.name or ''}: {value!r} is not an "
-                                 f"object of domain {self.task.spec.domain}", self.source)
+                                 f"object of domain {self.task.spec.domain}", self.source,
+                                 node.line)
 
     def leaf(self, node: Node, allocate, gen: Generator) -> Compiled:
         if node.category is Category.CONDITION:
@@ -104,7 +105,7 @@ class _WorldBinding:
         predicate = self.predicates.get(node.kind)
         if predicate is None:
             raise InputError(f"condition {node.kind} is not a predicate node of domain "
-                             f"{self.task.spec.domain}", self.source)
+                             f"{self.task.spec.domain}", self.source, node.line)
         args = _args(node, predicate.parameters, f"predicate {predicate.name}", self.source)
         self._check_objects(node, args)
         bit = self.task.bit(Atom(predicate.name, args))
@@ -116,7 +117,7 @@ class _WorldBinding:
         skill = self.skills.get(node.kind)
         if skill is None:
             raise InputError(f"action {node.kind} is not a skill node of domain "
-                             f"{self.task.spec.domain}", self.source)
+                             f"{self.task.spec.domain}", self.source, node.line)
         args = _args(node, skill.parameters, f"skill {skill.name}", self.source)
         self._check_objects(node, args)
         ground = self.task.skill(skill.name, args)
@@ -210,10 +211,10 @@ class Executable:
     actions: tuple[ActionInfo, ...]
     initial_memory: Memory
     root: Compiled
-    slots: int = 0  # memory slots of the tree
-    layout: MemoryLayout | None = None
-    entry: Callable | None = None  # generated: (memory, context) -> (status, memory')
-    status_entry: Callable | None = None  # the same, with the status as a `Status`
+    slots: int  # memory slots of the tree
+    layout: MemoryLayout
+    entry: Callable  # generated: (memory, context) -> (status, memory')
+    status_entry: Callable  # the same, with the status as a `Status`
 
     def tick(self, world: int, memory: Memory, choose: Choose,
              log: list | None = None) -> tuple[Status, int, Memory]:
@@ -264,19 +265,20 @@ def _no_choice(index: int, n: int) -> int:
 
 
 def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
-                 source: str | None = None, *, dense: bool | None = None) -> Executable:
-    """Compile `tree` for ticking in `task`'s world (DESIGN §5).
+                 source: str | None = None, *, dense: bool | None = None,
+                 deadline: float | None = None) -> Executable:
+    """Compile `tree` for ticking in `task`'s world (docs/design.md §5).
 
     InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
     or a port value is not an object; `source` names the tree file in such messages.
     `dense` chooses the memory layout (default: by tree size; both behave the same).
     """
-    if failures not in FAILURE_REGIMES:
-        raise InputError(f"failures must be one of {', '.join(FAILURE_REGIMES)}, "
+    if failures not in FAILURES:
+        raise InputError(f"failures must be one of {', '.join(FAILURES)}, "
                          f"found {failures!r}")
     binding = _WorldBinding(task, failures, source)
     try:
-        program = compile_program(tree, binding, dense)
+        program = compile_program(tree, binding, dense, deadline)
     except InputError as error:
         if error.file is None and source is not None:
             raise InputError(error.message, source) from None

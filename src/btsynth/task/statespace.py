@@ -4,7 +4,7 @@ The verifier needs two facts about world states that do not depend on any tree: 
 the closed loop can ever see (the start set of `--from all`: reachable from the initial
 state by skill successes, declared failure outcomes and disturbances, as the regime allows),
 and the states from which the goal can still be reached with the domain's skills
-(recoverable, DESIGN §6). One breadth-first search over integer bitsets gives both.
+(recoverable, docs/design.md §6). One breadth-first search over integer bitsets gives both.
 """
 
 from __future__ import annotations
@@ -148,7 +148,7 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
             if not good[p]:
                 good[p] = 1
                 stack.append(p)
-    recoverable_states = frozenset(state for state, g in zip(states, good) if g)
+    recoverable_states = frozenset(state for state, g in zip(states, good, strict=True) if g)
     states.sort()
     return StateSpace(tuple(states), recoverable_states)
 
@@ -156,10 +156,11 @@ def state_space(task: GroundTask, failures: str = "none", disturbances: bool = F
 def _check_bounds(found: int, max_states: int | None, deadline: float | None) -> None:
     if max_states is not None and found > max_states:
         raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
-                           "(raise --max-configurations, or verify --from init)")
+                           "(raise `max_configurations`, or start `from` init)",
+                           "max_configurations")
     if deadline is not None and time.monotonic() > deadline:
-        raise LimitReached(f"limit reached: --timeout ran out after enumerating {found:,} "
-                           "world states")
+        raise LimitReached(f"limit reached: `timeout` ran out after enumerating {found:,} "
+                           "world states", "timeout")
 
 
 def reachable_states(task: GroundTask, failures: str = "none",
@@ -168,9 +169,11 @@ def reachable_states(task: GroundTask, failures: str = "none",
     return state_space(task, failures, disturbances).states
 
 
-def recoverable(task: GroundTask, states: Iterable[int]) -> frozenset[int]:
-    """Those of `states` (and of their successors) from which the skills can reach the goal."""
-    return state_space(task, "none", False, states).recoverable
+def recoverable(task: GroundTask, states: Iterable[int], max_states: int | None = None,
+                deadline: float | None = None) -> frozenset[int]:
+    """Those of `states` (and of their successors) from which the skills can reach the goal.
+    LimitReached beyond `max_states` states or at `deadline` (time.monotonic())."""
+    return state_space(task, "none", False, states, max_states, deadline).recoverable
 
 
 class Recoverability:
@@ -186,10 +189,11 @@ class Recoverability:
     """
 
     def __init__(self, task: GroundTask, space: StateSpace | None = None,
-                 max_states: int | None = None):
+                 max_states: int | None = None, deadline: float | None = None):
         self.task = task
         self.space = space
         self.max_states = max_states  # per search; LimitReached beyond it
+        self.deadline = deadline  # time.monotonic(); LimitReached after it
         self.space_states = frozenset(space.states) if space is not None else frozenset()
         self.successors = Successors(skill_moves(task))
         self.good: set[int] = set()
@@ -244,6 +248,8 @@ class Recoverability:
                     parent[nxt] = current
                     heapq.heappush(heap, (self._distance(nxt), pushed, nxt))
                     pushed += 1
+            if not pushed & 0xFFF:
+                _check_bounds(len(parent), None, self.deadline)
             if self.max_states is not None and pushed > self.max_states:
                 raise LimitReached(
                     f"limit reached: deciding whether ({task.describe(state)}) is "

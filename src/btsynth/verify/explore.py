@@ -1,4 +1,4 @@
-"""The closed-loop configuration graph of one tree in one world (DESIGN §6).
+"""The closed-loop configuration graph of one tree in one world (docs/design.md §6).
 
 A configuration is (world state, tree memory). Its edges are ticks, one per combination of
 outcomes of the actions that complete during the tick (found by re-running the tick with a
@@ -39,9 +39,11 @@ from typing import NamedTuple
 
 from btsynth.bt.nodes import Status
 from btsynth.errors import LimitReached
+from btsynth.progress import Progress, Step
 
 NO_PARENT = -1
 UNSEEN = -2
+PROGRESS_EVERY = 0x10000  # configurations between two progress reports (65,536)
 
 
 class _Replay:
@@ -70,7 +72,9 @@ def _choice_runs(run: Callable[[Callable[[int, int], int]], tuple], replay: _Rep
     choose = replay.choose
     results = []
     while True:
-        replay.made, replay.sizes = made, sizes = [], []
+        made: list[int] = []
+        sizes: list[int] = []
+        replay.made, replay.sizes = made, sizes
         result = run(choose)
         results.append((tuple(made), result))
         j = len(made) - 1
@@ -149,12 +153,12 @@ class ConfigGraph:
     def ticks(self, c: int):
         first = self.tick_first[c]
         return zip(self.tick_target[first:first + self.tick_count[c]],
-                   self.tick_label[first:first + self.tick_count[c]])
+                   self.tick_label[first:first + self.tick_count[c]], strict=True)
 
     def disturbances(self, c: int):
         first = self.dist_first[c]
         return zip(self.dist_target[first:first + self.dist_count[c]],
-                   self.dist_label[first:first + self.dist_count[c]])
+                   self.dist_label[first:first + self.dist_count[c]], strict=True)
 
 
 Entry = tuple[tuple[int, int, int, int], ...]  # per outcome: (label, status, flip, memory id)
@@ -168,8 +172,10 @@ class _Explorer:
     configuration is added inline."""
 
     def __init__(self, exe, task, with_disturbances: bool, max_configurations: int,
-                 deadline: float | None = None):
+                 deadline: float | None = None, progress: Progress | None = None):
         self.deadline = deadline  # time.monotonic() at which the search gives up
+        self.progress = progress  # told every PROGRESS_EVERY configurations
+        self.next_report = PROGRESS_EVERY
         self.tick = exe.tick
         self.tick_reads = getattr(exe, "tick_reads", None)
         self.replay = _Replay()
@@ -203,7 +209,8 @@ class _Explorer:
     def _limit_reached(self) -> LimitReached:
         return LimitReached(
             f"search limit reached: {self.limit} configurations explored without a "
-            f"verdict (raise --max-configurations, or verify from fewer start states)")
+            f"verdict (raise `max_configurations`, or verify from fewer start states)",
+            "max_configurations")
 
     def intern(self, mem) -> int:
         mid = self.memory_ids.get(mem)
@@ -222,9 +229,13 @@ class _Explorer:
         c = self.key_to_config[key] = len(self.world)
         if c >= self.limit:
             raise self._limit_reached()
-        if not c & 0xFFF and self.deadline is not None and time.monotonic() > self.deadline:
-            raise LimitReached(f"limit reached: --timeout ran out after {c:,} configurations "
-                               "explored, without a verdict")
+        if not c & 0xFFF:
+            if self.deadline is not None and time.monotonic() > self.deadline:
+                raise LimitReached(f"limit reached: `timeout` ran out after {c:,} "
+                                   "configurations explored, without a verdict", "timeout")
+            if self.progress is not None and c >= self.next_report:
+                self.next_report = c + PROGRESS_EVERY
+                self.progress(Step(c, 0, f"{c:,} configurations explored"))
         self.world.append(w)
         self.memory_id.append(mid)
         if self.disturbance_moves:
@@ -272,14 +283,13 @@ class _Explorer:
         """The start configurations (world, fresh memory), in order, as the first
         configurations of the graph; returns the queue of their nodes (flag 0)."""
         worlds = list(start_worlds)
-        ids = dict.fromkeys(worlds)  # distinct worlds, in order of first appearance
+        # distinct worlds, in order of first appearance -> their config number
+        ids = {w: c for c, w in enumerate(dict.fromkeys(worlds))}
         n = len(ids)
         if n > self.limit:
             raise self._limit_reached()
         fresh = self.intern(self.fresh)
         shift = self.shift
-        for c, w in enumerate(ids):
-            ids[w] = c
         self.key_to_config.update((fresh << shift | w, c) for w, c in ids.items())
         self.world.extend(ids)
         self.memory_id.extend([fresh] * n)
@@ -290,6 +300,8 @@ class _Explorer:
         self.node_label.extend(_NO_LABEL_PAIR * n)
         self.node_depth.extend((0, -1) * n)
         self.starts = [ids[w] for w in worlds]
+        if self.progress is not None and n >= PROGRESS_EVERY:
+            self.progress(Step(n, 0, f"{n:,} start configurations"))
         return deque(range(0, 2 * n, 2))
 
     def run(self, start_worlds: Iterable[int]) -> None:
@@ -330,10 +342,10 @@ class _Explorer:
                     w2 = w ^ flip
                     tick_label.append(label)
                     if status != RUNNING:
-                        key = (status, w2)
-                        t = terminal_ids.get(key)
+                        end = (status, w2)
+                        t = terminal_ids.get(end)
                         if t is None:  # a new terminal, first reached from this node
-                            t = terminal_ids[key] = len(terminal_ids)
+                            t = terminal_ids[end] = len(terminal_ids)
                             terminal_parent.append(node)
                             terminal_label.append(label)
                         tick_target.append(-1 - t)
@@ -399,11 +411,13 @@ _NO_LABEL_PAIR = (-1, -1)
 
 
 def explore(exe, task, start_worlds: Iterable[int], with_disturbances: bool,
-            max_configurations: int, deadline: float | None = None) -> ConfigGraph:
+            max_configurations: int, deadline: float | None = None,
+            progress: Progress | None = None) -> ConfigGraph:
     """Breadth-first search of R from the start worlds (each with fresh memory).
 
     LimitReached as soon as more than `max_configurations` configurations are found, or
-    when `deadline` (time.monotonic()) has passed."""
-    explorer = _Explorer(exe, task, with_disturbances, max_configurations, deadline)
+    when `deadline` (time.monotonic()) has passed. `progress` hears of every
+    PROGRESS_EVERY configurations (the total is not known ahead: `Step.total` is 0)."""
+    explorer = _Explorer(exe, task, with_disturbances, max_configurations, deadline, progress)
     explorer.run(start_worlds)
     return explorer.graph()

@@ -1,4 +1,4 @@
-"""The convergence verifier (DESIGN §6): every run, every outcome, every disturbance.
+"""The convergence verifier (docs/design.md §6): every run, every outcome, every disturbance.
 
 `verify(task, tree, regime)` explores R, the configurations reachable from the start
 configurations (`explore.py`), and decides:
@@ -28,21 +28,21 @@ import time
 from array import array
 from contextlib import contextmanager
 from dataclasses import dataclass
-from itertools import accumulate
+from itertools import accumulate, pairwise
 
 from btsynth.bt.nodes import Node, Status
+from btsynth.common import EVENTS, Verdict, ViolationKind
+from btsynth.limits import MAX_CONFIGURATIONS
+from btsynth.progress import Progress
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import Recoverability, StateSpace, reachable_states, state_space
 from btsynth.verify.explore import NO_PARENT, UNSEEN, ConfigGraph, explore, replay_choices
 
-CONVERGES = "converges"
-DOES_NOT_CONVERGE = "does_not_converge"
-DEAD_END = "dead_end"
-FALSE_SUCCESS = "false_success"
-LIVELOCK = "livelock"
-DEFAULT_MAX_CONFIGURATIONS = 5_000_000
+CONVERGES, DOES_NOT_CONVERGE = Verdict.CONVERGES, Verdict.DOES_NOT_CONVERGE
+DEAD_END, FALSE_SUCCESS, LIVELOCK = (ViolationKind.DEAD_END, ViolationKind.FALSE_SUCCESS,
+                                     ViolationKind.LIVELOCK)
 _LASSO_LIMIT = 200
 
 
@@ -80,7 +80,7 @@ class Violation:
 
 @dataclass(frozen=True)
 class Verification:
-    verdict: str
+    verdict: Verdict
     regime: Regime
     configurations: int
     world_states: int  # distinct world states in R
@@ -135,22 +135,27 @@ def regime_space(task: GroundTask, regime: Regime, max_states: int | None = None
 
 
 def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
-           max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
-           source: str | None = None, timeout: float | None = None) -> Verification:
+           max_configurations: int = MAX_CONFIGURATIONS,
+           source: str | None = None, timeout: float | None = None,
+           progress: Progress | None = None) -> Verification:
     """Prove that `tree` converges in `task` under `regime`, or find the shortest violation.
 
     `source` names the tree file in error messages. LimitReached when R has more than
     `max_configurations` configurations, or after `timeout` seconds (no verdict is claimed).
+    `progress` hears how many configurations a large search has explored so far.
     """
     began = time.perf_counter()
-    exe = compile_tree(tree, task, regime.failures, source)
-    return verify_executable(exe, task, regime, max_configurations, began, timeout)
+    deadline = None if timeout is None else time.monotonic() + timeout
+    exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
+    left = None if deadline is None else deadline - time.monotonic()
+    return verify_executable(exe, task, regime, max_configurations, began, left, progress)
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
-                      max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                      max_configurations: int = MAX_CONFIGURATIONS,
                       began: float | None = None,
-                      timeout: float | None = None) -> Verification:
+                      timeout: float | None = None,
+                      progress: Progress | None = None) -> Verification:
     """`verify` for an already compiled tree (anything with the `compile_tree` interface).
 
     Every start world state needs a configuration of its own, so `max_configurations` also
@@ -161,12 +166,13 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
         if regime.start == "all":
             space = regime_space(task, regime, max_configurations, deadline)
             starts = space.states
-            recoverability = Recoverability(task, space, max_configurations)
+            recoverability = Recoverability(task, space, max_configurations, deadline)
         else:
             starts, recoverability = (task.initial,), Recoverability(task, None,
-                                                                     max_configurations)
+                                                                     max_configurations,
+                                                                     deadline)
         graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
-                        deadline)
+                        deadline, progress)
         result = _analyse(exe, task, regime, graph, recoverability)
     seconds = time.perf_counter() - began
     return Verification(seconds=seconds, **result)
@@ -192,11 +198,12 @@ def _collector_paused():
 # ---------------------------------------------------------------- analysis
 
 
-def _reverse(n: int, first: array, count: array, target: array) -> tuple[list, list]:
+def _reverse(n: int, first_array: array, count_array: array, target_array: array
+             ) -> tuple[list, list]:
     """Predecessor lists in CSR form for the configuration-to-configuration edges: the
     predecessors of c are preds[offsets[c]:offsets[c + 1]]. (Plain lists: element access
     is cheaper than on the graph's compact arrays, and these live only for the analysis.)"""
-    first, count, target = first.tolist(), count.tolist(), target.tolist()
+    first, count, target = first_array.tolist(), count_array.tolist(), target_array.tolist()
     degree = [0] * (n + 1)
     for t in target:
         if t >= 0:
@@ -269,7 +276,8 @@ def _tick_facts(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> _T
     kinds = _classify_terminals(task, graph, known)
     goal_terminals = frozenset(t for t, term in enumerate(graph.terminals)
                                if term.status == Status.SUCCESS and kinds[t] is None)
-    goal_sources, sources = [], {DEAD_END: [], FALSE_SUCCESS: []}
+    goal_sources: list[int] = []
+    sources: dict[str, list[int]] = {DEAD_END: [], FALSE_SUCCESS: []}
     tick_target = graph.tick_target.tolist()
     tick_first, tick_count = graph.tick_first.tolist(), graph.tick_count.tolist()
     for c in range(n):
@@ -428,9 +436,7 @@ def _action_name(info) -> str:
     return node.name or node.kind
 
 
-_EVENT_TEXT = {"start": "started", "running": "running", "fail_start":
-               "failed at start (preconditions false)", "fail_complete":
-               "failed on completion (preconditions no longer hold)", "halt": "halted"}
+_EVENT_TEXT = {kind: words.explained for kind, words in EVENTS.items()}
 
 
 def describe_tick(exe, task: GroundTask, world: int, memory, choices: tuple[int, ...]):
@@ -471,7 +477,7 @@ def _path_to(graph: ConfigGraph, node: int) -> list[int]:
 
 def _replay_path(exe, task: GroundTask, graph: ConfigGraph, nodes: list[int]) -> list[Step]:
     steps = []
-    for parent, child in zip(nodes, nodes[1:]):
+    for parent, child in pairwise(nodes):
         pc = parent >> 1
         if child & 1:
             step, _, _ = describe_tick(exe, task, graph.world[pc],

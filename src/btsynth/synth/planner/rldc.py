@@ -1,4 +1,4 @@
-"""Plan -> tree shapes (DESIGN §4): RLDC, the good-weather sequence, and a parallel RLDC.
+"""Plan -> tree shapes (docs/design.md §4): RLDC, the good-weather sequence, and a parallel RLDC.
 
 Conditions are (positive mask, negative mask) pairs over the ground task's atoms. The RLDC
 regression is c_{n+1} = G and c_i = pre(a_i) ∪ (c_{i+1} minus what a_i adds); negative literals
@@ -26,6 +26,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import networkx as nx
+
 from btsynth.bt.nodes import Node, control
 from btsynth.domain.model import Literal
 from btsynth.synth import idioms as build
@@ -36,7 +38,8 @@ Mask = tuple[int, int]  # (atoms that must be true, atoms that must be false)
 
 @dataclass(frozen=True)
 class ChainStep:
-    """One guarded step of an RLDC: run `skills` (one, or several in parallel) when `condition` holds."""
+    """One guarded step of an RLDC: run `skills` (one, or several in parallel) when `condition`
+    holds."""
 
     rank: int  # actions left to the goal after this step, plus one
     condition: Mask
@@ -80,7 +83,8 @@ def action_node(task: GroundTask, skill: GroundSkill, number: int) -> Node:
 
 
 def retried(act: Node) -> Node:
-    """`ForceSuccess(a)`: a failed action ends the step, and the next tick re-checks from the goal."""
+    """`ForceSuccess(a)`: a failed action ends the step, and the next tick re-checks from the
+    goal."""
     return control("ForceSuccess", act)
 
 
@@ -93,7 +97,8 @@ def chain_steps(steps: Sequence[GroundSkill], goal: Mask) -> tuple[ChainStep, ..
 
 
 def merge_chains(chains: Sequence[Sequence[ChainStep]]) -> tuple[ChainStep, ...]:
-    """Steps of several plans, by rank then plan order; a repeated (condition, skills) is kept once."""
+    """Steps of several plans, by rank then plan order; a repeated (condition, skills) is kept
+    once."""
     ordered = sorted(((step.rank, c, s) for c, chain in enumerate(chains)
                       for s, step in enumerate(chain)))
     seen: set[tuple] = set()
@@ -131,10 +136,13 @@ def _effects(skill: GroundSkill) -> Mask:
 
 
 def _parallel_step_node(task: GroundTask, step: ChainStep) -> Node:
-    """`ReactiveSequence(frame..., (eff(a) or pre(a))..., Parallel(ReactiveFallback(eff(a), a)...))`."""
+    """One parallel step of an RLDC:
+
+    `ReactiveSequence(frame..., (eff(a) or pre(a))..., Parallel(ReactiveFallback(eff(a), a)...))`.
+    """
     guards = list(condition_nodes(task, step.frame))
     branches = []
-    for skill, number in zip(step.skills, step.numbers):
+    for skill, number in zip(step.skills, step.numbers, strict=True):
         done = condition_nodes(task, _effects(skill))
         ready = condition_nodes(task, (skill.pre_pos, skill.pre_neg))
         act = retried(action_node(task, skill, number))
@@ -202,13 +210,20 @@ def partial_order(steps: Sequence[GroundSkill]) -> tuple[tuple[int, int], ...]:
                  if _dependent(steps[j], steps[k]))
 
 
+def plan_order(steps: Sequence[GroundSkill]) -> nx.DiGraph:
+    """The plan's partial order as its transitive reduction: an edge j -> k when step k must
+    follow step j and no other step has to come between them."""
+    order = nx.DiGraph()
+    order.add_nodes_from(range(len(steps)))
+    order.add_edges_from(partial_order(steps))
+    return nx.transitive_reduction(order)
+
+
 def layers(steps: Sequence[GroundSkill]) -> tuple[tuple[int, ...], ...]:
-    """Steps grouped by their longest chain of predecessors; each layer's steps are independent."""
-    level = [0] * len(steps)
-    for j, k in partial_order(steps):
-        level[k] = max(level[k], level[j] + 1)
-    depth = max(level, default=-1) + 1
-    return tuple(tuple(k for k in range(len(steps)) if level[k] == d) for d in range(depth))
+    """Steps grouped by their longest chain of predecessors (the order's topological
+    generations); each layer's steps are independent."""
+    return tuple(tuple(sorted(generation))
+                 for generation in nx.topological_generations(plan_order(steps)))
 
 
 def parallel_steps(steps: Sequence[GroundSkill], goal: Mask) -> tuple[ChainStep, ...]:
@@ -241,3 +256,17 @@ def parallel_tree(task: GroundTask, goal_literals: Sequence[Literal], goal: Mask
     action before the next layer starts.
     """
     return chain_tree(task, goal_literals, parallel_steps(steps, goal))
+
+
+# -- the shapes of `registry.SHAPES`: (task, goal, goal mask, plans) -> the mission's tree
+
+def sequence_shape(task: GroundTask, goal_literals: Sequence[Literal], goal: Mask,
+                   plans: Sequence[Sequence[GroundSkill]]) -> Node:
+    """The good-weather baseline: the first plan as a plain Sequence."""
+    return sequence_tree(task, plans[0])
+
+
+def parallel_shape(task: GroundTask, goal_literals: Sequence[Literal], goal: Mask,
+                   plans: Sequence[Sequence[GroundSkill]]) -> Node:
+    """The first plan's layers of independent actions under Parallel nodes, RLDC-guarded."""
+    return parallel_tree(task, goal_literals, goal, plans[0])

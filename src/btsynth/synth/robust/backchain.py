@@ -25,9 +25,10 @@ from btsynth.bt.nodes import Node, control
 from btsynth.errors import InputError
 from btsynth.synth import idioms as build
 from btsynth.synth.backchain import regression
-from btsynth.synth.backchain.expander import DEFAULT_MAX_NODES, synthesize
+from btsynth.synth.backchain.analysis import WorldAnalysis
+from btsynth.synth.backchain.expander import synthesize
 from btsynth.synth.backchain.literals import conjunction_node
-from btsynth.synth.backchain.reachability import Budget, Mutexes, mutexes
+from btsynth.synth.backchain.reachability import Budget, Mutexes
 from btsynth.synth.result import Synthesis
 from btsynth.synth.robust.records import Growth, Left, RobustMethod
 from btsynth.synth.robust.uncovered import Situations
@@ -56,18 +57,20 @@ class BackchainState:
 
 
 def begin(task: GroundTask, request, regime) -> BackchainState:
-    for flag, value in (("--planner", request.engine), ("--shape", request.shape)):
+    for option, value in (("planner", request.engine), ("shape", request.shape)):
         if value is not None:
-            raise InputError(f"{flag} applies to --method planner, not --method backchain")
-    base = synthesize(task, complete=request.complete, timeout=request.timeout,
+            raise InputError(f"`{option}` applies to `method` planner, not `method` backchain")
+    world = WorldAnalysis(task)  # h2 mutexes computed once, for round 0 and every extension
+    base = synthesize(task, complete=request.complete, max_nodes=request.max_search_nodes,
+                      timeout=request.timeout, analysis=world,
                       failures=regime.failures, disturbances=regime.disturbances)
-    return BackchainState(base, regime.failures, mutexes(task),
-                          Budget(DEFAULT_MAX_NODES, request.timeout))
+    return BackchainState(base, regime.failures, world.mutexes,
+                          Budget(request.max_search_nodes, request.timeout))
 
 
 def _split(task: GroundTask, tree: Node) -> tuple[Node, tuple[Node, ...]]:
     """(mission, contingency branches) of a tree built by `contingency.with_contingencies`."""
-    n = len(task.spec.contingencies)
+    n = len(task.contingencies)  # the ones that can trigger have a branch
     if not n:
         return tree, ()
     if tree.kind != "ReactiveSequence" or len(tree.children) != n + 1:

@@ -17,7 +17,9 @@ from btsynth.errors import InputError, LimitReached
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 from btsynth.verify.symbolic.engine import verify_symbolic
-from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
+from btsynth.limits import MAX_CONFIGURATIONS
+from btsynth.progress import Progress
+from btsynth.verify.verifier import Verification, verify
 
 ENGINES = ("explicit", "symbolic", "auto")
 
@@ -32,10 +34,12 @@ class EngineResult:
 
 
 def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime | None = None,
-                max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
-                source: str | None = None, timeout: float | None = None) -> EngineResult:
+                max_configurations: int = MAX_CONFIGURATIONS,
+                source: str | None = None, timeout: float | None = None,
+                progress: Progress | None = None) -> EngineResult:
     """Verify with `engine` (one of ENGINES). The configuration limit bounds the explicit
-    search only; the time limit bounds both (all of `auto` together)."""
+    search only; the time limit bounds both (all of `auto` together); `progress` hears
+    from the explicit search."""
     regime = Regime() if regime is None else regime
     if engine not in ENGINES:
         raise InputError(f"engine must be one of {', '.join(ENGINES)}; found {engine!r}")
@@ -43,8 +47,8 @@ def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime | None
         return EngineResult(verify_symbolic(task, tree, regime, source, timeout), "symbolic")
     began = time.monotonic()
     try:
-        return EngineResult(verify(task, tree, regime, max_configurations, source, timeout),
-                            "explicit")
+        return EngineResult(verify(task, tree, regime, max_configurations, source, timeout,
+                                   progress), "explicit")
     except LimitReached:
         if engine == "explicit":
             raise
