@@ -60,30 +60,33 @@ def test_counterexamples_replay_to_the_same_violation(spec_name, tree_name, regi
             assert not (final.status == "SUCCESS" and task.goal_holds(final.world_after))
 
 
-def independent_atoms(n: int, duration: int = 1) -> tuple[GroundTask, Node]:
-    """n atoms, one skill that makes each true; the goal: all of them; the tree checks
-    each in turn and runs its skill."""
+def independent_atoms(n: int, duration: int = 1, goal_atoms: int | None = None
+                      ) -> tuple[GroundTask, Node]:
+    """n atoms, one skill that makes each true; the goal: the first `goal_atoms` of them
+    (default: all); the tree checks each goal atom in turn and runs its skill."""
+    k = n if goal_atoms is None else goal_atoms
     predicates = tuple(Predicate(f"f{i}", (), f"F{i}") for i in range(n))
     skills = tuple(Skill(f"a{i}", (), (), (), f"A{i}") for i in range(n))
     atoms = tuple(Atom(f"f{i}") for i in range(n))
     spec = Spec("independent", "independent", (), (ObjectDecl("o", "object"),), predicates,
-                skills, (), tuple(Literal(a, True) for a in atoms))
+                skills, (), tuple(Literal(a, True) for a in atoms[:k]))
     ground_skills = tuple(GroundSkill(f"a{i}", (), 0, 0, 1 << i, 0, duration)
                           for i in range(n))
-    task = GroundTask(spec, atoms, frozenset(), 0, (1 << n) - 1, 0, ground_skills)
+    task = GroundTask(spec, atoms, frozenset(), 0, (1 << k) - 1, 0, ground_skills)
     tree = control("ReactiveSequence", *(
         control("Fallback", Node(f"F{i}", Category.CONDITION), Node(f"A{i}", Category.ACTION))
-        for i in range(n)))
+        for i in range(k)))
     return task, tree
 
 
 def test_counts_beyond_two_to_the_63_are_exact():
-    task, tree = independent_atoms(70, duration=0)  # one tick does it all: fast
+    task, tree = independent_atoms(70, goal_atoms=1)  # every world a start; the goal: f0
     result = verify_symbolic(task, tree, Regime("all", "none", "none"))
     assert result.converges
     assert result.states_considered == result.world_states == 2 ** 70
-    assert result.region_of_attraction == result.configurations == 2 ** 70
-    assert result.worst_case_ticks == 1
+    assert result.region_of_attraction == 2 ** 70
+    assert result.configurations == 2 ** 70 + 2 ** 69  # a0 running wherever f0 is false
+    assert result.worst_case_ticks == 2
     assert json.loads(json.dumps(result.to_json()))["region_of_attraction"] == 2 ** 70
 
 
@@ -131,5 +134,5 @@ def test_cli_auto_switches_to_symbolic_at_the_configuration_limit(capsys):
                  str(REPO / "generated" / "doors.backchain.xml"), "--from", "all",
                  "--engine", "auto", "--max-configurations", "100"])
     text = capsys.readouterr().out
-    assert "engine: symbolic" in text and "region of attraction: 162 of 216" in text
+    assert "engine: symbolic" in text and "162 of 216 (region of attraction)" in text
     assert code == 1

@@ -14,11 +14,11 @@ from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node
 from btsynth.errors import InputError, LimitReached
+from btsynth.limits import MAX_CONFIGURATIONS
+from btsynth.progress import Progress
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 from btsynth.verify.symbolic.engine import verify_symbolic
-from btsynth.limits import MAX_CONFIGURATIONS
-from btsynth.progress import Progress
 from btsynth.verify.verifier import Verification, verify
 
 ENGINES = ("explicit", "symbolic", "auto")
