@@ -56,15 +56,19 @@ def format_verification(result) -> str:
              f"{result.states_considered} start state(s)",
              f"unrecoverable states met: {result.unrecoverable_states}"]
     ticks = result.worst_case_ticks
-    lines.append("worst-case ticks to goal: " + (
-        str(ticks) if ticks is not None else "unbounded, fair" if result.converges
-        else "n/a (the tree does not converge)"))
+    lines.append("worst-case ticks to goal after the last failure or disturbance: " + (
+        str(ticks) if ticks is not None else "n/a (the tree does not converge)"))
     lines.append(f"time: {result.seconds:.3f} s")
     for violation in result.violations:
         lines.append(f"violation: {violation.kind} ({violation.count} found)")
         lines.append(f"  {violation.explanation}")
         lines.append(f"  shortest counterexample, {len(violation.counterexample)} step(s):")
-        lines += [format_step(i, s) for i, s in enumerate(violation.counterexample, 1)]
+        loop = violation.loop_starts_at
+        for i, s in enumerate(violation.counterexample):
+            if i == loop:
+                lines.append(f"  -- loop: steps {loop + 1}-{len(violation.counterexample)} "
+                             f"repeat forever; every skill succeeded, no disturbance fired --")
+            lines.append(format_step(i + 1, s))
     return "\n".join(lines)
 
 

@@ -85,7 +85,9 @@ def test_sound_rldc_converges_under_failures_and_disturbances(two_rooms, start):
     result = verify(two_rooms, tree_of("two_rooms_rldc"), Regime(start, "declared", "declared"))
     assert result.verdict == CONVERGES, result.violations
     assert result.region_of_attraction == result.states_considered
-    assert result.worst_case_ticks is None and not result.acyclic  # retries: unbounded, fair
+    # retries close a cycle through failures, yet after the last failure the nominal run
+    # (OpenDoor 2 ticks, GoThrough 3, the goal check) ends within 7 ticks
+    assert result.worst_case_ticks == 7 and not result.acyclic
 
 
 def test_sound_rldc_worst_case_ticks(conflict):

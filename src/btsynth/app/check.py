@@ -336,9 +336,10 @@ def unified_diff(checked_in: str, regenerated: str, name: str) -> str:
 # --------------------------------------------------------------------------- verification text
 
 def verification_figures(result: Verification) -> str:
-    """'region of attraction 1/1, worst case 7 ticks' (or 'unbounded, fair')."""
+    """'region of attraction 1/1, worst case 7 ticks' (ticks to goal after the last failure
+    or disturbance; only a tree that converges has that figure)."""
     ticks = (f"worst case {result.worst_case_ticks} ticks" if result.worst_case_ticks is not None
-             else "worst case unbounded, fair" if result.verdict == CONVERGES else "")
+             else "")
     figures = f"region of attraction {result.region_of_attraction}/{result.states_considered}"
     return f"{figures}, {ticks}" if ticks else figures
 

@@ -89,7 +89,7 @@ class RegimeResult:
 
     regime: str
     verdict: str  # from the mission start: converges | does_not_converge | limit_reached
-    worst_case_ticks: int | None  # from the mission start; None: unbounded (fair), or no figure
+    worst_case_ticks: int | None  # after the last failure or disturbance; None: no figure
     region_of_attraction: int | None  # start states of the region start that converge
     states_considered: int | None  # start states of the region start
     region_verdict: str  # from the region start
@@ -304,8 +304,7 @@ def _ticks_cell(result: RegimeResult | None) -> str:
         return "-"
     if result.verdict != CONVERGES:
         return "n/a"
-    return str(result.worst_case_ticks) if result.worst_case_ticks is not None \
-        else "unbounded (fair)"
+    return str(result.worst_case_ticks) if result.worst_case_ticks is not None else "n/a"
 
 
 def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
@@ -378,8 +377,9 @@ def as_markdown(report: CompareReport) -> str:
         f"**{r.name}** = failures {r.failures}, disturbances {r.disturbances}" for r in REGIMES)
         + ".", "",
         "Region of attraction: world states from which the tree converges, out of the "
-        "states considered. Worst-case ticks: longest run to the goal when the closed loop "
-        "is acyclic, else unbounded (every run still ends, under fairness).", ""]
+        "states considered. Worst-case ticks: ticks to goal after the last failure or "
+        "disturbance (the longest run to the goal with every skill succeeding, from any "
+        "configuration the tree can reach).", ""]
     return "\n".join(out)
 
 

@@ -1,23 +1,25 @@
-"""The convergence verifier (DESIGN §6): every run, every outcome, every disturbance.
+"""The convergence verifier (docs/design.md, "Verification"): every run, every outcome,
+every disturbance.
 
 `verify(task, tree, regime)` explores R, the configurations reachable from the start
-configurations (`explore.py`), and decides:
+configurations (`explore.py`), and decides with the one analysis of it (`analysis.py`):
 
 - a tick whose root status is FAILURE in a recoverable world state is a **dead end**;
 - a tick whose root status is SUCCESS while the goal is false is a **false success**;
-- a configuration with a recoverable world from which no run of ticks alone reaches
-  goal-SUCCESS, and which cannot run into one of the two above either, is a **livelock**.
+- a configuration with a recoverable world whose nominal continuation (every completing
+  action succeeds, no disturbance fires) never reaches goal-SUCCESS is a **livelock**, even
+  where a failure or a disturbance would have let the tree out: a run without any is fair.
 
 The tree converges when there is none of them. Each violation comes with the shortest run
 from a start configuration that shows it (re-enacted tick by tick with the recorded choices,
-so every step says which action was ticked and with which outcome).
+so every step says which action was ticked and with which outcome); a livelock's run ends in
+a lasso, its nominal ticks up to the first configuration met twice.
 
 Speed (blocksworld with 7 blocks from all states: 90,278 configurations in about 0.7 s of
 CPU, some 125,000 configurations a second): the state space (`statespace.py`) takes about a
-third, the search about two fifths, the analysis below the rest. The search ticks the tree
+third, the search about two fifths, the analysis the rest. The search ticks the tree
 for only 2-3% of the configurations: the other ones reuse a memoised tick (`explore.py`).
-The analysis works on plain lists (cheaper to index than the graph's compact arrays), and
-the garbage collector is paused while the graph is built (it would find nothing to free).
+The garbage collector is paused while the graph is built (it would find nothing to free).
 Memory: 160-225 bytes per configuration kept, 325-390 at the peak (`explore.py`).
 """
 
@@ -25,25 +27,31 @@ from __future__ import annotations
 
 import gc
 import time
-from array import array
 from contextlib import contextmanager
-from dataclasses import dataclass
-from itertools import accumulate
+from dataclasses import dataclass, field
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 from btsynth.task.statespace import Recoverability, StateSpace, reachable_states, state_space
-from btsynth.verify.explore import NO_PARENT, UNSEEN, ConfigGraph, explore, replay_choices
+from btsynth.verify.analysis import (
+    DEAD_END,
+    FALSE_SUCCESS,
+    LIVELOCK,
+    Analysis,
+    Uncovered,
+    analyse,
+)
+from btsynth.verify.explore import NO_PARENT, ConfigGraph, explore, replay_choices
+
+__all__ = ["CONVERGES", "DOES_NOT_CONVERGE", "DEAD_END", "FALSE_SUCCESS", "LIVELOCK",
+           "DEFAULT_MAX_CONFIGURATIONS", "Step", "Violation", "Verification", "verify",
+           "verify_executable", "start_worlds", "regime_space", "describe_tick"]
 
 CONVERGES = "converges"
 DOES_NOT_CONVERGE = "does_not_converge"
-DEAD_END = "dead_end"
-FALSE_SUCCESS = "false_success"
-LIVELOCK = "livelock"
 DEFAULT_MAX_CONFIGURATIONS = 5_000_000
-_LASSO_LIMIT = 200
 
 
 @dataclass(frozen=True)
@@ -72,10 +80,15 @@ class Violation:
     count: int  # configurations (livelock) or ticks (dead end, false success) showing it
     explanation: str
     counterexample: tuple[Step, ...]
+    # livelock: the index of the counterexample's step where the repeating nominal ticks
+    # begin (every step from there on is a tick in which every skill succeeded); None when
+    # the run does not loop
+    loop_starts_at: int | None = None
 
     def to_json(self) -> dict:
         return {"kind": self.kind, "count": self.count, "explanation": self.explanation,
-                "counterexample": [s.to_json() for s in self.counterexample]}
+                "counterexample": [s.to_json() for s in self.counterexample],
+                "loop_starts_at": self.loop_starts_at}
 
 
 @dataclass(frozen=True)
@@ -86,9 +99,9 @@ class Verification:
     world_states: int  # distinct world states in R
     region_of_attraction: int  # start world states from which the tree converges
     states_considered: int  # start world states
-    # the most ticks any configuration of R needs to reach goal-SUCCESS (so: after the last
-    # disturbance); None when the tick graph on R has a cycle (unbounded, fair) or the tree
-    # does not converge
+    # ticks to goal after the last failure or disturbance: the longest nominal continuation
+    # (every skill succeeding, no disturbance) from any configuration of R to goal-SUCCESS;
+    # None when the tree does not converge
     worst_case_ticks: int | None
     seconds: float
     violations: tuple[Violation, ...]
@@ -97,6 +110,8 @@ class Verification:
     unrecoverable_examples: tuple[str, ...] = ()
     tick_edges: int = 0
     acyclic: bool | None = None  # tick graph on R acyclic; None: not computed (no convergence)
+    # the world states from which the tree does not converge, by kind (robust synthesis)
+    uncovered: Uncovered = field(default=Uncovered(), compare=False, repr=False)
 
     @property
     def converges(self) -> bool:
@@ -189,231 +204,61 @@ def _collector_paused():
             gc.enable()
 
 
-# ---------------------------------------------------------------- analysis
+# ---------------------------------------------------------------- verdict and figures
 
 
-def _reverse(n: int, first: array, count: array, target: array) -> tuple[list, list]:
-    """Predecessor lists in CSR form for the configuration-to-configuration edges: the
-    predecessors of c are preds[offsets[c]:offsets[c + 1]]. (Plain lists: element access
-    is cheaper than on the graph's compact arrays, and these live only for the analysis.)"""
-    first, count, target = first.tolist(), count.tolist(), target.tolist()
-    degree = [0] * (n + 1)
-    for t in target:
-        if t >= 0:
-            degree[t + 1] += 1
-    offsets = list(accumulate(degree))
-    fill = offsets[:]
-    preds = [0] * offsets[n]
-    for c in range(n):
-        f = first[c]
-        for t in target[f:f + count[c]]:
-            if t >= 0:
-                preds[fill[t]] = c
-                fill[t] += 1
-    return offsets, preds
-
-
-def _backward(seeds, offsets: list, preds: list, n: int) -> bytearray:
-    marked = bytearray(n)
-    stack = []
-    for c in seeds:
-        if not marked[c]:
-            marked[c] = 1
-            stack.append(c)
-    while stack:  # any order: only the marked set matters
-        c = stack.pop()
-        for p in preds[offsets[c]:offsets[c + 1]]:
-            if not marked[p]:
-                marked[p] = 1
-                stack.append(p)
-    return marked
-
-
-def _recoverable_worlds(rec: Recoverability, worlds) -> dict[int, bool]:
-    """Recoverability of each distinct world of `worlds`, asked once per world."""
-    return rec.of(worlds)
-
-
-def _classify_terminals(task: GroundTask, graph: ConfigGraph,
-                        known: dict[int, bool]) -> list[str | None]:
-    """DEAD_END, FALSE_SUCCESS or None per terminal; `known` holds the recoverability of
-    every world where the root returns FAILURE."""
-    kinds: list[str | None] = []
-    success, goal_holds = Status.SUCCESS, task.goal_holds
-    for status, world in graph.terminals:
-        if status == success:
-            kinds.append(None if goal_holds(world) else FALSE_SUCCESS)
-        else:
-            kinds.append(DEAD_END if known[world] else None)
-    return kinds
-
-
-@dataclass(frozen=True)
-class _TickFacts:
-    """What the tick edges of R say, before any counterexample is built."""
-
-    recoverable: dict[int, bool]  # world -> recoverable, for the worlds asked so far
-    terminal_kinds: tuple[str | None, ...]  # per terminal: DEAD_END, FALSE_SUCCESS or None
-    goal_terminals: frozenset[int]
-    sources: dict  # DEAD_END / FALSE_SUCCESS -> configurations with a tick into such a terminal
-    offsets: list  # reverse tick edges (CSR)
-    preds: list
-    good: bytearray  # c -> goal-SUCCESS reachable by ticks
-    doomed: bytearray  # c -> a dead end or false success reachable by ticks
-
-
-def _tick_facts(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> _TickFacts:
-    n = graph.size
-    known = _recoverable_worlds(rec, (t.world for t in graph.terminals
-                                      if t.status == Status.FAILURE))
-    kinds = _classify_terminals(task, graph, known)
-    goal_terminals = frozenset(t for t, term in enumerate(graph.terminals)
-                               if term.status == Status.SUCCESS and kinds[t] is None)
-    goal_sources, sources = [], {DEAD_END: [], FALSE_SUCCESS: []}
-    tick_target = graph.tick_target.tolist()
-    tick_first, tick_count = graph.tick_first.tolist(), graph.tick_count.tolist()
-    for c in range(n):
-        f = tick_first[c]
-        for t in tick_target[f:f + tick_count[c]]:
-            if t < 0:
-                t = -1 - t
-                if t in goal_terminals:
-                    goal_sources.append(c)
-                elif kinds[t] is not None:
-                    sources[kinds[t]].append(c)
-    offsets, preds = _reverse(n, graph.tick_first, graph.tick_count, graph.tick_target)
-    good = _backward(goal_sources, offsets, preds, n)
-    doomed = _backward(sources[DEAD_END] + sources[FALSE_SUCCESS], offsets, preds, n)
-    return _TickFacts(known, tuple(kinds), goal_terminals, sources, offsets, preds, good,
-                      doomed)
-
-
-def _violations(exe, task: GroundTask, graph: ConfigGraph, facts: _TickFacts,
-                livelocked: list[int]) -> tuple[Violation, ...]:
+def _violations(exe, task: GroundTask, graph: ConfigGraph,
+                analysis: Analysis) -> tuple[Violation, ...]:
     violations = []
     for kind in (DEAD_END, FALSE_SUCCESS):
-        terminals = [t for t, k in enumerate(facts.terminal_kinds) if k == kind]
+        terminals = [t for t, k in enumerate(analysis.terminal_kinds) if k == kind]
         if terminals:
             violations.append(_terminal_violation(exe, task, graph, kind, terminals,
-                                                  len(facts.sources[kind])))
-    if livelocked:
-        violations.append(_livelock_violation(exe, task, graph, livelocked))
+                                                  len(analysis.sources[kind])))
+    if analysis.livelocked:
+        violations.append(_livelock_violation(exe, task, graph, analysis))
     return tuple(violations)
 
 
 def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
              rec: Recoverability) -> dict:
-    """Verdict and figures. Recoverability is only asked of the world states where it
-    matters: where the root fails, and where goal-SUCCESS is out of reach by ticks (a
-    configuration that reaches goal-SUCCESS is in a state the goal is reachable from)."""
-    facts = _tick_facts(task, graph, rec)
-    worlds, good = graph.world, facts.good
-    blocked = [c for c in range(graph.size) if not good[c]]
-    known = facts.recoverable
-    known.update(_recoverable_worlds(rec, {worlds[c] for c in blocked} - known.keys()))
-    stuck = [c for c in blocked if known[worlds[c]]]
-    livelocked = [c for c in stuck if not facts.doomed[c]]
-    violations = _violations(exe, task, graph, facts, livelocked)
-    bad = set(facts.sources[DEAD_END]) | set(facts.sources[FALSE_SUCCESS]) | set(stuck)
-    region_worlds = _region(graph, bad, good, facts.offsets, facts.preds)
-    acyclic, longest = (None, None) if violations else \
-        _longest_ticks(graph, facts.goal_terminals, facts.offsets, facts.preds)
-    unrecoverable = sorted(w for w, recoverable in known.items() if not recoverable)
+    """Verdict and figures, from the one analysis of R (`analysis.py`)."""
+    analysis = analyse(task, graph, rec)
+    violations = _violations(exe, task, graph, analysis)
+    worlds = graph.world
+    unrecoverable = analysis.uncovered.unrecoverable
     return dict(
         verdict=DOES_NOT_CONVERGE if violations else CONVERGES, regime=regime,
         configurations=graph.size, world_states=len(set(worlds)),
-        region_of_attraction=len(region_worlds),
+        region_of_attraction=len(analysis.region),
         states_considered=len({worlds[c] for c in graph.starts}),
-        worst_case_ticks=longest if acyclic else None,
+        worst_case_ticks=analysis.worst_case_ticks,
         violations=violations,
         counterexample=min((v.counterexample for v in violations), key=len, default=()),
         unrecoverable_states=len(unrecoverable),
         unrecoverable_examples=tuple(task.describe(w) for w in unrecoverable[:5]),
-        tick_edges=len(graph.tick_target), acyclic=acyclic)
+        tick_edges=len(graph.tick_target),
+        acyclic=None if violations else _acyclic(graph),
+        uncovered=analysis.uncovered)
 
 
-def _region(graph: ConfigGraph, bad: set[int], good: bytearray, offsets: list,
-            preds: list) -> set[int]:
-    """Start worlds whose start configuration reaches goal-SUCCESS by ticks and cannot
-    reach a bad configuration by any run."""
-    marked = (_bad_starts_by_node if graph.dist_target else _bad_starts_by_config)(
-        graph, bad, offsets, preds)
-    worlds = graph.world
-    bad_start_worlds = {worlds[c] for c in graph.starts if marked[c]}
-    return {worlds[c] for c in graph.starts if good[c] and worlds[c] not in bad_start_worlds}
-
-
-def _bad_starts_by_config(graph: ConfigGraph, bad: set[int], offsets: list,
-                          preds: list) -> bytearray:
-    """c -> a bad configuration is reachable from c; exact when there are no
-    disturbances, as both nodes of a configuration then have the same (tick) edges."""
-    return _backward(bad, offsets, preds, graph.size)
-
-
-def _bad_starts_by_node(graph: ConfigGraph, bad: set[int], offsets: list,
-                        preds: list) -> bytearray:
-    """c -> a bad configuration is reachable from node (c, flag 0), searching the nodes
-    backwards: a tick-reached node from either node of its tick predecessors, a
-    disturbance-reached node from the tick-reached node of its predecessor."""
-    n = graph.size
-    dist_offsets, dist_preds = _reverse(n, graph.dist_first, graph.dist_count, graph.dist_target)
-    seen = graph.node_parent.tolist()
-    marked = bytearray(2 * n)
-    stack = []
-    for c in bad:
-        for node in (2 * c, 2 * c + 1):
-            if seen[node] != UNSEEN:
-                marked[node] = 1
-                stack.append(node)
-    while stack:  # any order: only the marked set matters
-        node = stack.pop()
-        c = node >> 1
-        if node & 1:
-            for p in preds[offsets[c]:offsets[c + 1]]:
-                for q in (2 * p, 2 * p + 1):
-                    if not marked[q] and seen[q] != UNSEEN:
-                        marked[q] = 1
-                        stack.append(q)
-        else:
-            for p in dist_preds[dist_offsets[c]:dist_offsets[c + 1]]:
-                q = 2 * p + 1
-                if not marked[q] and seen[q] != UNSEEN:
-                    marked[q] = 1
-                    stack.append(q)
-    return marked[0::2]
-
-
-def _longest_ticks(graph: ConfigGraph, goal_terminals: frozenset[int], offsets: list,
-                   preds: list) -> tuple[bool, int | None]:
-    """(acyclic?, the most ticks any configuration of R needs to reach goal-SUCCESS)."""
+def _acyclic(graph: ConfigGraph) -> bool:
+    """Whether the tick edges of R (any outcome) form no cycle (Kahn's algorithm)."""
     n = graph.size
     first, count = graph.tick_first.tolist(), graph.tick_count.tolist()
     target = graph.tick_target.tolist()
-    out_degree = [sum(1 for t in target[first[c]:first[c] + count[c]] if t >= 0)
-                  for c in range(n)]
-    order = [c for c in range(n) if out_degree[c] == 0]
-    longest: list[int | None] = [None] * n
-    i = 0
-    while i < len(order):  # Kahn's algorithm backwards: sinks first
-        c = order[i]
-        i += 1
-        best = None
+    in_degree = [0] * n
+    for t in target:
+        if t >= 0:
+            in_degree[t] += 1
+    order = [c for c in range(n) if in_degree[c] == 0]
+    for c in order:  # grows while it is walked
         for t in target[first[c]:first[c] + count[c]]:
             if t >= 0:
-                value = None if longest[t] is None else longest[t] + 1
-            else:
-                value = 1 if -1 - t in goal_terminals else None
-            if value is not None and (best is None or value > best):
-                best = value
-        longest[c] = best
-        for p in preds[offsets[c]:offsets[c + 1]]:
-            out_degree[p] -= 1
-            if out_degree[p] == 0:
-                order.append(p)
-    if len(order) < n:
-        return False, None
-    values = [v for v in longest if v is not None]
-    return True, max(values) if values else None
+                in_degree[t] -= 1
+                if in_degree[t] == 0:
+                    order.append(t)
+    return len(order) == n
 
 
 # ---------------------------------------------------------------- counterexamples
@@ -508,39 +353,43 @@ def _terminal_violation(exe, task: GroundTask, graph: ConfigGraph, kind: str,
 
 
 def _livelock_violation(exe, task: GroundTask, graph: ConfigGraph,
-                        livelocked: list[int]) -> Violation:
+                        analysis: Analysis) -> Violation:
+    """The shortest run to a livelocked configuration, then its nominal continuation as a
+    lasso: the ticks, every skill succeeding and no disturbance, up to the first
+    configuration met twice (`loop_starts_at` is the index of the first repeated step)."""
     def depth(c: int) -> int:
-        ds = [graph.node_depth[node] for node in (2 * c, 2 * c + 1) if graph.node_depth[node] >= 0]
-        return min(ds)
+        return min(d for d in (graph.node_depth[2 * c], graph.node_depth[2 * c + 1]) if d >= 0)
 
-    c = min(livelocked, key=lambda c: (depth(c), c))
+    c = min(analysis.livelocked, key=lambda c: (depth(c), c))
     node = min((nd for nd in (2 * c, 2 * c + 1) if graph.node_depth[nd] >= 0),
                key=lambda nd: graph.node_depth[nd])
     steps = _replay_path(exe, task, graph, _path_to(graph, node))
+    prefix = len(steps)
     on_path = {c: 0}
     current = c
-    ending = "it cannot progress further"
-    for _ in range(_LASSO_LIMIT):
-        edges = list(graph.ticks(current))
-        back = [(t, lab) for t, lab in edges if t >= 0 and t in on_path]
-        forward = [(t, lab) for t, lab in edges if t >= 0 and t not in on_path]
-        terminal = [(t, lab) for t, lab in edges if t < 0]
-        target, label = (back or forward or terminal)[0]
+    while True:
+        edge = analysis.nominal_edge[current]
+        target = graph.tick_target[edge]
         step, _, _ = describe_tick(exe, task, graph.world[current],
-                                   graph.memories[graph.memory_id[current]], graph.labels[label])
+                                   graph.memories[graph.memory_id[current]],
+                                   graph.labels[graph.tick_label[edge]])
         steps.append(step)
         if target < 0:
-            ending = (f"the run ends with root {graph.terminals[-1 - target].status.name} in a "
-                      f"state from which the goal is unreachable")
+            loop_starts_at = None
+            ending = (f"with every skill succeeding and no disturbance, the run ends with root "
+                      f"{graph.terminals[-1 - target].status.name} in a state from which the "
+                      f"goal is unreachable")
             break
         if target in on_path:
-            ending = f"the last {len(on_path) - on_path[target]} tick(s) repeat forever"
+            loop_starts_at = prefix + on_path[target]
+            ending = (f"with every skill succeeding and no disturbance, the last "
+                      f"{len(on_path) - on_path[target]} tick(s) repeat forever (from step "
+                      f"{loop_starts_at + 1} on)")
             break
         on_path[target] = len(on_path)
         current = target
-    else:
-        ending = f"the run continues for more than {_LASSO_LIMIT} ticks without reaching the goal"
     why = (f"livelock: from ({task.describe(graph.world[c])}) the goal {_goal_text(task)} is "
-           f"reachable with the domain's skills, but no run of ticks reaches goal-SUCCESS; "
-           f"{ending}")
-    return Violation(LIVELOCK, len(livelocked), why, tuple(steps))
+           f"reachable with the domain's skills, but the tree's nominal run does not reach "
+           f"goal-SUCCESS; {ending}; only a failure or a disturbance could end it, and a run "
+           f"without them is fair")
+    return Violation(LIVELOCK, len(analysis.livelocked), why, tuple(steps), loop_starts_at)

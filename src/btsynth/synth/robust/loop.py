@@ -5,10 +5,11 @@ The loop, for either method (`ROBUST_METHODS`):
 
 1. round 0: the method's ordinary tree;
 2. verify it under the requested regime (`btsynth.verify.verifier`); it converges: done;
-3. otherwise find every recoverable situation it does not converge from (`uncovered.py`:
-   the worlds where the root fails, and those of livelocked configurations) and extend the
-   tree so that they are covered: a regression chain from each (backchain), or a planner
-   call from each, its RLDC chain merged into the existing one (planner);
+3. otherwise take every recoverable situation it does not converge from, as the verifier's
+   analysis sorted them (`uncovered.py`: the worlds where the root fails, and those of
+   livelocked configurations), and extend the tree so that they are covered: a regression
+   chain from each (backchain), or a planner call from each, its RLDC chain merged into the
+   existing one (planner);
 4. verify again. Stop when it converges, when a round adds nothing (no progress: the
    situations left are named, with the reason), or at `max_rounds` / the timeout.
 
@@ -28,7 +29,7 @@ from btsynth.synth.result import Synthesis, within_size
 from btsynth.synth.robust import backchain as robust_backchain
 from btsynth.synth.robust import planner as robust_planner
 from btsynth.synth.robust.records import Growth, Left, RobustMethod
-from btsynth.synth.robust.uncovered import Situations, find_situations
+from btsynth.synth.robust.uncovered import Situations, situations_of
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
@@ -156,8 +157,8 @@ def _round(loop: _Loop, number: int, tree: Node, began: float) -> tuple[Round, V
                  seconds=time.perf_counter() - began), result
 
 
-def _situations(loop: _Loop, tree: Node, result: Verification) -> Situations:
-    situations = find_situations(loop.task, tree, loop.regime, loop.max_configurations)
+def _situations(loop: _Loop, result: Verification) -> Situations:
+    situations = situations_of(result)
     if situations.false_successes:
         raise NotCovered(_stop_message(
             loop.task, loop.label, "the tree returns SUCCESS while the goal does not hold, "
@@ -195,7 +196,7 @@ def _run(loop: _Loop, state) -> tuple[object, Node, tuple[Round, ...], Verificat
             loop.report(r)
             rounds.append(r)
             return state, current, tuple(rounds), result
-        situations = _situations(loop, current, result)
+        situations = _situations(loop, result)
         _check_limits(loop, number, result, situations.to_cover)
         growth = method.extend(task, state, situations)
         grown = within_size(method.tree(task, growth.state), loop.max_nodes,

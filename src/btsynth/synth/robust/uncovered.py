@@ -1,19 +1,20 @@
 """Where a tree fails to converge: the recoverable situations robust synthesis must cover.
 
-The verifier (`btsynth.verify.verifier`) decides convergence and shows the shortest counterexample of
-each kind of violation. Counterexample-guided synthesis needs more: *every* world state from
-which the tree does not converge, so that one round can cover them all. This module explores
-the same closed loop (`btsynth.verify.explore`, the verifier's graph of configurations under the same
-regime and start set) and sorts its configurations:
+The verifier (`btsynth.verify.verifier`) decides convergence and shows the shortest
+counterexample of each kind of violation. Counterexample-guided synthesis needs more:
+*every* world state from which the tree does not converge, so that one round can cover them
+all. The verifier's one analysis of the closed loop (`btsynth.verify.analysis`) sorts them
+already, by the same rule as the verdict, and hands them over in `Verification.uncovered`:
 
 - a **dead end** is a tick whose root returns FAILURE in a recoverable world state; the world
   it ends in is where the tree has nothing to do;
-- a **livelock** configuration has a recoverable world, cannot reach goal-SUCCESS by ticks,
-  and cannot run into a dead end or a false success either (its trouble is its own);
+- a **livelock** configuration has a recoverable world and a nominal continuation (every
+  skill succeeding, no disturbance) that never reaches goal-SUCCESS, nor runs into a dead end
+  or a false success (its trouble is its own);
 - a **false success** is a tick whose root returns SUCCESS while the goal does not hold (a
   fault of the tree's shape, which covering more states cannot repair);
-- **stuck** configurations are all those with a recoverable world that cannot reach
-  goal-SUCCESS by ticks (the "recoverable configurations from which it does not converge").
+- **stuck** configurations are all those with a recoverable world whose nominal continuation
+  misses goal-SUCCESS (the "recoverable configurations from which it does not converge").
 
 Unrecoverable world states (the goal cannot be reached from them with the domain's skills)
 are listed separately: they are never the tree's fault.
@@ -21,16 +22,12 @@ are listed separately: they are never the tree's fault.
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass
 
-from btsynth.bt.nodes import Node, Status
-from btsynth.sim.tick import compile_tree
+from btsynth.bt.nodes import Node
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.task.statespace import Recoverability
-from btsynth.verify.explore import ConfigGraph, explore
-from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, regime_space, start_worlds
+from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
 
 
 @dataclass(frozen=True)
@@ -42,7 +39,7 @@ class Situations:
     livelocks: tuple[int, ...]  # recoverable worlds of livelocked configurations
     false_successes: tuple[int, ...]  # worlds in which the root returns SUCCESS, goal false
     unrecoverable: tuple[int, ...]  # worlds met where the goal is out of reach
-    stuck_configurations: int  # recoverable configurations that cannot reach goal-SUCCESS
+    stuck_configurations: int  # recoverable configurations that do not converge
     configurations: int  # configurations explored
 
     @property
@@ -58,71 +55,14 @@ class Situations:
         return not (self.dead_ends or self.livelocks or self.false_successes)
 
 
-def _tick_predecessors(graph: ConfigGraph) -> list[list[int]]:
-    preds: list[list[int]] = [[] for _ in range(graph.size)]
-    for c in range(graph.size):
-        for target, _ in graph.ticks(c):
-            if target >= 0:
-                preds[target].append(c)
-    return preds
-
-
-def _backward(seeds: set[int], preds: list[list[int]]) -> set[int]:
-    marked = set(seeds)
-    queue = deque(sorted(seeds))
-    while queue:
-        for p in preds[queue.popleft()]:
-            if p not in marked:
-                marked.add(p)
-                queue.append(p)
-    return marked
-
-
-def _terminal_sources(task: GroundTask, graph: ConfigGraph, recoverable: Recoverability):
-    """Per kind ("goal", "dead_end", "false_success"): (configurations ticking into such a
-    terminal, the worlds of those terminals)."""
-    sources: dict[str, set[int]] = {"goal": set(), "dead_end": set(), "false_success": set()}
-    worlds: dict[str, set[int]] = {"goal": set(), "dead_end": set(), "false_success": set()}
-    for c in range(graph.size):
-        for target, _ in graph.ticks(c):
-            if target >= 0:
-                continue
-            terminal = graph.terminals[-1 - target]
-            if terminal.status == Status.SUCCESS:
-                kind = "goal" if task.goal_holds(terminal.world) else "false_success"
-            elif terminal.world in recoverable:
-                kind = "dead_end"
-            else:
-                continue  # FAILURE where the goal is out of reach: not the tree's fault
-            sources[kind].add(c)
-            worlds[kind].add(terminal.world)
-    return sources, worlds
+def situations_of(result: Verification) -> Situations:
+    """The uncovered situations of a verification, as its analysis sorted them."""
+    u = result.uncovered
+    return Situations(u.dead_ends, u.dead_end_sources, u.livelocks, u.false_successes,
+                      u.unrecoverable, u.stuck_configurations, result.configurations)
 
 
 def find_situations(task: GroundTask, tree: Node, regime: Regime,
                     max_configurations: int = DEFAULT_MAX_CONFIGURATIONS) -> Situations:
     """Every recoverable situation of the closed loop from which `tree` does not converge."""
-    exe = compile_tree(tree, task, regime.failures)
-    if regime.start == "all":
-        recoverable = Recoverability(task, regime_space(task, regime))
-    else:
-        recoverable = Recoverability(task)
-    graph = explore(exe, task, start_worlds(task, regime), regime.with_disturbances,
-                    max_configurations)
-    sources, terminal_worlds = _terminal_sources(task, graph, recoverable)
-    preds = _tick_predecessors(graph)
-    good = _backward(sources["goal"], preds)
-    doomed = _backward(sources["dead_end"] | sources["false_success"], preds)
-    blocked = [c for c in range(graph.size) if c not in good]
-    stuck = [c for c in blocked if graph.world[c] in recoverable]
-    livelocked = {graph.world[c] for c in stuck if c not in doomed}
-    failed_worlds = {t.world for t in graph.terminals if t.status == Status.FAILURE}
-    unrecoverable = {graph.world[c] for c in blocked} | failed_worlds
-    return Situations(
-        dead_ends=tuple(sorted(terminal_worlds["dead_end"])),
-        dead_end_sources=tuple(sorted({graph.world[c] for c in sources["dead_end"]
-                                       if graph.world[c] in recoverable})),
-        livelocks=tuple(sorted(livelocked)),
-        false_successes=tuple(sorted(terminal_worlds["false_success"])),
-        unrecoverable=tuple(sorted(w for w in unrecoverable if w not in recoverable)),
-        stuck_configurations=len(stuck), configurations=graph.size)
+    return situations_of(verify(task, tree, regime, max_configurations))
