@@ -12,7 +12,11 @@ def register(sub) -> None:
     p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
                        description="Explore every run of the tree in the symbolic world (all "
                                    "outcomes, all disturbances) and decide whether it "
-                                   "converges to the goal.")
+                                   "converges to the goal: every fair run ends in SUCCESS "
+                                   "with the goal holding. A loop that only a failure or a "
+                                   "disturbance could end is a livelock. Worst-case ticks "
+                                   "to goal: the ticks to goal after the last failure or "
+                                   "disturbance (every skill succeeding).")
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
     p.add_argument("--from", dest="start", choices=("init", "all"), default=None,
@@ -21,7 +25,19 @@ def register(sub) -> None:
                    help="which skill failures can happen (default: declared)")
     p.add_argument("--disturbances", choices=("none", "declared"), default=None,
                    help="whether declared disturbances fire between ticks (default: declared)")
-    p.add_argument("--json", metavar="FILE", default=None, help="also write the result as JSON")
+    p.add_argument("--json", metavar="FILE", default=None,
+                   help="also write the result as JSON (worst_case_ticks: ticks to goal after "
+                        "the last failure or disturbance; a livelock's loop_starts_at: the "
+                        "step where the repeating ticks begin)")
+    p.add_argument("--replay", choices=("btcpp",), default=None,
+                   help="re-enact every counterexample in BehaviorTree.CPP and check, tick "
+                        "by tick, that root statuses and world states match (a difference "
+                        "exits 3)")
+    p.add_argument("--graph", metavar="FILE.graphml", default=None,
+                   help="also write the closed loop the verdict was computed on as GraphML")
+    p.add_argument("--graph-max-nodes", type=int, metavar="N", default=None,
+                   help="refuse --graph above N nodes (configurations and terminals; "
+                        "default 20000)")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,
                    help="stop (exit 1, no verdict) after exploring N configurations")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
@@ -75,24 +91,42 @@ def format_verification(result) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import write_atomic
+    from btsynth.io import refuse_input_as_output, write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify
+    from btsynth.verify.graph_export import DEFAULT_MAX_GRAPH_NODES, closed_loop_graphml
+    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify_closed_loop
 
     domain, tree_path = split_paths(args.paths)
     limit = args.max_configurations if args.max_configurations is not None \
         else DEFAULT_MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
+    graph_limit = args.graph_max_nodes if args.graph_max_nodes is not None \
+        else DEFAULT_MAX_GRAPH_NODES
+    if graph_limit < 1:
+        raise InputError(f"--graph-max-nodes must be at least 1; found {graph_limit}")
+    if args.graph_max_nodes is not None and not args.graph:
+        raise InputError("--graph-max-nodes applies to --graph FILE.graphml")
+    inputs = tuple(args.paths)
+    for output in (args.json, args.graph):
+        if output:
+            refuse_input_as_output(output, inputs)
     spec = load_domain(domain)
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
-    result = verify(task, tree, regime, max_configurations=limit, source=tree_path,
-                    timeout=args.timeout)
+    result, loop = verify_closed_loop(task, tree, regime, max_configurations=limit,
+                                      source=tree_path, timeout=args.timeout)
+    graphml = closed_loop_graphml(task, loop, graph_limit) if args.graph else None
     if args.json:
-        write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n",
-                     inputs=tuple(args.paths))
+        write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n", inputs=inputs)
+    if graphml is not None:
+        write_atomic(args.graph, graphml, inputs=inputs)
     print(format_verification(result))
+    if args.replay:
+        from btsynth.verify.replay import describe_replay, replay_counterexamples
+
+        print(describe_replay(replay_counterexamples(task, tree, result, args.replay),
+                              args.replay), flush=True)
     return EXIT_OK if result.converges else EXIT_NEGATIVE

@@ -5,7 +5,9 @@ trees from both generators (backward chaining, and the RLDC of a shortest plan),
 mutants and random trees, under every regime of start set, failures and disturbances: the
 verdict, the kinds of violation, the region of attraction (and the start states considered)
 and the worst-case ticks agree on every case. About 22 cases a seed (up to eight trees,
-three regimes each): some 330 in the default run, some 2,300 more under `-m slow`.
+three regimes each): some 330 in the default run, some 2,300 more under `-m slow`. Every
+counterexample found is re-enacted in BehaviorTree.CPP (`verify.replay`), which must see the
+same root statuses and world states.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import random
 import pytest
 
 from btsynth.task.regime import Regime
+from btsynth.verify.replay import replay_counterexamples
 from btsynth.verify.verifier import CONVERGES, verify
 from tests.verify.oracle import oracle_verify
 from tests.verify.random_cases import REGIMES, load_task, random_spec, trees_for
@@ -24,7 +27,8 @@ SLOW_SEEDS = range(15, 120)
 
 
 def compare_seed(seed: int, tmp_path) -> int:
-    """Compare every case of one seed; returns the number of cases."""
+    """Compare every case of one seed, and re-enact its counterexamples in
+    BehaviorTree.CPP; returns the number of cases."""
     rng = random.Random(seed)
     spec = random_spec(rng)
     task = load_task(spec, tmp_path, f"random{seed}")
@@ -41,6 +45,9 @@ def compare_seed(seed: int, tmp_path) -> int:
             assert got.states_considered == want.states_considered, where
             assert got.region_of_attraction == want.region_of_attraction, where
             assert got.worst_case_ticks == want.worst_case_ticks, where
+            if got.violations:
+                replayed = replay_counterexamples(task, tree, got, "btcpp")
+                assert [r.kind for r in replayed] == [v.kind for v in got.violations]
             cases += 1
     return cases
 

@@ -29,6 +29,7 @@ import gc
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from typing import Any
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.sim.tick import compile_tree
@@ -47,11 +48,13 @@ from btsynth.verify.explore import NO_PARENT, ConfigGraph, explore, replay_choic
 
 __all__ = ["CONVERGES", "DOES_NOT_CONVERGE", "DEAD_END", "FALSE_SUCCESS", "LIVELOCK",
            "DEFAULT_MAX_CONFIGURATIONS", "Step", "Violation", "Verification", "verify",
-           "verify_executable", "start_worlds", "regime_space", "describe_tick"]
+           "verify_executable", "verify_closed_loop", "ClosedLoop", "start_worlds",
+           "regime_space", "describe_tick"]
 
 CONVERGES = "converges"
 DOES_NOT_CONVERGE = "does_not_converge"
 DEFAULT_MAX_CONFIGURATIONS = 5_000_000
+DEFAULT_REGIME = Regime()  # from init, declared failures, declared disturbances
 
 
 @dataclass(frozen=True)
@@ -109,6 +112,7 @@ class Verification:
     unrecoverable_states: int  # world states met in R from which the goal is unreachable
     unrecoverable_examples: tuple[str, ...] = ()
     tick_edges: int = 0
+    disturbance_edges: int = 0
     acyclic: bool | None = None  # tick graph on R acyclic; None: not computed (no convergence)
     # the world states from which the tree does not converge, by kind (robust synthesis)
     uncovered: Uncovered = field(default=Uncovered(), compare=False, repr=False)
@@ -130,6 +134,7 @@ class Verification:
                 "states_considered": self.states_considered,
                 "worst_case_ticks": self.worst_case_ticks, "acyclic": self.acyclic,
                 "seconds": round(self.seconds, 6), "tick_edges": self.tick_edges,
+                "disturbance_edges": self.disturbance_edges,
                 "unrecoverable_states": self.unrecoverable_states,
                 "unrecoverable_examples": list(self.unrecoverable_examples),
                 "violations": [v.to_json() for v in self.violations],
@@ -157,9 +162,26 @@ def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
     `source` names the tree file in error messages. LimitReached when R has more than
     `max_configurations` configurations, or after `timeout` seconds (no verdict is claimed).
     """
+    return verify_closed_loop(task, tree, regime, max_configurations, source, timeout)[0]
+
+
+@dataclass(frozen=True)
+class ClosedLoop:
+    """What a verdict was computed on: the compiled tree, R with its edges, the analysis."""
+
+    exe: Any  # an Executable, or anything with its interface
+    graph: ConfigGraph
+    analysis: Analysis
+
+
+def verify_closed_loop(task: GroundTask, tree: Node, regime: Regime = DEFAULT_REGIME,
+                       max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                       source: str | None = None, timeout: float | None = None
+                       ) -> tuple[Verification, ClosedLoop]:
+    """`verify`, with the closed loop it decided on (to export it, say)."""
     began = time.perf_counter()
     exe = compile_tree(tree, task, regime.failures, source)
-    return verify_executable(exe, task, regime, max_configurations, began, timeout)
+    return _verify(exe, task, regime, max_configurations, began, timeout)
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
@@ -170,6 +192,11 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
 
     Every start world state needs a configuration of its own, so `max_configurations` also
     bounds the world states `--from all` enumerates, and each recoverability search."""
+    return _verify(exe, task, regime, max_configurations, began, timeout)[0]
+
+
+def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
+            began: float | None, timeout: float | None) -> tuple[Verification, ClosedLoop]:
     began = time.perf_counter() if began is None else began
     deadline = None if timeout is None else time.monotonic() + timeout
     with _collector_paused():
@@ -182,9 +209,10 @@ def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
                                                                      max_configurations)
         graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
                         deadline)
-        result = _analyse(exe, task, regime, graph, recoverability)
+        analysis = analyse(task, graph, recoverability)
+        result = _figures(exe, task, regime, graph, analysis)
     seconds = time.perf_counter() - began
-    return Verification(seconds=seconds, **result)
+    return Verification(seconds=seconds, **result), ClosedLoop(exe, graph, analysis)
 
 
 @contextmanager
@@ -220,10 +248,9 @@ def _violations(exe, task: GroundTask, graph: ConfigGraph,
     return tuple(violations)
 
 
-def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
-             rec: Recoverability) -> dict:
+def _figures(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
+             analysis: Analysis) -> dict:
     """Verdict and figures, from the one analysis of R (`analysis.py`)."""
-    analysis = analyse(task, graph, rec)
     violations = _violations(exe, task, graph, analysis)
     worlds = graph.world
     unrecoverable = analysis.uncovered.unrecoverable
@@ -237,7 +264,7 @@ def _analyse(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
         counterexample=min((v.counterexample for v in violations), key=len, default=()),
         unrecoverable_states=len(unrecoverable),
         unrecoverable_examples=tuple(task.describe(w) for w in unrecoverable[:5]),
-        tick_edges=len(graph.tick_target),
+        tick_edges=len(graph.tick_target), disturbance_edges=len(graph.dist_target),
         acyclic=None if violations else _acyclic(graph),
         uncovered=analysis.uncovered)
 
