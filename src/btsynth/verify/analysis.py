@@ -126,7 +126,7 @@ def _terminal_sources(graph: ConfigGraph, kinds: list[str | None]
         f = first[c]
         for t in target[f:f + count[c]]:
             if t < 0 and kinds[-1 - t] is not None:
-                found[kinds[-1 - t]].append(c)  # type: ignore[index]
+                found[kinds[-1 - t]].append(c)
     return {kind: tuple(dict.fromkeys(cs)) for kind, cs in found.items()}
 
 

@@ -44,7 +44,7 @@ def _memory_text(loop: ClosedLoop, c: int) -> tuple[str, str]:
 
 def closed_loop_graph(task: GroundTask, loop: ClosedLoop, max_nodes: int):
     """The closed loop as a networkx MultiDiGraph; LimitReached above `max_nodes` nodes."""
-    import networkx as nx  # type: ignore[import-untyped]
+    import networkx as nx
 
     n_nodes = graph_nodes(loop)
     if n_nodes > max_nodes:
@@ -89,7 +89,7 @@ def closed_loop_graph(task: GroundTask, loop: ClosedLoop, max_nodes: int):
 
 def closed_loop_graphml(task: GroundTask, loop: ClosedLoop, max_nodes: int) -> str:
     """GraphML text of `closed_loop_graph`."""
-    import networkx as nx  # type: ignore[import-untyped]
+    import networkx as nx
 
     buffer = io.BytesIO()
     nx.write_graphml(closed_loop_graph(task, loop, max_nodes), buffer, encoding="utf-8")

@@ -29,6 +29,7 @@ import gc
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from itertools import pairwise
 from typing import Any
 
 from btsynth.bt.nodes import Node, Status
@@ -54,7 +55,6 @@ __all__ = ["CONVERGES", "DOES_NOT_CONVERGE", "DEAD_END", "FALSE_SUCCESS", "LIVEL
 CONVERGES = "converges"
 DOES_NOT_CONVERGE = "does_not_converge"
 DEFAULT_MAX_CONFIGURATIONS = 5_000_000
-DEFAULT_REGIME = Regime()  # from init, declared failures, declared disturbances
 
 
 @dataclass(frozen=True)
@@ -174,7 +174,7 @@ class ClosedLoop:
     analysis: Analysis
 
 
-def verify_closed_loop(task: GroundTask, tree: Node, regime: Regime = DEFAULT_REGIME,
+def verify_closed_loop(task: GroundTask, tree: Node, regime: Regime = Regime(),
                        max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
                        source: str | None = None, timeout: float | None = None
                        ) -> tuple[Verification, ClosedLoop]:
@@ -343,7 +343,7 @@ def _path_to(graph: ConfigGraph, node: int) -> list[int]:
 
 def _replay_path(exe, task: GroundTask, graph: ConfigGraph, nodes: list[int]) -> list[Step]:
     steps = []
-    for parent, child in zip(nodes, nodes[1:]):
+    for parent, child in pairwise(nodes):
         pc = parent >> 1
         if child & 1:
             step, _, _ = describe_tick(exe, task, graph.world[pc],
