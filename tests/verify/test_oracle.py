@@ -1,4 +1,4 @@
-"""`verify` against an independent oracle (tests/verify/oracle.py) on random small cases.
+"""`verify` against an independent oracle (tests/support/oracle.py) on random small cases.
 
 Random specs (4-7 atoms, 3-6 skills, durations 0-2, failures with effects, disturbances),
 trees from both generators (backward chaining, and the RLDC of a shortest plan), their
@@ -19,8 +19,8 @@ import pytest
 from btsynth.task.regime import Regime
 from btsynth.verify.replay import replay_counterexamples
 from btsynth.verify.verifier import CONVERGES, verify
-from tests.verify.oracle import oracle_verify
-from tests.verify.random_cases import REGIMES, load_task, random_spec, trees_for
+from tests.support.oracle import oracle_verify
+from tests.support.random_cases import REGIMES, load_task, random_spec, trees_for
 
 DEFAULT_SEEDS = range(15)
 SLOW_SEEDS = range(15, 120)

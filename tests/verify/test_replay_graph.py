@@ -14,7 +14,7 @@ from btsynth.verify.replay import replay_counterexamples
 from btsynth.verify.verifier import LIVELOCK, verify
 from btsynth_cli.main import main
 from tests.support.catalogue import TREES_DIR, spec_path
-from tests.verify.test_livelock_exact import load_case, write_case
+from tests.support.livelock_cases import load_case, write_case
 
 
 def test_replay_confirms_the_lasso_in_btcpp(tmp_path, capsys):

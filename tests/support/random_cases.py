@@ -19,7 +19,7 @@ from btsynth.errors import BtsynthError
 from btsynth.synth.generate import Request, generate
 from btsynth.synth.planner.rldc import rldc_tree
 from btsynth.task.ground import GroundTask, ground
-from tests.verify.oracle import OracleSkill, OracleSpec, World, apply, holds
+from tests.support.oracle import OracleSkill, OracleSpec, World, apply, holds
 
 REGIMES = tuple((start, failures, disturbances) for start in ("init", "all")
                 for failures in ("none", "declared", "any")
