@@ -131,11 +131,15 @@ def _terminal_sources(graph: ConfigGraph, kinds: list[str | None]
 
 
 def _nominal_edges(graph: ConfigGraph) -> list[int]:
-    """Per configuration, the index of its tick edge whose choices are all 0 (success)."""
-    labels = graph.labels
-    nominal_label = [not any(choices) for choices in labels]
-    first, count = graph.tick_first.tolist(), graph.tick_count.tolist()
-    tick_label = graph.tick_label
+    """Per configuration, the index of its tick edge whose choices are all 0 (success).
+
+    The search enumerates a tick's outcomes all-zero first (`explore.py`), so that is the
+    first edge of every configuration; checked, with a scan as the fallback."""
+    nominal_label = [not any(choices) for choices in graph.labels]
+    first, tick_label = graph.tick_first.tolist(), graph.tick_label
+    if all(nominal_label[tick_label[f]] for f in first):
+        return first
+    count = graph.tick_count.tolist()
     edges = []
     for c in range(graph.size):
         f = first[c]
@@ -148,37 +152,42 @@ def _nominal_edges(graph: ConfigGraph) -> list[int]:
     return edges
 
 
+_ON_PATH = -3  # to_goal of a configuration on the nominal run being followed
+
+
 def _nominal_runs(graph: ConfigGraph, nominal_edge: list[int],
                   goal_terminals: frozenset[int]) -> tuple[list[int], list[int]]:
     """(to_goal, end) per configuration: the ticks its nominal continuation takes to
     goal-SUCCESS (NEVER if it does not), and the terminal it ends in (-1 - t), or
-    `graph.size` when it cycles."""
+    `graph.size` when it cycles. Each configuration is followed once: a run stops at the
+    first configuration already decided, or on its own path (a cycle)."""
     n = graph.size
-    target = graph.tick_target
+    target = graph.tick_target.tolist()
+    nominal = [target[e] for e in nominal_edge]
+    is_goal = [t in goal_terminals for t in range(len(graph.terminals))]
     to_goal = [UNSEEN] * n
     end = [0] * n
-    cycle = n
     for c in range(n):
         if to_goal[c] != UNSEEN:
             continue
         path = []
-        on_path: set[int] = set()
         current = c
         while True:
+            to_goal[current] = _ON_PATH
             path.append(current)
-            on_path.add(current)
-            nxt = target[nominal_edge[current]]
+            nxt = nominal[current]
             if nxt < 0:
-                value, last = (1 if -1 - nxt in goal_terminals else NEVER), nxt
+                value, last = (1 if is_goal[-1 - nxt] else NEVER), nxt
                 break
-            if nxt in on_path:
-                value, last = NEVER, cycle
-                break
-            if to_goal[nxt] != UNSEEN:
-                value = to_goal[nxt] + 1 if to_goal[nxt] != NEVER else NEVER
-                last = end[nxt]
-                break
-            current = nxt
+            known = to_goal[nxt]
+            if known == UNSEEN:
+                current = nxt
+                continue
+            if known == _ON_PATH:
+                value, last = NEVER, n
+            else:
+                value, last = (NEVER if known == NEVER else known + 1), end[nxt]
+            break
         for p in reversed(path):
             to_goal[p], end[p] = value, last
             if value != NEVER:
@@ -215,6 +224,38 @@ def _region(graph: ConfigGraph, bad: set[int], to_goal: list[int]) -> set[int]:
     """Start worlds whose start configuration reaches goal-SUCCESS nominally and from which
     no run (ticks with any outcome, at most one disturbance between two ticks) reaches a
     bad configuration."""
+    worlds = graph.world
+    if bad:
+        marked = (_bad_by_node if graph.dist_target else _bad_by_config)(graph, bad)
+        bad_start_worlds = {worlds[c] for c in graph.starts if marked[c]}
+    else:
+        bad_start_worlds = set()
+    return {worlds[c] for c in graph.starts
+            if to_goal[c] != NEVER and worlds[c] not in bad_start_worlds}
+
+
+def _bad_by_config(graph: ConfigGraph, bad: set[int]) -> bytearray:
+    """c -> a bad configuration is reachable from c by ticks; exact without disturbances,
+    where both nodes of a configuration have the same (tick) edges."""
+    n = graph.size
+    offsets, preds = _reverse(n, graph.tick_first, graph.tick_count, graph.tick_target)
+    marked = bytearray(n)
+    stack = list(bad)
+    for c in stack:
+        marked[c] = 1
+    while stack:  # any order: only the marked set matters
+        c = stack.pop()
+        for p in preds[offsets[c]:offsets[c + 1]]:
+            if not marked[p]:
+                marked[p] = 1
+                stack.append(p)
+    return marked
+
+
+def _bad_by_node(graph: ConfigGraph, bad: set[int]) -> bytearray:
+    """c -> a bad configuration is reachable from node (c, flag 0), searching the nodes
+    backwards: a tick-reached node from either node of its tick predecessors, a
+    disturbance-reached node from the tick-reached node of its predecessor."""
     n = graph.size
     offsets, preds = _reverse(n, graph.tick_first, graph.tick_count, graph.tick_target)
     dist_offsets, dist_preds = _reverse(n, graph.dist_first, graph.dist_count,
@@ -242,10 +283,7 @@ def _region(graph: ConfigGraph, bad: set[int], to_goal: list[int]) -> set[int]:
                 if not marked[q] and seen[q] != UNSEEN:
                     marked[q] = 1
                     stack.append(q)
-    worlds = graph.world
-    bad_start_worlds = {worlds[c] for c in graph.starts if marked[2 * c]}
-    return {worlds[c] for c in graph.starts
-            if to_goal[c] != NEVER and worlds[c] not in bad_start_worlds}
+    return marked[0::2]
 
 
 def _uncovered(graph: ConfigGraph, kinds: list[str | None], sources: dict,
