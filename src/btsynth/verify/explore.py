@@ -1,4 +1,4 @@
-"""The closed-loop configuration graph of one tree in one world (DESIGN §6).
+"""The closed-loop configuration graph of one tree in one world (docs/design.md, "Verification").
 
 A configuration is (world state, tree memory). Its edges are ticks, one per combination of
 outcomes of the actions that complete during the tick (found by re-running the tick with a
