@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth_cli.arguments import positive_float
@@ -42,6 +43,9 @@ def register(sub) -> None:
                    help="stop (exit 1, no verdict) after exploring N configurations")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="stop (exit 1, no verdict) after S seconds")
+    p.add_argument("--btlog", metavar="FILE", default=None,
+                   help="re-enact the counterexample in BehaviorTree.CPP and save it as a "
+                        "Groot2 replay file")
     p.set_defaults(run=run)
 
 
@@ -91,13 +95,15 @@ def format_verification(result) -> str:
 def run(args) -> int:
     from btsynth.bt.xml import read_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import refuse_input_as_output, write_atomic
+    from btsynth.io import check_output, write_atomic
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
     from btsynth.verify.graph_export import DEFAULT_MAX_GRAPH_NODES, closed_loop_graphml
     from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify_closed_loop
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
+    inputs = tuple(args.paths)
     limit = args.max_configurations if args.max_configurations is not None \
         else DEFAULT_MAX_CONFIGURATIONS
     if limit < 1:
@@ -108,16 +114,16 @@ def run(args) -> int:
         raise InputError(f"--graph-max-nodes must be at least 1; found {graph_limit}")
     if args.graph_max_nodes is not None and not args.graph:
         raise InputError("--graph-max-nodes applies to --graph FILE.graphml")
-    inputs = tuple(args.paths)
-    for output in (args.json, args.graph):
+    for output in (args.btlog, args.json, args.graph):
         if output:
-            refuse_input_as_output(output, inputs)
+            check_output(output, inputs)
     spec = load_domain(domain)
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
+    left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
     result, loop = verify_closed_loop(task, tree, regime, max_configurations=limit,
-                                      source=tree_path, timeout=args.timeout)
+                                      source=tree_path, timeout=left)
     graphml = closed_loop_graphml(task, loop, graph_limit) if args.graph else None
     if args.json:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n", inputs=inputs)
@@ -129,4 +135,16 @@ def run(args) -> int:
 
         print(describe_replay(replay_counterexamples(task, tree, result, args.replay),
                               args.replay), flush=True)
+    if args.btlog:
+        print(_record_counterexample(result, tree, task, regime, args.btlog, inputs))
     return EXIT_OK if result.converges else EXIT_NEGATIVE
+
+
+def _record_counterexample(result, tree, task, regime, path: str, inputs) -> str:
+    from btsynth.sim.btlog import record_replay, world_of
+
+    steps = result.counterexample
+    if not steps:
+        return f"Groot2 replay: no counterexample to record; {path} not written"
+    record_replay(tree, task, regime, world_of(task, steps[0].world), steps, path, inputs)
+    return f"Groot2 replay: the counterexample re-enacted in BehaviorTree.CPP, in {path}"

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node, Status
 from btsynth.errors import InputError, ToolError
+from btsynth.sim.btlog import world_of
 from btsynth.sim.montecarlo import make_engine
 from btsynth.task.ground import GroundTask
 from btsynth.verify.verifier import Step, Verification, Violation
@@ -31,11 +32,6 @@ class Replayed:
     steps: int  # steps of the counterexample
     ticks: int  # of which ticks
     loop_steps: int  # steps of the loop run a second time (0: no loop)
-
-
-def _world_of(task: GroundTask, atoms: Sequence[str]) -> int:
-    bits = {str(a): i for i, a in enumerate(task.atoms)}
-    return sum(1 << bits[a] for a in atoms)
 
 
 class _Script:
@@ -65,10 +61,10 @@ def _difference(task: GroundTask, what: str, number: int, step: Step, engine: st
 def _run(task: GroundTask, session, steps: Sequence[Step], first_number: int, what: str,
          engine: str) -> int:
     """Run `steps` in `session` from the world of the first one; returns the ticks run."""
-    world = _world_of(task, steps[0].world)
+    world = world_of(task, steps[0].world)
     ticks = 0
     for number, step in enumerate(steps, first_number):
-        if _world_of(task, step.world) != world:
+        if world_of(task, step.world) != world:
             raise _difference(task, what, number, step, engine, "", world)
         if step.event == "disturbance":
             if step.disturbance is None:
@@ -84,7 +80,7 @@ def _run(task: GroundTask, session, steps: Sequence[Step], first_number: int, wh
                                 f"{len(step.choices)}")
             status = Status(root).name
             ticks += 1
-        if status != step.status or after != _world_of(task, step.world_after):
+        if status != step.status or after != world_of(task, step.world_after):
             raise _difference(task, what, number, step, engine, status, after)
         world = after
     return ticks

@@ -180,8 +180,10 @@ def verify_closed_loop(task: GroundTask, tree: Node, regime: Regime = Regime(),
                        ) -> tuple[Verification, ClosedLoop]:
     """`verify`, with the closed loop it decided on (to export it, say)."""
     began = time.perf_counter()
-    exe = compile_tree(tree, task, regime.failures, source)
-    return _verify(exe, task, regime, max_configurations, began, timeout)
+    deadline = None if timeout is None else time.monotonic() + timeout
+    exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
+    left = None if deadline is None else deadline - time.monotonic()
+    return _verify(exe, task, regime, max_configurations, began, left)
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
@@ -203,10 +205,11 @@ def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
         if regime.start == "all":
             space = regime_space(task, regime, max_configurations, deadline)
             starts = space.states
-            recoverability = Recoverability(task, space, max_configurations)
+            recoverability = Recoverability(task, space, max_configurations, deadline)
         else:
             starts, recoverability = (task.initial,), Recoverability(task, None,
-                                                                     max_configurations)
+                                                                     max_configurations,
+                                                                     deadline)
         graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
                         deadline)
         analysis = analyse(task, graph, recoverability)

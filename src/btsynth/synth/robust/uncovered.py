@@ -22,6 +22,7 @@ are listed separately: they are never the tree's fault.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node
@@ -63,6 +64,9 @@ def situations_of(result: Verification) -> Situations:
 
 
 def find_situations(task: GroundTask, tree: Node, regime: Regime,
-                    max_configurations: int = DEFAULT_MAX_CONFIGURATIONS) -> Situations:
-    """Every recoverable situation of the closed loop from which `tree` does not converge."""
-    return situations_of(verify(task, tree, regime, max_configurations))
+                    max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                    deadline: float | None = None) -> Situations:
+    """Every recoverable situation of the closed loop from which `tree` does not converge.
+    LimitReached at `deadline` (time.monotonic())."""
+    timeout = None if deadline is None else deadline - time.monotonic()
+    return situations_of(verify(task, tree, regime, max_configurations, timeout=timeout))
