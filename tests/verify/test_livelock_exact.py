@@ -55,3 +55,6 @@ def test_reproducer_from_the_command_line(tmp_path, capsys):
     k = livelock["loop_starts_at"]
     assert isinstance(k, int) and 0 <= k < len(livelock["counterexample"])
     assert all(step["choices"] in ([], [0]) for step in livelock["counterexample"][k:])
+    # the shortest counterexample is the livelock's: the same lasso at the top level
+    assert data["counterexample"] == livelock["counterexample"]
+    assert data["loop_starts_at"] == k

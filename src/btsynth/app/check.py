@@ -412,7 +412,11 @@ def counterexample_text(result: Verification) -> str:
     lines = [v.explanation for v in result.violations]
     if result.counterexample:
         lines.append("shortest counterexample run:")
+    loop = result.loop_starts_at
     for number, step in enumerate(result.counterexample, 1):
+        if number - 1 == loop:
+            lines.append(f"  -- loop: steps {number}-{len(result.counterexample)} repeat "
+                         f"forever; every skill succeeded, no disturbance fired --")
         world = ", ".join(step.world) or "(nothing true)"
         if step.event == "disturbance":
             lines.append(f"  {number:3}. [{world}] disturbance {step.action} fires")

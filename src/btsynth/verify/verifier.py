@@ -122,6 +122,14 @@ class Verification:
         return self.verdict == CONVERGES
 
     @property
+    def loop_starts_at(self) -> int | None:
+        """Where the loop of `counterexample` starts, when it is a livelock's lasso."""
+        for violation in self.violations:
+            if violation.counterexample == self.counterexample:
+                return violation.loop_starts_at
+        return None
+
+    @property
     def configurations_per_second(self) -> float:
         return self.configurations / self.seconds if self.seconds > 0 else float("inf")
 
@@ -138,7 +146,8 @@ class Verification:
                 "unrecoverable_states": self.unrecoverable_states,
                 "unrecoverable_examples": list(self.unrecoverable_examples),
                 "violations": [v.to_json() for v in self.violations],
-                "counterexample": [s.to_json() for s in self.counterexample]}
+                "counterexample": [s.to_json() for s in self.counterexample],
+                "loop_starts_at": self.loop_starts_at}
 
 
 def start_worlds(task: GroundTask, regime: Regime) -> tuple[int, ...]:
