@@ -47,7 +47,7 @@ def test_reproducer_from_the_command_line(tmp_path, capsys):
     out = tmp_path / "result.json"
     assert main(["verify", spec, tree, "--json", str(out)]) == 1
     text = capsys.readouterr().out
-    assert "verdict: does_not_converge" in text and "violation: livelock" in text
+    assert "verdict: does not converge" in text and "violation: livelock" in text
     assert "every skill succeeded" in text
     data = json.loads(out.read_text())
     livelock = data["violations"][0]

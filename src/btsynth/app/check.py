@@ -399,11 +399,12 @@ def unified_diff(checked_in: str, regenerated: str, name: str) -> str:
 # --------------------------------------------------------------------------- verification text
 
 def verification_figures(result: Verification) -> str:
-    """'region of attraction 1/1, worst case 7 ticks' (ticks to goal after the last failure
-    or disturbance; only a tree that converges has that figure)."""
+    """'reaches the goal from 1 of 1 start states, worst case 7 ticks' (ticks to goal after
+    the last failure or disturbance; only a tree that converges has that figure)."""
     ticks = (f"worst case {result.worst_case_ticks} ticks" if result.worst_case_ticks is not None
              else "")
-    figures = f"region of attraction {result.region_of_attraction}/{result.states_considered}"
+    figures = (f"reaches the goal from {result.region_of_attraction} of "
+               f"{result.states_considered} start states")
     return f"{figures}, {ticks}" if ticks else figures
 
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 
 from btsynth.bt.nodes import Node, size
 from btsynth.errors import InputError, LimitReached, NotCovered
-from btsynth.synth.result import Synthesis, within_size
+from btsynth.synth.result import DEFAULT_MAX_ROUNDS, Synthesis, within_size
 from btsynth.synth.robust import backchain as robust_backchain
 from btsynth.synth.robust import planner as robust_planner
 from btsynth.synth.robust.records import Growth, Left, RobustMethod
@@ -34,7 +34,6 @@ from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
 
-DEFAULT_MAX_ROUNDS = 20
 EXAMPLES = 5  # uncovered worlds named in a round line or an error message
 
 ROBUST_METHODS: dict[str, RobustMethod] = {
@@ -100,8 +99,8 @@ def describe_round(task: GroundTask, r: Round) -> str:
     """The round's line on stderr."""
     head = f"round {r.number}: {r.nodes} nodes, "
     if r.verdict == "converges":
-        return (head + f"converges ({r.configurations} configurations, region of attraction "
-                       f"{r.region_of_attraction}/{r.states_considered})")
+        return (head + f"converges ({r.configurations} configurations; reaches the goal from "
+                       f"{r.region_of_attraction} of {r.states_considered} start states)")
     uncovered = r.uncovered_worlds
     text = (head + f"{_plural(r.uncovered_configurations, 'uncovered configuration')} in "
                    f"{_plural(len(uncovered), 'recoverable state')} "
@@ -255,8 +254,8 @@ def describe_result(task: GroundTask, result: RobustResult) -> str:
     v = result.verification
     text = (f"robust: converges {result.regime.describe()} after "
             f"{_plural(len(result.rounds) - 1, 'round')}: {result.rounds[-1].nodes} nodes "
-            f"({result.growth:+d}), region of attraction {v.region_of_attraction}/"
-            f"{v.states_considered}, {v.configurations} configurations")
+            f"({result.growth:+d}), always reaches the goal from {v.region_of_attraction} of "
+            f"{v.states_considered} start states, {v.configurations} configurations")
     if v.unrecoverable_states:
         text += (f"\nrobust: {_plural(v.unrecoverable_states, 'unrecoverable state')} met "
                  f"(the goal cannot be reached from them; not counted against the tree): "
