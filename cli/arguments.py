@@ -3,6 +3,27 @@
 from __future__ import annotations
 
 import argparse
+import re
+
+from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
+
+# The library names settings and limits in its own words, in backticks (`max_rounds`); these
+# are the options that set them. Every limit a message can name is settable on the command
+# that meets it under this option.
+OPTIONS = {
+    "method": "--method", "planner": "--planner", "shape": "--shape",
+    "complete": "--complete", "robust": "--robust", "from": "--from", "engine": "--engine",
+    "timeout": "--timeout", "max_nodes": "--max-nodes", "max_search_nodes": "--max-search-nodes",
+    "max_rounds": "--max-rounds", "max_configurations": "--max-configurations",
+    "max_ticks": "--max-ticks", "runs": "--runs",
+    "failure_probability": "--failure-probability",
+    "disturbance_probability": "--disturbance-probability",
+}
+
+
+def with_options(message: str) -> str:
+    """A library message with each `setting` it names written as the option that sets it."""
+    return re.sub(r"`([a-z_]+)`", lambda m: OPTIONS.get(m[1], m[0]), message)
 
 
 def positive_float(text: str) -> float:
@@ -35,12 +56,28 @@ GLOSSARY = ("Words used in the output (R, region of attraction, configuration, l
 def add_regime_options(parser, start: str) -> None:
     """--from, --failures, --disturbances: each defaults to the domain's `verify:` block.
     `start` says what init and all mean for this command."""
-    parser.add_argument("--from", dest="start", choices=("init", "all"), default=None,
+    parser.add_argument("--from", dest="start", choices=STARTS, default=None,
                         help=f"{start} (default: the domain's verify: block, else init)")
-    parser.add_argument("--failures", choices=("none", "declared", "any"), default=None,
+    parser.add_argument("--failures", choices=FAILURES, default=None,
                         help="skill outcomes: none (skills always succeed), declared (the "
                              "spec's failures), any (also 'failed, no effect' for every "
                              "skill) (default: the domain's verify: block, else declared)")
-    parser.add_argument("--disturbances", choices=("none", "declared"), default=None,
+    parser.add_argument("--disturbances", choices=DISTURBANCES, default=None,
                         help="whether the spec's disturbances may fire between ticks "
                              "(default: the domain's verify: block, else declared)")
+
+
+def add_task_argument(parser) -> None:
+    """`--task N`: the goal of task N of the domain's task list instead of its `goal:`."""
+    parser.add_argument("--task", type=positive_int, metavar="N", default=None,
+                        help="use the goal of task N (from 1) of the domain's tasks: list "
+                             "(default: its goal:)")
+
+
+def with_task(spec, number: int | None):
+    """The spec with the goal of task `number`, or the spec itself when none is asked."""
+    if number is None:
+        return spec
+    from btsynth.domain.tasks import select_task
+
+    return select_task(spec, number)

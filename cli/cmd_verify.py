@@ -6,12 +6,18 @@ import json
 import time
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth_cli.arguments import GLOSSARY, add_regime_options, positive_float
+from btsynth.limits import MAX_CONFIGURATIONS
+from btsynth_cli.arguments import (
+    GLOSSARY,
+    add_regime_options,
+    add_task_argument,
+    positive_float,
+    with_task,
+)
+from btsynth_cli.progress import progress_display
 
 
 def register(sub) -> None:
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS
-
     p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
                        description="Explore every run of the tree in the symbolic world (all "
                                    "outcomes, all disturbances) and decide whether it "
@@ -23,6 +29,7 @@ def register(sub) -> None:
                        epilog=GLOSSARY)
     p.add_argument("paths", nargs="+", metavar="DOMAIN... TREE.xml",
                    help="a YAML spec (or a PDDL domain file and a problem file), then the tree")
+    add_task_argument(p)
     add_regime_options(p, "start from the initial state (init), or from every world state "
                           "reachable in the domain (all)")
     p.add_argument("--json", metavar="FILE", default=None,
@@ -41,7 +48,7 @@ def register(sub) -> None:
                         "(default 20,000)")
     p.add_argument("--max-configurations", type=int, metavar="N", default=None,
                    help="stop (exit 1, no verdict) after exploring N configurations "
-                        f"(default {DEFAULT_MAX_CONFIGURATIONS:,})")
+                        f"(default {MAX_CONFIGURATIONS:,})")
     p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
                    help="stop (exit 1, no verdict) after S seconds (default: no time limit)")
     p.add_argument("--btlog", metavar="FILE", default=None,
@@ -58,15 +65,6 @@ def split_paths(paths: list[str]) -> tuple[list[str], str]:
     return paths[:-1], paths[-1]
 
 
-def format_step(number: int, step) -> str:
-    world = ", ".join(step.world) or "(nothing true)"
-    if step.event == "disturbance":
-        return f"  {number:>3}. [{world}]\n       disturbance {step.action}"
-    pairs = zip(step.action.split(" | "), step.outcome.split(" | "), strict=True)
-    what = "; ".join(f"{a}: {o}" for a, o in pairs) if step.action else "no action ticked"
-    return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
-
-
 VERDICTS = {
     "converges": "converges: every run from every recoverable start state ends in SUCCESS "
                  "with the goal holding",
@@ -76,6 +74,8 @@ VERDICTS = {
 
 
 def format_verification(result) -> str:
+    from btsynth.verify.text import run_text
+
     regime = result.regime
     lines = [f"verdict: {VERDICTS.get(result.verdict, result.verdict)}",
              f"regime: start from {regime.start}, skill failures {regime.failures}, "
@@ -96,12 +96,7 @@ def format_verification(result) -> str:
         lines.append(f"violation: {violation.kind} ({violation.count} found)")
         lines.append(f"  {violation.explanation}")
         lines.append(f"  shortest counterexample, {len(violation.counterexample)} step(s):")
-        loop = violation.loop_starts_at
-        for i, s in enumerate(violation.counterexample):
-            if i == loop:
-                lines.append(f"  -- loop: steps {loop + 1}-{len(violation.counterexample)} "
-                             f"repeat forever; every skill succeeded, no disturbance fired --")
-            lines.append(format_step(i + 1, s))
+        lines += run_text(violation.counterexample, violation.loop_starts_at)
     return "\n".join(lines)
 
 
@@ -112,13 +107,13 @@ def run(args) -> int:
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
     from btsynth.verify.graph_export import DEFAULT_MAX_GRAPH_NODES, closed_loop_graphml
-    from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, verify_closed_loop
+    from btsynth.verify.verifier import verify_closed_loop
 
     started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
     inputs = tuple(args.paths)
     limit = args.max_configurations if args.max_configurations is not None \
-        else DEFAULT_MAX_CONFIGURATIONS
+        else MAX_CONFIGURATIONS
     if limit < 1:
         raise InputError(f"--max-configurations must be at least 1; found {limit}")
     graph_limit = args.graph_max_nodes if args.graph_max_nodes is not None \
@@ -130,13 +125,14 @@ def run(args) -> int:
     for output in (args.btlog, args.json, args.graph):
         if output:
             check_output(output, inputs)
-    spec = load_domain(domain)
+    spec = with_task(load_domain(domain), args.task)
     task = ground(spec)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
-    result, loop = verify_closed_loop(task, tree, regime, max_configurations=limit,
-                                      source=tree_path, timeout=left)
+    with progress_display("verify") as progress:  # a large search reports on stderr
+        result, loop = verify_closed_loop(task, tree, regime, max_configurations=limit,
+                                          source=tree_path, timeout=left, progress=progress)
     graphml = closed_loop_graphml(task, loop, graph_limit) if args.graph else None
     if args.json:
         write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n", inputs=inputs)

@@ -14,4 +14,4 @@ def test_livelock_counterexample_marks_its_loop(tmp_path):
     lines = counterexample_text(result).splitlines()
     marker = lines.index("  -- loop: steps 2-3 repeat forever; every skill succeeded, no "
                          "disturbance fired --")
-    assert lines[marker - 1].startswith("    1.") and lines[marker + 1].startswith("    2.")
+    assert lines[marker - 2].startswith("    1.") and lines[marker + 1].startswith("    2.")

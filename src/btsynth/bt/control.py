@@ -1,11 +1,11 @@
-"""The one implementation of BehaviorTree.CPP v4 control-node semantics (DESIGN §4).
+"""The one implementation of BehaviorTree.CPP v4 control-node semantics (docs/design.md §4).
 
 A tree is compiled once into generated Python functions (`codegen`), one per node, over a
 memory of int slots: one slot per stateful node (numbered in pre-order), 0 when fresh. Bit
 0 of a slot is "this node's status is RUNNING"; the higher bits hold the node's own state
 (current child, Parallel results, retry count, action progress). Small trees keep a dense
 memory, large ones a sparse one (`codegen.MemoryLayout`). Leaves come from a *binding*
-(scripted statuses for the differential test, or the world model of DESIGN §5), so every
+(scripted statuses for the differential test, or the world model of docs/design.md §5), so every
 binding runs the same control code.
 
 Semantics follow BehaviorTree.CPP 4.x, checked against the real engine (behaviortreepy):
@@ -45,7 +45,7 @@ from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.errors import InputError, LimitReached
 
-RUNNING, SUCCESS, FAILURE = 1, 2, 3
+RUNNING, SUCCESS, FAILURE = int(Status.RUNNING), int(Status.SUCCESS), int(Status.FAILURE)
 _STATUSES = tuple(Status)  # int status -> Status
 
 TickFn = Callable[[Any, Any], int]  # (mutable memory, context) -> status
@@ -655,8 +655,8 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
     def build(node: Node) -> Compiled:
         built[0] += 1
         if deadline is not None and not built[0] & 0x3FF and time.monotonic() > deadline:
-            raise LimitReached(f"limit reached: the time allowed ran out while compiling the "
-                               f"tree (after {built[0]:,} of its nodes)")
+            raise LimitReached(f"limit reached: `timeout` ran out while compiling the tree "
+                               f"(after {built[0]:,} of its nodes)", "timeout")
         if node.kind not in BUILTINS:
             if node.children or node.category not in (Category.CONDITION, Category.ACTION):
                 raise InputError(f"unknown node kind {node.kind}")

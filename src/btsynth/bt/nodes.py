@@ -1,4 +1,4 @@
-"""The immutable behavior-tree node model (DESIGN §4).
+"""The immutable behavior-tree node model (docs/design.md §4).
 
 One `Node` class for every kind. `kind` is the BehaviorTree.CPP node ID: a built-in
 ("Sequence", "ReactiveFallback", "Inverter", ...) or a domain node ID ("RobotAt", "MoveTo").
@@ -99,6 +99,11 @@ def size(node: Node) -> int:
 
 
 def depth(node: Node) -> int:
-    if not node.children:
-        return 1
-    return 1 + max(depth(c) for c in node.children)
+    """Levels of the tree (a leaf: 1); iterative, for trees hundreds of levels deep."""
+    deepest = 0
+    stack = [(node, 1)]
+    while stack:
+        current, level = stack.pop()
+        deepest = max(deepest, level)
+        stack.extend((child, level + 1) for child in current.children)
+    return deepest

@@ -131,13 +131,13 @@ def export_pddl(spec: Spec, directory: str,
                 inputs: tuple[str, ...] = ()) -> tuple[tuple[str, str], tuple[Rename, ...]]:
     """Write DIRECTORY/domain.pddl and DIRECTORY/problem.pddl (atomically): their paths, and
     the names the PDDL spells differently from the spec."""
+    paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
+    for path in paths:  # refuse before any work and before writing anything
+        check_output(path, inputs)
     target = Path(directory)
     if target.exists() and not target.is_dir():
         raise InputError("expected an output directory, found a file", directory)
     texts = pddl_texts(spec)
-    paths = (os.path.join(directory, "domain.pddl"), os.path.join(directory, "problem.pddl"))
-    for path in paths:  # refuse before writing anything: no half-written export
-        check_output(path, inputs)
     target.mkdir(parents=True, exist_ok=True)
     write_atomic_all(zip(paths, (texts.domain, texts.problem), strict=True), inputs)
     return paths, texts.renames

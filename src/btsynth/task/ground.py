@@ -1,4 +1,4 @@
-"""The ground task (DESIGN §3): atoms numbered, world states as integer bitsets.
+"""The ground task (docs/design.md §3): atoms numbered, world states as integer bitsets.
 
 Bit i of a state is atom `task.atoms[i]`. Only fluent atoms (changed by some skill or
 disturbance, and reachable) get a bit; static atoms are folded: `task.static_true` holds the
@@ -204,6 +204,18 @@ def ground(spec: Spec) -> GroundTask:
     if goal is None:
         return _replace(task, goal_impossible=True, contingencies=contingencies)
     return _replace(task, goal_pos=goal[0], goal_neg=goal[1], contingencies=contingencies)
+
+
+def retarget(task: GroundTask, spec: Spec) -> GroundTask:
+    """The ground task of `spec`, a spec that differs from `task.spec` in its goal only (a
+    task of its task list, `btsynth.domain.tasks.select_task`): atoms, skills and the initial
+    state are kept; only the goal masks are computed again."""
+    goal = task.literals_mask(spec.goal)
+    if goal is None:
+        return dataclasses.replace(task, spec=spec, goal_pos=0, goal_neg=0,
+                                   goal_impossible=True)
+    return dataclasses.replace(task, spec=spec, goal_pos=goal[0], goal_neg=goal[1],
+                               goal_impossible=False)
 
 
 def _replace(task: GroundTask, **changes) -> GroundTask:

@@ -28,13 +28,13 @@ from dataclasses import dataclass
 from itertools import accumulate
 
 from btsynth.bt.nodes import Status
+from btsynth.common import ViolationKind
 from btsynth.task.ground import GroundTask
 from btsynth.task.statespace import Recoverability
 from btsynth.verify.explore import UNSEEN, ConfigGraph
 
-DEAD_END = "dead_end"
-FALSE_SUCCESS = "false_success"
-LIVELOCK = "livelock"
+DEAD_END, FALSE_SUCCESS, LIVELOCK = (ViolationKind.DEAD_END, ViolationKind.FALSE_SUCCESS,
+                                     ViolationKind.LIVELOCK)
 
 NEVER = -1  # to_goal of a configuration whose nominal continuation misses goal-SUCCESS
 

@@ -55,7 +55,7 @@ def closed_loop_graph(task: GroundTask, loop: ClosedLoop, max_nodes: int):
     graph, analysis = loop.graph, loop.analysis
     marks: dict[int, str] = {c: f"{DEAD_END}_source" for c in analysis.sources[DEAD_END]}
     marks.update((c, f"{FALSE_SUCCESS}_source") for c in analysis.sources[FALSE_SUCCESS])
-    marks.update((c, LIVELOCK) for c in analysis.livelocked)
+    marks.update((c, str(LIVELOCK)) for c in analysis.livelocked)
     starts = set(graph.starts)
     g = nx.MultiDiGraph()
     for c in range(graph.size):
@@ -67,7 +67,7 @@ def closed_loop_graph(task: GroundTask, loop: ClosedLoop, max_nodes: int):
     for t, terminal in enumerate(graph.terminals):
         g.add_node(f"t{t}", kind="terminal", status=terminal.status.name,
                    world=task.describe(terminal.world),
-                   violation=analysis.terminal_kinds[t] or "")
+                   violation=str(analysis.terminal_kinds[t] or ""))
     for c in range(graph.size):
         memory = graph.memories[graph.memory_id[c]]
         nominal = analysis.nominal_edge[c]

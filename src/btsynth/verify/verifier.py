@@ -1,5 +1,4 @@
-"""The convergence verifier (docs/design.md, "Verification"): every run, every outcome,
-every disturbance.
+"""The convergence verifier (docs/design.md §6): every run, every outcome, every disturbance.
 
 `verify(task, tree, regime)` explores R, the configurations reachable from the start
 configurations (`explore.py`), and decides with the one analysis of it (`analysis.py`):
@@ -33,6 +32,9 @@ from itertools import pairwise
 from typing import Any
 
 from btsynth.bt.nodes import Node, Status
+from btsynth.common import EVENTS, Verdict
+from btsynth.limits import MAX_CONFIGURATIONS
+from btsynth.progress import Progress
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
@@ -48,13 +50,11 @@ from btsynth.verify.analysis import (
 from btsynth.verify.explore import NO_PARENT, ConfigGraph, explore, replay_choices
 
 __all__ = ["CONVERGES", "DOES_NOT_CONVERGE", "DEAD_END", "FALSE_SUCCESS", "LIVELOCK",
-           "DEFAULT_MAX_CONFIGURATIONS", "Step", "Violation", "Verification", "verify",
+           "Step", "Violation", "Verification", "verify",
            "verify_executable", "verify_closed_loop", "ClosedLoop", "start_worlds",
            "regime_space", "describe_tick"]
 
-CONVERGES = "converges"
-DOES_NOT_CONVERGE = "does_not_converge"
-DEFAULT_MAX_CONFIGURATIONS = 5_000_000
+CONVERGES, DOES_NOT_CONVERGE = Verdict.CONVERGES, Verdict.DOES_NOT_CONVERGE
 
 
 @dataclass(frozen=True)
@@ -96,7 +96,7 @@ class Violation:
 
 @dataclass(frozen=True)
 class Verification:
-    verdict: str
+    verdict: Verdict
     regime: Regime
     configurations: int
     world_states: int  # distinct world states in R
@@ -164,14 +164,17 @@ def regime_space(task: GroundTask, regime: Regime, max_states: int | None = None
 
 
 def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
-           max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
-           source: str | None = None, timeout: float | None = None) -> Verification:
+           max_configurations: int = MAX_CONFIGURATIONS,
+           source: str | None = None, timeout: float | None = None,
+           progress: Progress | None = None) -> Verification:
     """Prove that `tree` converges in `task` under `regime`, or find the shortest violation.
 
     `source` names the tree file in error messages. LimitReached when R has more than
     `max_configurations` configurations, or after `timeout` seconds (no verdict is claimed).
+    `progress` hears how many configurations a large search has explored so far.
     """
-    return verify_closed_loop(task, tree, regime, max_configurations, source, timeout)[0]
+    return verify_closed_loop(task, tree, regime, max_configurations, source, timeout,
+                              progress)[0]
 
 
 @dataclass(frozen=True)
@@ -184,30 +187,33 @@ class ClosedLoop:
 
 
 def verify_closed_loop(task: GroundTask, tree: Node, regime: Regime = Regime(),
-                       max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
-                       source: str | None = None, timeout: float | None = None
+                       max_configurations: int = MAX_CONFIGURATIONS,
+                       source: str | None = None, timeout: float | None = None,
+                       progress: Progress | None = None
                        ) -> tuple[Verification, ClosedLoop]:
     """`verify`, with the closed loop it decided on (to export it, say)."""
     began = time.perf_counter()
     deadline = None if timeout is None else time.monotonic() + timeout
     exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
     left = None if deadline is None else deadline - time.monotonic()
-    return _verify(exe, task, regime, max_configurations, began, left)
+    return _verify(exe, task, regime, max_configurations, began, left, progress)
 
 
 def verify_executable(exe, task: GroundTask, regime: Regime = Regime(),
-                      max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                      max_configurations: int = MAX_CONFIGURATIONS,
                       began: float | None = None,
-                      timeout: float | None = None) -> Verification:
+                      timeout: float | None = None,
+                      progress: Progress | None = None) -> Verification:
     """`verify` for an already compiled tree (anything with the `compile_tree` interface).
 
     Every start world state needs a configuration of its own, so `max_configurations` also
     bounds the world states `--from all` enumerates, and each recoverability search."""
-    return _verify(exe, task, regime, max_configurations, began, timeout)[0]
+    return _verify(exe, task, regime, max_configurations, began, timeout, progress)[0]
 
 
 def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
-            began: float | None, timeout: float | None) -> tuple[Verification, ClosedLoop]:
+            began: float | None, timeout: float | None,
+            progress: Progress | None) -> tuple[Verification, ClosedLoop]:
     began = time.perf_counter() if began is None else began
     deadline = None if timeout is None else time.monotonic() + timeout
     with _collector_paused():
@@ -220,7 +226,7 @@ def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
                                                                      max_configurations,
                                                                      deadline)
         graph = explore(exe, task, starts, regime.with_disturbances, max_configurations,
-                        deadline)
+                        deadline, progress)
         analysis = analyse(task, graph, recoverability)
         result = _figures(exe, task, regime, graph, analysis)
     seconds = time.perf_counter() - began
@@ -312,9 +318,7 @@ def _action_name(info) -> str:
     return node.name or node.kind
 
 
-_EVENT_TEXT = {"start": "started", "running": "running", "fail_start":
-               "failed at start (preconditions false)", "fail_complete":
-               "failed on completion (preconditions no longer hold)", "halt": "halted"}
+_EVENT_TEXT = {kind: words.explained for kind, words in EVENTS.items()}
 
 
 def describe_tick(exe, task: GroundTask, world: int, memory, choices: tuple[int, ...]):

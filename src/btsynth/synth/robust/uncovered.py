@@ -26,9 +26,10 @@ import time
 from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node
+from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.verify.verifier import DEFAULT_MAX_CONFIGURATIONS, Verification, verify
+from btsynth.verify.verifier import Verification, verify
 
 
 @dataclass(frozen=True)
@@ -64,7 +65,7 @@ def situations_of(result: Verification) -> Situations:
 
 
 def find_situations(task: GroundTask, tree: Node, regime: Regime,
-                    max_configurations: int = DEFAULT_MAX_CONFIGURATIONS,
+                    max_configurations: int = MAX_CONFIGURATIONS,
                     deadline: float | None = None) -> Situations:
     """Every recoverable situation of the closed loop from which `tree` does not converge.
     LimitReached at `deadline` (time.monotonic())."""
