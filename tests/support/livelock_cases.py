@@ -1,5 +1,5 @@
 """Trees that only a failure or a disturbance could end, with their specs: each is a livelock
-under every regime (docs/design.md, "Verification"). `write_case` writes one as files."""
+under every regime (docs/design.md §6). `write_case` writes one as files."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
-"""An independent convergence oracle, written from the definition (docs/design.md,
-"Simulation: one tick" and "Verification"), sharing no code with the verifier.
+"""An independent convergence oracle, written from the definition (docs/design.md §5, the
+tick, and §6, verification), sharing no code with the verifier.
 
 It knows the spec as plain data (`OracleSpec`: atoms by name, skills with literal lists) and
 ticks a tree of the node kinds btsynth emits (Sequence, ReactiveSequence, Fallback,

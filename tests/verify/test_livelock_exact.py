@@ -1,4 +1,4 @@
-"""Progress never depends on a failure or a disturbance (docs/design.md, "Verification").
+"""Progress never depends on a failure or a disturbance (docs/design.md §6).
 
 A recoverable configuration whose nominal continuation (every completing action succeeds, no
 disturbance fires) does not reach goal-SUCCESS is a livelock, whatever failure or disturbance

@@ -1,5 +1,5 @@
 """The one analysis of the closed loop: what the tick and disturbance edges of R say about
-convergence (docs/design.md, "Verification").
+convergence (docs/design.md §6).
 
 Every consumer reads this: the verdict and its figures (`verifier.py`), the region of
 attraction, `compare` and `check` (through `verify`), and robust synthesis (the uncovered
