@@ -54,6 +54,12 @@ def register(sub) -> None:
     p.add_argument("--btlog", metavar="FILE", default=None,
                    help="re-enact the counterexample in BehaviorTree.CPP and save it as a "
                         "Groot2 replay file (default: none)")
+    p.add_argument("--engine", choices=("explicit", "symbolic", "auto"), default="explicit",
+                   help="explicit: one configuration at a time (default); symbolic: sets of "
+                        "configurations as binary decision diagrams, for state spaces beyond "
+                        "enumeration (--max-configurations does not bound it); auto: "
+                        "explicit, then symbolic if the explicit search reaches its "
+                        "configuration limit. The output says which one ran")
     p.set_defaults(run=run)
 
 
@@ -73,11 +79,14 @@ VERDICTS = {
 }
 
 
-def format_verification(result) -> str:
+def format_verification(result, engine: str | None = None) -> str:
     from btsynth.verify.text import run_text
 
     regime = result.regime
-    lines = [f"verdict: {VERDICTS.get(result.verdict, result.verdict)}",
+    lines = [f"verdict: {VERDICTS.get(result.verdict, result.verdict)}"]
+    if engine is not None:
+        lines.append(f"engine: {engine}")
+    lines += [
              f"regime: start from {regime.start}, skill failures {regime.failures}, "
              f"disturbances {regime.disturbances}",
              f"start states from which the tree always reaches the goal: "
@@ -108,6 +117,7 @@ def run(args) -> int:
     from btsynth.task.regime import regime_for
     from btsynth.verify.graph_export import DEFAULT_MAX_GRAPH_NODES, closed_loop_graphml
     from btsynth.verify.verifier import verify_closed_loop
+    from btsynth.verify.symbolic.engines import EngineResult, verify_with
 
     started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
@@ -122,6 +132,9 @@ def run(args) -> int:
         raise InputError(f"--graph-max-nodes must be at least 1; found {graph_limit}")
     if args.graph_max_nodes is not None and not args.graph:
         raise InputError("--graph-max-nodes applies to --graph FILE.graphml")
+    if args.graph and args.engine == "symbolic":
+        raise InputError("--graph writes the explicit engine's closed loop; it cannot be "
+                         "combined with --engine symbolic")
     for output in (args.btlog, args.json, args.graph):
         if output:
             check_output(output, inputs)
@@ -131,14 +144,22 @@ def run(args) -> int:
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     left = None if args.timeout is None else args.timeout - (time.monotonic() - started)
     with progress_display("verify") as progress:  # a large search reports on stderr
-        result, loop = verify_closed_loop(task, tree, regime, max_configurations=limit,
-                                          source=tree_path, timeout=left, progress=progress)
-    graphml = closed_loop_graphml(task, loop, graph_limit) if args.graph else None
+        if args.graph:  # the graph written is the explicit engine's closed loop
+            explicit, loop = verify_closed_loop(task, tree, regime, max_configurations=limit,
+                                                source=tree_path, timeout=left,
+                                                progress=progress)
+            ran = EngineResult(explicit, "explicit")
+        else:
+            loop = None
+            ran = verify_with(args.engine, task, tree, regime, max_configurations=limit,
+                              source=tree_path, timeout=left, progress=progress)
+    result = ran.verification
+    graphml = closed_loop_graphml(task, loop, graph_limit) if loop is not None else None
     if args.json:
-        write_atomic(args.json, json.dumps(result.to_json(), indent=2) + "\n", inputs=inputs)
+        write_atomic(args.json, json.dumps(ran.to_json(), indent=2) + "\n", inputs=inputs)
     if graphml is not None:
         write_atomic(args.graph, graphml, inputs=inputs)
-    print(format_verification(result))
+    print(format_verification(result, ran.engine))
     if args.replay:
         from btsynth.verify.replay import describe_replay, replay_counterexamples
 
