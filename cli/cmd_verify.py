@@ -116,8 +116,8 @@ def run(args) -> int:
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
     from btsynth.verify.graph_export import DEFAULT_MAX_GRAPH_NODES, closed_loop_graphml
-    from btsynth.verify.verifier import verify_closed_loop
     from btsynth.verify.symbolic.engines import EngineResult, verify_with
+    from btsynth.verify.verifier import verify_closed_loop
 
     started = time.monotonic()  # --timeout is the budget of the whole command
     domain, tree_path = split_paths(args.paths)
