@@ -167,6 +167,27 @@ goal: [at(a), visited_b]
         synthesize(task_of((str(spec),)))
 
 
+def test_a_goal_that_holds_in_every_state_gets_a_tree_that_succeeds(tmp_path):
+    # `not f0` where no skill ever adds f0: the goal literal is static and folded away
+    spec = tmp_path / "static_goal.yaml"
+    spec.write_text("""\
+domain: static_goal
+predicates:
+  f0: {}
+  g: {}
+skills:
+  a:
+    preconditions: []
+    effects: [g]
+initial: []
+goal: [not f0]
+""")
+    task = task_of((str(spec),))
+    tree = synthesize(task).tree
+    assert tree.kind == "AlwaysSuccess"
+    assert verify(task, tree, Regime()).converges
+
+
 def test_limits_are_reported_as_limits_not_proofs():
     paths = tuple(str(p) for p in pddl_pair("blocksworld", "four_blocks"))
     with pytest.raises(LimitReached, match="search limit reached"):

@@ -19,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from btsynth.bt.nodes import Node, Status
+from btsynth.bt.nodes import Node, Status, control
 from btsynth.synth import idioms as build
 from btsynth.synth.backchain.literals import GLit, action_node, lit_holds, lit_node, lit_text
 from btsynth.task.ground import GroundTask
@@ -186,6 +186,8 @@ def size(mission: Mission) -> int:
 def to_node(task: GroundTask, mission: Mission, failures: str) -> Node:
     """The BehaviorTree.CPP tree of the mission (PPA pattern, docs/design.md §4)."""
     subs = [_sub_node(task, s, failures) for s in mission]
+    if not subs:  # every goal literal is static and holds: nothing is ever left to do
+        return control("AlwaysSuccess", name="goal holds in every state")
     if len(subs) == 1:
         return subs[0]
     text = ", ".join(lit_text(task, s.lit) for s in mission)
