@@ -9,7 +9,9 @@ a uint16 node UID and one byte, the node's new status (0 IDLE, 1 RUNNING, 2 SUCC
 
 FileLogger2 writes from a thread of its own and may drop the transitions still queued when
 it is destroyed, so `BtlogRecorder.finish` first waits until the file holds the root's
-return to IDLE: the end of a run that completed or was halted.
+return to IDLE: the end of a run that completed or was halted. It only reads the file
+meanwhile: the logger's own flush() touches the stream the writer thread is writing (older
+BehaviorTree.CPP releases hold no lock there), which garbled a record now and then.
 """
 
 from __future__ import annotations
@@ -53,7 +55,6 @@ class BtlogRecorder:
         ticked), close it and write the file. The caller halts the tree first."""
         try:
             data = self._wait(ticked)
-            self._logger.flush()
             del self._logger
             write_atomic(self.path, data, self.inputs)
         finally:
@@ -67,8 +68,8 @@ class BtlogRecorder:
 
     def _wait(self, ticked: bool) -> bytes:
         deadline = time.monotonic() + WAIT_SECONDS
-        while True:
-            self._logger.flush()
+        while True:  # the writer thread flushes after every batch; calling the logger's
+            # flush() from here would race with that thread on the same stream
             with open(self._file, "rb") as handle:
                 data = handle.read()
             if _complete(data, self._root_uid if ticked else None):
