@@ -113,9 +113,10 @@ def unified_diff(checked_in: str, regenerated: str, name: str) -> str:
 # --------------------------------------------------------------------------- verification text
 
 def verification_figures(result: Verification) -> str:
-    """'reaches the goal from 1 of 1 start states, worst case 7 ticks' (or 'unbounded, fair')."""
+    """'reaches the goal from 1 of 1 start states, worst case 7 ticks' (ticks to goal after
+    the last failure or disturbance; only a tree that converges has that figure)."""
     ticks = (f"worst case {result.worst_case_ticks} ticks" if result.worst_case_ticks is not None
-             else "worst case unbounded, fair" if result.verdict == CONVERGES else "")
+             else "")
     figures = (f"reaches the goal from {result.region_of_attraction} of "
                f"{result.states_considered} start states")
     return f"{figures}, {ticks}" if ticks else figures
@@ -126,7 +127,7 @@ def counterexample_text(result: Verification) -> str:
     lines = [v.explanation for v in result.violations]
     if result.counterexample:
         lines.append("shortest counterexample run:")
-    lines += run_text(result.counterexample)
+    lines += run_text(result.counterexample, result.loop_starts_at)
     return "\n".join(lines) + "\n"
 
 

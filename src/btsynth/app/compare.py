@@ -96,7 +96,7 @@ class RegimeResult:
 
     regime: str
     verdict: str  # from the mission start: converges | does_not_converge | limit_reached
-    worst_case_ticks: int | None  # from the mission start; None: unbounded (fair), or no figure
+    worst_case_ticks: int | None  # after the last failure or disturbance; None: no figure
     region_of_attraction: int | None  # start states of the region start that converge
     states_considered: int | None  # start states of the region start
     region_verdict: str  # from the region start
@@ -327,8 +327,7 @@ def _ticks_cell(result: RegimeResult | None) -> str:
         return "-"
     if result.verdict != CONVERGES:
         return "n/a"
-    return str(result.worst_case_ticks) if result.worst_case_ticks is not None \
-        else "unbounded (fair)"
+    return str(result.worst_case_ticks) if result.worst_case_ticks is not None else "n/a"
 
 
 def table_rows(report: CompareReport, timings: bool = True) -> list[list[str]]:
@@ -462,8 +461,7 @@ def _wider_region(report: CompareReport, regime: RegimeSpec, best: MethodReport,
 
 
 def _ticks_word(result: RegimeResult) -> str:
-    return str(result.worst_case_ticks) if result.worst_case_ticks is not None \
-        else "unbounded (every run ends, under fairness)"
+    return str(result.worst_case_ticks) if result.worst_case_ticks is not None else "n/a"
 
 
 def totals_note(report: CompareReport) -> str:
@@ -514,9 +512,9 @@ def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
                       ("actions", lambda m: str(_known(m.figures).actions)))),
         (f"converges from {starts[settings.mission_start]}? (verdict, per regime)",
          per_regime(_verdict_cell)),
-        (f"worst-case ticks to the goal from {starts[settings.mission_start]}",
-         per_regime(lambda r: "unbounded" if _ticks_cell(r) == "unbounded (fair)"
-                    else _ticks_cell(r))),
+        (f"worst-case ticks to the goal from {starts[settings.mission_start]}, after the "
+         f"last failure or disturbance",
+         per_regime(_ticks_cell)),
         (f"start states from which the tree always reaches the goal, of "
          f"{starts[settings.region_start]} (region of attraction)", per_regime(_roa_cell)),
         (f"{settings.runs} Monte-Carlo runs from {starts[settings.mission_start]}, under "
@@ -588,13 +586,7 @@ def as_text(report: CompareReport, width: int | None = TEXT_WIDTH) -> str:
     lines.append("")
     lines += _table(_sections(report), titles, width)
     lines.append("")
-    notes = []
-    if any(r.verdict == CONVERGES and r.worst_case_ticks is None
-           for m in report.methods for r in m.regimes):
-        notes.append("unbounded: every run reaches the goal, but a failure or a disturbance "
-                     "may repeat any finite number of times first (fair), so no tick count "
-                     "bounds it.")
-    notes.append(totals_note(report))
+    notes = [totals_note(report)]
     notes += [f"no tree from {m.title}: {m.reason}" for m in report.methods if not m.available]
     for note in notes:
         if note:
@@ -617,8 +609,9 @@ def as_markdown(report: CompareReport) -> str:
         f"**{r.name}** = failures {r.failures}, disturbances {r.disturbances}" for r in REGIMES)
         + ".", "",
         "Region of attraction: world states from which the tree converges, out of the "
-        "states considered. Worst-case ticks: longest run to the goal when the closed loop "
-        "is acyclic, else unbounded (every run still ends, under fairness).", ""]
+        "states considered. Worst-case ticks: ticks to goal after the last failure or "
+        "disturbance (the longest run to the goal with every skill succeeding, from any "
+        "configuration the tree can reach).", ""]
     note = totals_note(report)
     if note:
         out += [note, ""]

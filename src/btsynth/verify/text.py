@@ -17,6 +17,18 @@ def step_text(number: int, step: Step) -> str:
     return f"  {number:>3}. [{world}]\n       tick: {what} -> root {step.status}"
 
 
-def run_text(steps: tuple[Step, ...]) -> list[str]:
-    """Every step of a counterexample run, numbered from 1."""
-    return [step_text(number, step) for number, step in enumerate(steps, 1)]
+def loop_text(steps: tuple[Step, ...], loop_starts_at: int) -> str:
+    """The line that marks where a livelock's lasso starts to repeat."""
+    return (f"  -- loop: steps {loop_starts_at + 1}-{len(steps)} repeat forever; every skill "
+            f"succeeded, no disturbance fired --")
+
+
+def run_text(steps: tuple[Step, ...], loop_starts_at: int | None = None) -> list[str]:
+    """Every step of a counterexample run, numbered from 1; a livelock's lasso has its loop
+    marked before step `loop_starts_at` + 1."""
+    lines = []
+    for index, step in enumerate(steps):
+        if index == loop_starts_at:
+            lines.append(loop_text(steps, loop_starts_at))
+        lines.append(step_text(index + 1, step))
+    return lines
