@@ -137,6 +137,8 @@ class _Constant(_Node):
 class _Action(_Node):
     """A world action (`btsynth.sim.tick`): slot (progress << 1) | 1 while RUNNING."""
 
+    slot: int
+
     def __init__(self, slot: int, skill: GroundSkill | None, outcomes) -> None:
         self.slot = self.own_slot = slot
         self.skill = skill
@@ -212,6 +214,8 @@ def _halt_child(kid: _Node, memory: Memory) -> Memory:
 class _Chain(_Node):
     """Sequence (go_on SUCCESS) and Fallback (go_on FAILURE): resume at the RUNNING child."""
 
+    slot: int
+
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
 
@@ -249,6 +253,8 @@ class _Chain(_Node):
 class _SequenceWithMemory(_Node):
     """Keeps its child on FAILURE and on halt; BT.CPP's wake-up yield after a child that
     succeeded without having been RUNNING."""
+
+    slot: int
 
     def __init__(self, slot: int, kids: tuple[_Node, ...]) -> None:
         self.slot, self.kids = slot, kids
@@ -300,6 +306,8 @@ class _Reactive(_Node):
     """ReactiveSequence (go_on SUCCESS) and ReactiveFallback (go_on FAILURE): every tick
     from child 0; the RUNNING child right of the one that stops the node is halted."""
 
+    slot: int
+
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
 
@@ -337,6 +345,8 @@ class _Reactive(_Node):
 class _Parallel(_Node):
     """The slot holds 1 | succeeded << 1 | failed << (n + 1); during the tick it holds the
     children finished so far (its children never read it)."""
+
+    slot: int
 
     def __init__(self, slot: int, kids: tuple[_Node, ...], need_success: int,
                  need_failure: int) -> None:
@@ -417,6 +427,8 @@ class _Loop(_Node):
     """RetryUntilSuccessful (stop_on SUCCESS) and Repeat (stop_on FAILURE): the slot holds
     (attempts so far << 1) | 1 while RUNNING (no count when unbounded, limit -1)."""
 
+    slot: int
+
     def __init__(self, slot: int, kid: _Node, stop_on: int, limit: int) -> None:
         self.slot, self.kid, self.stop_on, self.limit = slot, kid, stop_on, limit
 
@@ -467,6 +479,8 @@ class _Loop(_Node):
 
 
 class _KeepRunningUntilFailure(_Node):
+    slot: int
+
     def __init__(self, slot: int, kid: _Node) -> None:
         self.slot, self.kid = slot, kid
 
