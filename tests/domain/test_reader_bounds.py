@@ -11,31 +11,10 @@ from btsynth.domain.load import load_domain
 from btsynth.domain.pddl_export import export_pddl, pddl_texts
 from btsynth.domain.yaml_tree import MAX_NODES
 from btsynth.errors import InputError
-
-DOMAIN = """\
-(define (domain hall)
-  (:requirements :strips :typing :negative-preconditions :equality)
-  (:types place - object room - place)
-  (:constants dock - place)
-  (:predicates (at ?p - place) (open ?r - room))
-  (:action go
-    :parameters (?from - place ?to - place)
-    :precondition (and (at ?from) (not (= ?from ?to)))
-    :effect (and (at ?to) (not (at ?from))))
-  (:action shut
-    :parameters (?r - room)
-    :precondition (and (at dock) (open ?r))
-    :effect (not (open ?r))))
-"""
-PROBLEM = """\
-(define (problem hall-1) (:domain hall)
-  (:objects r1 r2 - room)
-  (:init (at dock) (open r1))
-  (:goal (and (at r2) (not (open r1)))))
-"""
+from tests.support.spec_examples import HALL_DOMAIN, HALL_PROBLEM
 
 
-def error_of(tmp_path, domain: str = DOMAIN, problem: str = PROBLEM) -> InputError:
+def error_of(tmp_path, domain: str = HALL_DOMAIN, problem: str = HALL_PROBLEM) -> InputError:
     (tmp_path / "domain.pddl").write_text(domain)
     (tmp_path / "problem.pddl").write_text(problem)
     with pytest.raises(InputError) as caught:
@@ -99,7 +78,7 @@ def test_too_many_objects_are_refused_before_parsing(tmp_path, monkeypatch):
     parsed = []
     monkeypatch.setattr(pddl_loader, "_parse", lambda *args: parsed.append(args))
     names = " ".join(f"r{i}" for i in range(pddl_loader.MAX_OBJECTS + 1))
-    error = error_of(tmp_path, problem=PROBLEM.replace("r1 r2 - room", f"{names} - room"))
+    error = error_of(tmp_path, problem=HALL_PROBLEM.replace("r1 r2 - room", f"{names} - room"))
     assert error.file.endswith("problem.pddl") and error.line == 2
     assert "more than 5,000 objects (found 5,002)" in error.message  # dock is a constant
     assert "reading limit on PDDL objects" in error.message
@@ -109,7 +88,7 @@ def test_too_many_objects_are_refused_before_parsing(tmp_path, monkeypatch):
 def test_too_many_initial_facts_are_refused_before_parsing(tmp_path, monkeypatch):
     monkeypatch.setattr(pddl_loader, "MAX_INIT_FACTS", 3)
     facts = " ".join("(open r1)" for _ in range(4))
-    error = error_of(tmp_path, problem=PROBLEM.replace("(open r1))", f"{facts})"))
+    error = error_of(tmp_path, problem=HALL_PROBLEM.replace("(open r1))", f"{facts})"))
     assert error.line == 3 and "more than 3 initial facts" in error.message
     assert "reading limit on PDDL initial facts" in error.message
 
@@ -123,28 +102,28 @@ def test_too_many_initial_facts_are_refused_before_parsing(tmp_path, monkeypatch
 ])
 def test_a_type_cycle_is_refused_before_unified_planning_recurses_on_it(tmp_path, types,
                                                                        line):
-    error = error_of(tmp_path, DOMAIN.replace("(:types place - object room - place)", types))
+    error = error_of(tmp_path, HALL_DOMAIN.replace("(:types place - object room - place)", types))
     assert error.file.endswith("domain.pddl") and error.line == line
     assert "the type hierarchy has a cycle" in error.message
 
 
 def test_an_empty_goal_is_refused_at_its_line(tmp_path):
-    error = error_of(tmp_path, problem=PROBLEM.replace("(:goal (and (at r2) (not (open r1))))",
+    error = error_of(tmp_path, problem=HALL_PROBLEM.replace("(:goal (and (at r2) (not (open r1))))",
                                                        "(:goal (and))"))
     assert error.file.endswith("problem.pddl") and error.line == 4
     assert "expected at least one literal in the goal" in error.message
 
 
 def test_timed_initial_literals_are_named_and_placed_in_the_problem(tmp_path):
-    domain, problem = (text.replace("(at ", "(is_at ") for text in (DOMAIN, PROBLEM))
+    domain, problem = (text.replace("(at ", "(is_at ") for text in (HALL_DOMAIN, HALL_PROBLEM))
     error = error_of(tmp_path, domain, problem.replace("(open r1))", "(at 10 (open r1)))", 1))
     assert error.file.endswith("problem.pddl") and error.line == 3
     assert error.message.startswith("timed initial literals are not supported")
 
 
 def test_a_broken_domain_is_reported_before_a_problem_for_another_domain(tmp_path):
-    broken = DOMAIN.replace(":parameters (?r - room)", ":parameters (?r - )")
-    error = error_of(tmp_path, broken, PROBLEM.replace("(:domain hall)", "(:domain hull)"))
+    broken = HALL_DOMAIN.replace(":parameters (?r - room)", ":parameters (?r - )")
+    error = error_of(tmp_path, broken, HALL_PROBLEM.replace("(:domain hall)", "(:domain hull)"))
     assert error.file.endswith("domain.pddl") and error.line == 11
     assert "PDDL syntax error" in error.message
 

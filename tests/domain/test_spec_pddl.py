@@ -9,38 +9,17 @@ from btsynth.domain.load import load_domain
 from btsynth.domain.model import EQUALITY, Atom, Literal, TypeDecl
 from btsynth.errors import InputError
 from tests.support.catalogue import PDDL_PAIRS, domain_id
-
-DOMAIN = """\
-(define (domain hall)
-  (:requirements :strips :typing :negative-preconditions :equality)
-  (:types place - object room - place)
-  (:constants dock - place)
-  (:predicates (at ?p - place) (open ?r - room))
-  (:action go
-    :parameters (?from - place ?to - place)
-    :precondition (and (at ?from) (not (= ?from ?to)))
-    :effect (and (at ?to) (not (at ?from))))
-  (:action shut
-    :parameters (?r - room)
-    :precondition (and (at dock) (open ?r))
-    :effect (not (open ?r))))
-"""
-PROBLEM = """\
-(define (problem hall-1) (:domain hall)
-  (:objects r1 r2 - room)
-  (:init (at dock) (open r1))
-  (:goal (and (at r2) (not (open r1)))))
-"""
+from tests.support.spec_examples import HALL_DOMAIN, HALL_PROBLEM
 
 
-def pair(tmp_path, domain=DOMAIN, problem=PROBLEM):
+def pair(tmp_path, domain=HALL_DOMAIN, problem=HALL_PROBLEM):
     d, p = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
     d.write_text(domain)
     p.write_text(problem)
     return str(d), str(p)
 
 
-def error_of(tmp_path, domain=DOMAIN, problem=PROBLEM) -> InputError:
+def error_of(tmp_path, domain=HALL_DOMAIN, problem=HALL_PROBLEM) -> InputError:
     with pytest.raises(InputError) as caught:
         load_domain(pair(tmp_path, domain, problem))
     return caught.value
@@ -62,7 +41,7 @@ def test_strips_with_typing_negation_equality_and_constants(tmp_path):
 
 
 def test_node_ids_from_pddl_names(tmp_path):
-    spec = load_domain(pair(tmp_path, DOMAIN.replace("shut", "shut-door")))
+    spec = load_domain(pair(tmp_path, HALL_DOMAIN.replace("shut", "shut-door")))
     assert spec.skill("shut-door").node_id == "ShutDoor"
 
 
@@ -78,19 +57,19 @@ def test_shipped_pddl_pairs_load(paths):
     (":disjunctive-preconditions", "disjunctive preconditions"), (":adl", "ADL"),
     (":universal-preconditions", "universal quantifiers"), (":action-costs", "action costs")])
 def test_unsupported_requirements_are_refused_by_name(tmp_path, requirement, name):
-    domain = DOMAIN.replace(":equality)", f":equality\n    {requirement})")
+    domain = HALL_DOMAIN.replace(":equality)", f":equality\n    {requirement})")
     error = error_of(tmp_path, domain)
     assert error.line == 3 and error.file.endswith("domain.pddl")
     assert name in error.message and "not supported" in error.message
 
 
 def test_unknown_requirement(tmp_path):
-    error = error_of(tmp_path, DOMAIN.replace(":equality", ":equality :telepathy"))
+    error = error_of(tmp_path, HALL_DOMAIN.replace(":equality", ":equality :telepathy"))
     assert error.line == 2 and "unknown PDDL requirement ':telepathy'" in error.message
 
 
 def test_undeclared_conditional_effect_is_refused_at_its_line(tmp_path):
-    domain = DOMAIN.replace("    :effect (not (open ?r))))",
+    domain = HALL_DOMAIN.replace("    :effect (not (open ?r))))",
                             "    :effect (when (at dock) (not (open ?r)))))")
     error = error_of(tmp_path, domain)
     assert "conditional effects are not supported" in error.message
@@ -98,42 +77,43 @@ def test_undeclared_conditional_effect_is_refused_at_its_line(tmp_path):
 
 
 def test_undeclared_disjunction_is_refused(tmp_path):
-    domain = DOMAIN.replace("(and (at dock) (open ?r))", "(or (at dock) (open ?r))")
+    domain = HALL_DOMAIN.replace("(and (at dock) (open ?r))", "(or (at dock) (open ?r))")
     error = error_of(tmp_path, domain)
     assert "disjunctive preconditions" in error.message and error.line == 12
 
 
 def test_numeric_fluents_are_refused(tmp_path):
-    domain = DOMAIN.replace("  (:action go", "  (:functions (fuel))\n  (:action go")
+    domain = HALL_DOMAIN.replace("  (:action go", "  (:functions (fuel))\n  (:action go")
     assert "numeric fluents" in error_of(tmp_path, domain).message
 
 
 def test_syntax_error_in_domain_has_file_and_line(tmp_path):
-    error = error_of(tmp_path, DOMAIN.replace("(open ?r - room))", "(open ?r - room)"))
+    error = error_of(tmp_path, HALL_DOMAIN.replace("(open ?r - room))", "(open ?r - room)"))
     assert error.file.endswith("domain.pddl") and error.line == 5
     assert "PDDL syntax error: section ':predicates' is not closed" in error.message
 
 
 def test_syntax_error_inside_a_section_has_its_line(tmp_path):
-    error = error_of(tmp_path, DOMAIN.replace(":parameters (?r - room)", ":parameters (?r - )"))
+    broken = HALL_DOMAIN.replace(":parameters (?r - room)", ":parameters (?r - )")
+    error = error_of(tmp_path, broken)
     assert error.file.endswith("domain.pddl") and error.line == 11
     assert "PDDL syntax error" in error.message
 
 
 def test_syntax_error_in_problem_has_file_and_line(tmp_path):
-    error = error_of(tmp_path, problem=PROBLEM.replace("(:init (at dock)", "(:init (at dock"))
+    error = error_of(tmp_path, problem=HALL_PROBLEM.replace("(:init (at dock)", "(:init (at dock"))
     assert error.file.endswith("problem.pddl") and error.line == 3
     assert "':init' is not closed" in error.message
 
 
 def test_undefined_type_has_a_line(tmp_path):
-    error = error_of(tmp_path, DOMAIN.replace("(open ?r - room)", "(open ?r - rooom)"))
+    error = error_of(tmp_path, HALL_DOMAIN.replace("(open ?r - room)", "(open ?r - rooom)"))
     assert error.file.endswith("domain.pddl") and error.line == 5
     assert "rooom" in error.message
 
 
 def test_problem_for_another_domain(tmp_path):
-    error = error_of(tmp_path, problem=PROBLEM.replace("(:domain hall)", "(:domain hull)"))
+    error = error_of(tmp_path, problem=HALL_PROBLEM.replace("(:domain hall)", "(:domain hull)"))
     assert error.line == 1 and "'hull'" in error.message
 
 
@@ -145,7 +125,7 @@ def test_a_pddl_domain_alone_is_refused(tmp_path):
 
 
 def test_parameter_shadowing_a_constant_is_refused(tmp_path):
-    domain = DOMAIN.replace("(?r - room)", "(?dock - room)").replace(
+    domain = HALL_DOMAIN.replace("(?r - room)", "(?dock - room)").replace(
         "(open ?r))\n    :effect (not (open ?r))", "(open ?dock))\n    :effect (not (open ?dock))")
     error = error_of(tmp_path, domain)
     assert "parameter and a constant both named 'dock'" in error.message and error.line == 10

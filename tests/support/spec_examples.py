@@ -203,3 +203,28 @@ disturbances:
     preconditions: [door_open]
     effects: [not door_open]
 """
+
+
+# A small typed PDDL pair with constants, equality and a negative goal (the PDDL reader's
+# and exporter's tests)
+HALL_DOMAIN = """\
+(define (domain hall)
+  (:requirements :strips :typing :negative-preconditions :equality)
+  (:types place - object room - place)
+  (:constants dock - place)
+  (:predicates (at ?p - place) (open ?r - room))
+  (:action go
+    :parameters (?from - place ?to - place)
+    :precondition (and (at ?from) (not (= ?from ?to)))
+    :effect (and (at ?to) (not (at ?from))))
+  (:action shut
+    :parameters (?r - room)
+    :precondition (and (at dock) (open ?r))
+    :effect (not (open ?r))))
+"""
+HALL_PROBLEM = """\
+(define (problem hall-1) (:domain hall)
+  (:objects r1 r2 - room)
+  (:init (at dock) (open r1))
+  (:goal (and (at r2) (not (open r1)))))
+"""
