@@ -29,12 +29,12 @@ from pathlib import Path
 from btsynth.domain.load import load_domain
 from btsynth.domain.tasks import select_task
 from btsynth.errors import BtsynthError
-from btsynth.sim.montecarlo import Probabilities, make_engine, run_once
 from btsynth.synth.backchain.analysis import WorldAnalysis
 from btsynth.synth.backchain.expander import synthesize
 from btsynth.task.ground import GroundTask, ground, retarget
 from btsynth.task.regime import Regime
 from tests.support.optimal import optimal_cost
+from tests.support.runs import nominal_run
 
 REPO = Path(__file__).resolve().parent.parent
 NOMINAL = Regime("init", "none", "none")
@@ -55,21 +55,8 @@ class Row:
 def nominal_cost(tree, task: GroundTask) -> float | None:
     """Cost of the skills our engine runs from the initial state in good weather; None when
     the run does not end in SUCCESS with the goal holding."""
-    import random
-
-    engine = make_engine("ours", tree, task, NOMINAL)
-    result = run_once(engine, task, NOMINAL, random.Random(0), Probabilities(), 10_000, 0,
-                      task.initial, trace=True)
-    if result.outcome != "success":
-        return None
-    costs = {skill.name: skill.cost for skill in task.skills}
-    total = 0.0
-    for record in result.trace:
-        for event in record.events:
-            label, _, outcome = event.rpartition(": ")
-            if outcome == "success":
-                total += costs[label]
-    return total
+    outcome, cost = nominal_run("ours", tree, task)
+    return cost if outcome == "success" else None
 
 
 def _task_range(text: str, count: int) -> range:
