@@ -74,7 +74,12 @@ def _task_and_tree(paths, tree_path):
     return task, tree
 
 
-@pytest.mark.parametrize("case", range(len(CASES)), ids=IDS)
+# the largest cases run only under -m slow (test_catalogue_agrees_under_every_regime)
+HEAVY = {"blocksworld/two_towers-backchain", "warehouse-warehouse.planner"}
+LIGHT = [pytest.param(i, id=IDS[i]) for i in range(len(CASES)) if IDS[i] not in HEAVY]
+
+
+@pytest.mark.parametrize("case", LIGHT)
 def test_catalogue_agrees(case):
     """The default run: each case under two of the regimes, in turn."""
     task, tree = _task_and_tree(*CASES[case])
