@@ -11,13 +11,14 @@ from btsynth.bt.nodes import Category, Node, control
 from btsynth.bt.xml import read_xml
 from btsynth.domain.load import load_domain
 from btsynth.domain.model import Atom, Literal, ObjectDecl, Predicate, Skill, Spec
-from btsynth.sim.montecarlo import make_engine, replay
+from btsynth.sim.montecarlo import make_engine
 from btsynth.task.ground import GroundSkill, GroundTask, ground
 from btsynth.task.regime import Regime
 from btsynth.verify.symbolic.engine import verify_symbolic
-from btsynth.verify.verifier import DEAD_END, FALSE_SUCCESS, start_worlds
+from btsynth.verify.verifier import DEAD_END, FALSE_SUCCESS
 from btsynth_cli.main import main
 from tests.support.catalogue import REPO, TREES_DIR, spec_path
+from tests.support.replays import replay_violation
 
 CASES = [("two_rooms", "two_rooms_sequence", Regime("init", "none", "declared")),
          ("two_rooms", "two_rooms_sequence", Regime("all", "declared", "declared")),
@@ -26,10 +27,6 @@ CASES = [("two_rooms", "two_rooms_sequence", Regime("init", "none", "declared"))
          ("conflict", "conflict_ppa", Regime("all", "none", "none")),
          ("conflict", "conflict_rldc", Regime("all", "any", "none"))]
 
-
-def _world(task, atoms: tuple[str, ...]) -> int:
-    names = {str(a): i for i, a in enumerate(task.atoms)}
-    return sum(1 << names[a] for a in atoms)
 
 
 @pytest.mark.parametrize("spec_name, tree_name, regime", CASES)
@@ -43,20 +40,8 @@ def test_counterexamples_replay_to_the_same_violation(spec_name, tree_name, regi
         pytest.skip("this tree converges under this regime")
     engine = make_engine(engine_name, tree, task, regime)
     for violation in result.violations:
-        steps = violation.counterexample
-        start = _world(task, steps[0].world)
-        assert start in start_worlds(task, regime)
-        replayed = replay(engine, task, start, steps)
-        for step, done in zip(steps, replayed, strict=True):
-            assert _world(task, step.world) == done.world_before
-            assert _world(task, step.world_after) == done.world_after
-            assert step.status == done.status
-        final = replayed[-1]
-        if violation.kind == DEAD_END:
-            assert final.status == "FAILURE"
-        elif violation.kind == FALSE_SUCCESS:
-            assert final.status == "SUCCESS" and not task.goal_holds(final.world_after)
-        else:  # livelock: the run never reaches goal-SUCCESS
+        final = replay_violation(engine, task, regime, violation)[-1]
+        if violation.kind not in (DEAD_END, FALSE_SUCCESS):  # livelock: never goal-SUCCESS
             assert not (final.status == "SUCCESS" and task.goal_holds(final.world_after))
 
 

@@ -9,7 +9,7 @@ import pytest
 from btsynth.bt.xml import read_xml
 from btsynth.domain.load import load_domain
 from btsynth.errors import LimitReached
-from btsynth.sim.montecarlo import OurEngine, Probabilities, replay, run_once
+from btsynth.sim.montecarlo import OurEngine, Probabilities, run_once
 from btsynth.task.ground import ground
 from btsynth.task.regime import Regime, regime_for
 from btsynth.verify.verifier import (
@@ -22,6 +22,7 @@ from btsynth.verify.verifier import (
     verify,
 )
 from tests.support.catalogue import TREES_DIR, spec_path
+from tests.support.replays import replay_violation
 
 TREES = TREES_DIR
 
@@ -155,26 +156,10 @@ def test_counterexamples_replay_step_by_step(spec_name, tree_name, regime, engin
     assert result.violations
     engine = make_engine(engine_name, tree, task, regime)
     for violation in result.violations:
-        steps = violation.counterexample
-        start = _world(task, steps[0].world)
-        assert start in start_worlds(task, regime)
-        replayed = replay(engine, task, start, steps)
-        for step, done in zip(steps, replayed, strict=True):
-            assert _world(task, step.world) == done.world_before
-            assert _world(task, step.world_after) == done.world_after
-            assert step.status == done.status
-        final = replayed[-1]
-        if violation.kind == DEAD_END:
-            assert final.status == "FAILURE"
-        elif violation.kind == FALSE_SUCCESS:
-            assert final.status == "SUCCESS" and not task.goal_holds(final.world_after)
-        else:
+        replayed = replay_violation(engine, task, regime, violation)
+        if violation.kind not in (DEAD_END, FALSE_SUCCESS):  # livelock: the root keeps running
             assert all(d.status in ("RUNNING", "") for d in replayed)
 
-
-def _world(task, atoms: tuple[str, ...]) -> int:
-    names = {str(a): i for i, a in enumerate(task.atoms)}
-    return sum(1 << names[a] for a in atoms)
 
 
 # ------------------------------------------------------------------ region of attraction
