@@ -11,7 +11,7 @@ from btsynth.domain.load import load_domain
 from btsynth.domain.pddl_export import export_pddl, pddl_texts
 from btsynth.domain.yaml_tree import MAX_NODES
 from btsynth.errors import InputError
-from tests.support.spec_examples import HALL_DOMAIN, HALL_PROBLEM
+from tests.support.spec_examples import HALL_DOMAIN, HALL_PROBLEM, NO_EFFECT
 
 
 def error_of(tmp_path, domain: str = HALL_DOMAIN, problem: str = HALL_PROBLEM) -> InputError:
@@ -128,18 +128,6 @@ def test_a_broken_domain_is_reported_before_a_problem_for_another_domain(tmp_pat
     assert "PDDL syntax error" in error.message
 
 
-NO_EFFECT = """\
-domain: waiting
-predicates:
-  done: {}
-skills:
-  wait:
-    effects: []
-  finish:
-    effects: [done]
-initial: []
-goal: [done]
-"""
 
 
 def test_a_skill_without_effects_exports_a_valid_pddl_action(tmp_path):

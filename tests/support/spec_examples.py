@@ -228,3 +228,18 @@ HALL_PROBLEM = """\
   (:init (at dock) (open r1))
   (:goal (and (at r2) (not (open r1)))))
 """
+
+
+# A skill without effects (the PDDL export writes `:effect (and)`, planning leaves it out)
+NO_EFFECT = """\
+domain: waiting
+predicates:
+  done: {}
+skills:
+  wait:
+    effects: []
+  finish:
+    effects: [done]
+initial: []
+goal: [done]
+"""

@@ -12,6 +12,7 @@ from btsynth.task.ground import ground
 from btsynth.verify.verifier import verify
 from btsynth_cli.main import main
 from tests.support.catalogue import DOMAINS_DIR
+from tests.support.spec_examples import NO_EFFECT
 
 NEVER_DRAINS = (DOMAINS_DIR / "pick_place.yaml").read_text().replace(
     "  - name: battery_drains\n    preconditions: [battery_ok]\n    effects: [not battery_ok]\n",
@@ -52,18 +53,6 @@ def test_generate_notes_the_contingency_on_stderr(tmp_path, capsys):
     assert "note: contingency 'recharge' never triggers" in capsys.readouterr().err
 
 
-NO_EFFECT = """\
-domain: waiting
-predicates:
-  done: {}
-skills:
-  wait:
-    effects: []
-  finish:
-    effects: [done]
-initial: []
-goal: [done]
-"""
 
 
 def test_the_planner_method_accepts_a_skill_without_effects(tmp_path):
