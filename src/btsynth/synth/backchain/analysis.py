@@ -4,6 +4,12 @@ and kept for every goal of the same world (the tasks of a domain's task list).
 A world is the ground task without its goal: atoms, skills, disturbances, initial state.
 `WorldAnalysis(task)` answers, each computed at most once:
 - `mutexes`: h2 pairs over every way the world changes (they do not depend on the goal);
+  only computed when a synthesis needs them (a search over every skill, a complete
+  regression, atom-level chaining, contingencies), which a goal whose relevant skills reach
+  it does not;
+- `chain_mutexes(skills)`: h2 pairs over the success outcomes of some skills (the ones
+  relevant to a goal), remembered per set of skills: what a chain search over those skills
+  prunes with, computed in time proportional to them;
 - `achievers_of(index, positive)`: the skills that make one literal true, and `deleters`;
 - `costs_from(state)`: h_add of every atom from a state, and `supports_from(state)`: each
   atom's relaxed plan (for the FF estimate `relaxed_plan_cost`), both remembered per state.
@@ -15,10 +21,18 @@ is computed by that call alone; `synthesize(task, analysis=...)` reuses the rest
 from __future__ import annotations
 
 import heapq
+from collections.abc import Callable
+from functools import partial
 
 from btsynth.synth.backchain.literals import bits
-from btsynth.synth.backchain.reachability import INF, Mutexes, mutexes
-from btsynth.task.ground import GroundTask
+from btsynth.synth.backchain.reachability import (
+    INF,
+    Mutexes,
+    mutexes,
+    skill_masks,
+    skill_mutexes,
+)
+from btsynth.task.ground import GroundTask, set_bits
 
 
 class WorldAnalysis:
@@ -27,12 +41,16 @@ class WorldAnalysis:
         self.disturbances, self.initial = task.disturbances, task.initial
         self._task = task
         self._mutexes: Mutexes | None = None
+        self._chain_mutexes: dict[frozenset[int], Mutexes] = {}
         self._adders: tuple[tuple[int, ...], ...] | None = None
         self._deleters: tuple[tuple[int, ...], ...] | None = None
         self._costs: dict[int, tuple[float, ...]] = {}
         self._supports: dict[int, tuple[frozenset[int] | None, ...]] = {}
+        self._plan_masks: dict[int, tuple[int | None, ...]] = {}
+        self._by_cost: tuple[tuple[float, int], ...] | None = None
         self._pre = tuple(bits(s.pre_pos) for s in task.skills)
         self._add = tuple(bits(s.add) for s in task.skills)
+        self.skill_masks = skill_masks(task)  # what the regression search reads per skill
 
     def serves(self, task: GroundTask) -> bool:
         """Whether `task` has this world (it may have another goal)."""
@@ -44,6 +62,14 @@ class WorldAnalysis:
         if self._mutexes is None:
             self._mutexes = mutexes(self._task)
         return self._mutexes
+
+    def chain_mutexes(self, skills: frozenset[int]) -> Mutexes:
+        """h2 pairs reachable from the initial state by the success outcomes of `skills`
+        (`reachability.skill_mutexes`), remembered per set of skills."""
+        found = self._chain_mutexes.get(skills)
+        if found is None:
+            found = self._chain_mutexes[skills] = skill_mutexes(self._task, skills)
+        return found
 
     def _index(self) -> None:
         n = len(self.atoms)
@@ -93,6 +119,53 @@ class WorldAnalysis:
         if state not in self._supports:
             self._supports[state] = self._relaxed_plans(state)
         return self._supports[state]
+
+    def relaxed_plan_estimate(self, state: int) -> Callable[[int], float]:
+        """`relaxed_plan_cost(state, pos)` as a function of `pos`, fast: each atom's relaxed
+        plan as a bitmask of skills, and, when every skill cost is a whole number (sums of
+        them are exact in floating point), the union's cost counted per cost value."""
+        if state not in self._plan_masks:
+            self._plan_masks[state] = tuple(
+                None if support is None else sum(1 << k for k in support)
+                for support in self.supports_from(state))
+        masks = self._plan_masks[state]
+        by_cost = self._skills_by_cost()
+        if by_cost is None:
+            return partial(self.relaxed_plan_cost, state)
+
+        known: dict[int, float] = {}  # many conditions of one search share their atoms
+
+        def estimate(pos: int) -> float:
+            found = known.get(pos)
+            if found is not None:
+                return found
+            used = 0
+            for i in set_bits(pos):
+                mask = masks[i]
+                if mask is None:
+                    known[pos] = INF
+                    return INF
+                used |= mask
+            total = 0.0
+            for cost, skills in by_cost:
+                total += cost * (used & skills).bit_count()
+            known[pos] = total
+            return total
+        return estimate
+
+    def _skills_by_cost(self) -> tuple[tuple[float, int], ...] | None:
+        """(cost, bitmask of the skills of that cost) per cost value, cheapest first; None
+        when some cost is not a whole number."""
+        if self._by_cost is None:
+            costs = [s.cost for s in self.skills]
+            if not all(float(c).is_integer() for c in costs):
+                self._by_cost = ()
+            else:
+                groups: dict[float, int] = {}
+                for k, c in enumerate(costs):
+                    groups[c] = groups.get(c, 0) | 1 << k
+                self._by_cost = tuple(sorted(groups.items()))
+        return self._by_cost or None
 
     def relaxed_plan_cost(self, state: int, pos: int) -> float:
         """The FF estimate of a conjunction from `state`: the cost of the union of its atoms'

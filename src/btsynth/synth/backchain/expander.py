@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 
@@ -322,24 +323,29 @@ def _regression_policy(steps: tuple[regression.Step, ...], goal: regression.Cond
     return decide
 
 
-def cheapest_chain(task: GroundTask, mutex: Mutexes, budget: Budget,
+def cheapest_chain(task: GroundTask, mutex: Callable[[], Mutexes], budget: Budget,
                    analysis: WorldAnalysis) -> regression.Regression | None:
     """The cheapest regression chain from the initial state (A*, FF estimate): first over the
-    skills relevant to the goal (`relevance.py`), then, when they do not reach the initial
-    state, over every skill. Its `covers_start` is False only when the goal is unreachable.
-    None when CHEAPEST_CHAIN_NODES search nodes do not suffice; the nodes spent count against
-    `budget`."""
+    skills relevant to the goal (`relevance.py`), pruned by the h2 pairs of those skills
+    alone, then, when they do not reach the initial state, over every skill, pruned by
+    `mutex()` (the world's, asked for only then). Which sound mutexes prune does not change
+    the chain found: a condition they reject holds in no state the chain's skills reach from
+    the initial state, and neither does any condition regressed from it, so it is never on a
+    chain, never subsumes one on a chain, and never gives one its cost. Its `covers_start` is
+    False only when the goal is unreachable. None when CHEAPEST_CHAIN_NODES search nodes do
+    not suffice; the nodes spent count against `budget`."""
     goal = regression.goal_condition(task)
     role = "with atom level" if len(task.skills) <= ATOM_LEVEL_SKILLS else "chain only"
     own = Budget(CHEAPEST_CHAIN_NODES[role], budget.timeout)
     try:
         relevant = relevant_skills(task, analysis)
         if len(relevant) < len(task.skills):
-            found = regression.search(task, goal, mutex, own, start=task.initial,
-                                      analysis=analysis, cheapest=True, skills=relevant)
+            found = regression.search(task, goal, analysis.chain_mutexes(relevant), own,
+                                      start=task.initial, analysis=analysis, cheapest=True,
+                                      skills=relevant)
             if found.covers_start:
                 return found
-        return regression.search(task, goal, mutex, own, start=task.initial,
+        return regression.search(task, goal, mutex(), own, start=task.initial,
                                  analysis=analysis, cheapest=True)
     except LimitReached:
         if own.spent <= own.max_nodes:
@@ -367,27 +373,28 @@ def nominal_cost(task: GroundTask, policy: Policy) -> float:
     return INF
 
 
-def _by_regression(task: GroundTask, regime: Regime, budget: Budget, mutex: Mutexes,
-                   recoveries: tuple[Recovery, ...], recoverable: _Recoverability,
-                   chain: regression.Regression | None, complete: bool
-                   ) -> tuple[tuple[regression.Step, ...], bool, bool]:
+def _by_regression(task: GroundTask, regime: Regime, budget: Budget,
+                   mutex: Callable[[], Mutexes], recoveries: tuple[Recovery, ...],
+                   recoverable: _Recoverability, chain: regression.Regression | None,
+                   complete: bool) -> tuple[tuple[regression.Step, ...], bool, bool]:
     """Regression steps: the cheapest chain from the initial state when it withstands the
     regime, else every step (complete). Returns the steps, whether they are complete, whether
-    they withstand the regime."""
+    they withstand the regime. `mutex()`: the world's h2 pairs, asked for only when the chain
+    does not do."""
     goal = regression.goal_condition(task)
     if chain is not None:
         policy = with_recoveries(recoveries, _regression_policy(chain.steps, goal))
         if explore(task, policy, regime, budget, recoverable) is None:
             return chain.steps, False, True
     elif not complete:  # no cheapest chain within its node limit: the weighted search's
-        found = regression.search(task, goal, mutex, budget, start=task.initial)
+        found = regression.search(task, goal, mutex(), budget, start=task.initial)
         if not found.covers_start:
             raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
                               f"{found.expanded} conditions without reaching the initial state")
         policy = with_recoveries(recoveries, _regression_policy(found.steps, goal))
         if explore(task, policy, regime, budget, recoverable) is None:
             return found.steps, False, True
-    full = regression.search(task, goal, mutex, budget)
+    full = regression.search(task, goal, mutex(), budget)
     if not goal.holds(task.initial) and regression.first_step(full.steps, task.initial) is None:
         raise NoTreeError(f"{UNREACHABLE}: regression from the goal exhausted "
                           f"{full.expanded} conditions without reaching the initial state")
@@ -397,7 +404,7 @@ def _by_regression(task: GroundTask, regime: Regime, budget: Budget, mutex: Mute
 
 # ---------------------------------------------------------------- entry point
 
-def _prove_reachable(task: GroundTask, mutex: Mutexes, analysis: WorldAnalysis) -> None:
+def _prove_relaxed_reachable(task: GroundTask, analysis: WorldAnalysis) -> None:
     if task.goal_impossible:
         raise NoTreeError(f"{UNREACHABLE}: the goal needs a static atom with the other value")
     costs = analysis.costs_from(task.initial)
@@ -406,10 +413,16 @@ def _prove_reachable(task: GroundTask, mutex: Mutexes, analysis: WorldAnalysis) 
         names = ", ".join(str(task.atoms[i]) for i in missing)
         raise NoTreeError(f"{UNREACHABLE}: no sequence of skills can make {names} true, "
                           "even ignoring delete effects")
+
+
+def _world_mutexes(task: GroundTask, analysis: WorldAnalysis) -> Mutexes:
+    """The world's h2 pairs, once the goal is proven not to need one of them."""
+    mutex = analysis.mutexes
     if not mutex.consistent(task.goal_pos, task.goal_neg):
         raise NoTreeError(f"{UNREACHABLE}: the goal literals are never true together "
                           "in any reachable state (an h2 mutex: two atoms that no "
                           "reachable state holds together)")
+    return mutex
 
 
 def _check_regime(failures: str, disturbances: str) -> None:
@@ -450,19 +463,21 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = MAX
     regime = Regime(failures=failures, disturbances=disturbances)  # what the tree withstands
     budget = Budget(max_nodes, timeout)
     world = analysis_for(task, analysis)
-    mutex = world.mutexes
-    _prove_reachable(task, mutex, world)
-    recoveries = plan_recoveries(task, mutex, budget)
+    _prove_relaxed_reachable(task, world)
+    mutex = partial(_world_mutexes, task, world)  # asked for by what needs it, not before
+    small = len(task.skills) <= ATOM_LEVEL_SKILLS
+    if small or complete or task.contingencies:
+        mutex()  # atom-level chaining, complete regression and recoveries prune with it
+    recoveries = plan_recoveries(task, mutex(), budget) if task.contingencies else ()
     recoverable = _Recoverability(task, budget, world)
     notes: list[tuple[str, str]] = []
     mission_node, how, robust = None, "", False
     chain: regression.Regression | None = None
     costs: tuple[tuple[str, str], ...] = ()
     if not complete:
-        small = len(task.skills) <= ATOM_LEVEL_SKILLS
         if small:
             try:
-                mission = chain_atoms(task, regime, budget, mutex, recoveries, recoverable,
+                mission = chain_atoms(task, regime, budget, mutex(), recoveries, recoverable,
                                       world)
                 policy = with_recoveries(recoveries, _ppa_policy(mission))
                 nominal = nominal_cost(task, policy)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from btsynth.errors import LimitReached
@@ -56,6 +57,15 @@ def world_transitions(task: GroundTask) -> tuple[Transition, ...]:
     out += [Transition(s.pre_pos, f.add, f.delete) for s in task.skills for f in s.failures]
     out += [Transition(d.pre_pos, d.add, d.delete) for d in task.disturbances]
     return tuple(out)
+
+
+SkillMasks = tuple[tuple[int, int, int, int, float, tuple[int, ...]], ...]
+
+
+def skill_masks(task: GroundTask) -> SkillMasks:
+    """Per skill: (add, delete, pre_pos, pre_neg, cost, positive precondition atoms)."""
+    return tuple((s.add, s.delete, s.pre_pos, s.pre_neg, s.cost, bits(s.pre_pos))
+                 for s in task.skills)
 
 
 def relaxed_costs(task: GroundTask, state: int) -> tuple[float, ...]:
@@ -103,45 +113,87 @@ class Mutexes:
 
 
 def mutexes(task: GroundTask, starts: tuple[int, ...] | None = None) -> Mutexes:
-    """h2 pairs reachable from the start states (default: the initial state)."""
+    """h2 pairs reachable from the start states (default: the initial state) over every way
+    the world can change."""
     starts = (task.initial,) if starts is None else starts
-    n = len(task.atoms)
+    return h2(len(task.atoms), world_transitions(task), starts)
+
+
+def skill_mutexes(task: GroundTask, skills: frozenset[int]) -> Mutexes:
+    """h2 pairs reachable from the initial state by the success outcomes of `skills` alone.
+
+    Sound for a search that only follows those skills from the initial state (a regression
+    chain over them): a state such a chain passes through is reachable this way. It has at
+    least the pairs of `mutexes(task)` (fewer transitions, same start), and costs time in
+    proportion to the skills, not the world."""
+    transitions = [Transition(s.pre_pos, s.add, s.delete)
+                   for k, s in enumerate(task.skills) if k in skills]
+    return h2(len(task.atoms), transitions, (task.initial,))
+
+
+def h2(atom_count: int, transitions: Sequence[Transition], starts: tuple[int, ...]) -> Mutexes:
+    """The least fixpoint of h2 reachability (Haslum & Geffner) over `transitions` from the
+    start states, by a worklist: a transition is evaluated again only when the partners of
+    one of its preconditions grew (or, without preconditions, when a new atom became
+    reachable). `partners` stays symmetric throughout, and every new pair is recorded once:
+    the work is proportional to the pairs found, not to passes over every transition.
+
+    A transition whose preconditions are pairwise reachable makes each added atom p reachable
+    together with the other added atoms and with every atom that may hold together with all
+    its preconditions and that it neither adds nor deletes (that survives it)."""
     reach = 0
-    partners = [0] * n
+    partners = [0] * atom_count
     for state in starts:
         reach |= state
         for p in bits(state):
             partners[p] |= state
-    transitions = [(t.pre, bits(t.pre), t.add, bits(t.add), t.delete)
-                   for t in world_transitions(task)]
-    changed = True
-    while changed:
-        changed = False
-        for pre, pre_bits, add, add_bits, delete in transitions:
-            if pre & ~reach:
-                continue
-            compatible = reach
-            applicable = True
-            for r in pre_bits:
-                if pre & ~partners[r]:
-                    applicable = False
-                    break
-                compatible &= partners[r]
-            if not applicable:
-                continue
-            survivors = compatible & ~add & ~delete
+    prepared = []
+    users: list[list[int]] = [[] for _ in range(atom_count)]
+    free: list[int] = []
+    for j, t in enumerate(transitions):
+        pre_bits = bits(t.pre)
+        prepared.append((t.pre, pre_bits, t.add, bits(t.add), t.add | t.delete))
+        for r in pre_bits:
+            users[r].append(j)
+        if not pre_bits:
+            free.append(j)
+    queued = [True] * len(prepared)
+    work = deque(range(len(prepared)))
+    while work:
+        j = work.popleft()
+        queued[j] = False
+        pre, pre_bits, add, add_bits, touched = prepared[j]
+        compatible = reach
+        for r in pre_bits:
+            known = partners[r]
+            if pre & ~known:
+                break  # two preconditions never hold together (yet)
+            compatible &= known
+        else:
+            survivors = compatible & ~touched
             together = add | survivors
+            has_every_add = reach
+            for p in add_bits:
+                has_every_add &= partners[p]
+            grown = []
             for p in add_bits:
                 if together & ~partners[p]:
                     partners[p] |= together
-                    changed = True
-            for q in bits(survivors):
-                if add & ~partners[q]:
-                    partners[q] |= add
-                    changed = True
+                    grown.append(p)
+            for q in bits(survivors & ~has_every_add):  # q gains some added atom
+                partners[q] |= add
+                grown.append(q)
             if add & ~reach:
                 reach |= add
-                changed = True
+                for k in free:
+                    if not queued[k]:
+                        queued[k] = True
+                        work.append(k)
+            for x in grown:
+                for k in users[x]:
+                    if not queued[k]:
+                        queued[k] = True
+                        work.append(k)
     return Mutexes(reach, tuple(partners))
 
 

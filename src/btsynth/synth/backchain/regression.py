@@ -24,7 +24,9 @@ intermediate step's SUCCESS into RUNNING: the root returns SUCCESS only when the
 from __future__ import annotations
 
 import heapq
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 
 from btsynth.bt.nodes import Node, control
 from btsynth.synth import idioms as build
@@ -43,6 +45,7 @@ from btsynth.synth.backchain.reachability import (
     Mutexes,
     conjunction_cost,
     relaxed_costs,
+    skill_masks,
 )
 from btsynth.task.ground import GroundTask
 
@@ -86,34 +89,29 @@ class Regression:
     exhausted: bool  # the whole regression space was searched
 
 
+_Index = tuple[tuple[int, ...], ...]
+_Key = tuple[int, int]  # a condition as (pos, neg) inside the search
+
+
 def regress(task: GroundTask, c: Condition, k: int) -> Condition | None:
     """c' = pre(a) ∪ (c minus eff(a)), or None when a is not relevant or not valid for c."""
-    skill = task.skills[k]
-    if not (skill.add & c.pos or skill.delete & c.neg):
+    s = task.skills[k]
+    found = _regressed(c.pos, c.neg, s.add, s.delete, s.pre_pos, s.pre_neg)
+    return None if found is None else Condition(*found)
+
+
+def _regressed(pos: int, neg: int, add: int, delete: int, pre_pos: int,
+               pre_neg: int) -> _Key | None:
+    """`regress` on masks."""
+    if not (add & pos or delete & neg):
         return None  # contributes nothing to c
-    if skill.delete & c.pos or skill.add & c.neg:
+    if delete & pos or add & neg:
         return None  # undoes part of c
-    pos = skill.pre_pos | (c.pos & ~skill.add)
-    neg = skill.pre_neg | (c.neg & ~skill.delete)
-    if pos & neg:
+    pos2 = pre_pos | (pos & ~add)
+    neg2 = pre_neg | (neg & ~delete)
+    if pos2 & neg2:
         return None
-    return Condition(pos, neg)
-
-
-def _still_consistent(mutex: Mutexes, c: Condition, c2: Condition,
-                      pre: tuple[int, ...]) -> bool:
-    """`mutex.consistent(c2.pos, c2.neg)` for c2 regressed from the consistent c: only pairs
-    with the atoms c2 gains (the skill's preconditions c lacked) can be mutex (h2 pairs are
-    symmetric)."""
-    if c2.pos & c2.neg or c2.pos & ~mutex.reachable:
-        return False
-    for p in pre:
-        if not c.pos >> p & 1 and c2.pos & ~mutex.partners[p]:
-            return False
-    return True
-
-
-_Index = tuple[tuple[int, ...], ...]
+    return pos2, neg2
 
 
 def _relevant_index(task: GroundTask) -> tuple[_Index, _Index]:
@@ -143,36 +141,53 @@ class _Within:
         return found
 
 
-def _literal_codes(c: Condition) -> list[int]:
-    """The condition's literals as sorted integer codes (2i: atom i true, 2i+1: false)."""
-    return sorted([2 * i for i in bits(c.pos)] + [2 * i + 1 for i in bits(c.neg)])
+def _literal_codes(pos: int, neg: int) -> list[int]:
+    """A condition's literals as sorted integer codes (2i: atom i true, 2i+1: false)."""
+    return sorted([2 * i for i in bits(pos)] + [2 * i + 1 for i in bits(neg)])
 
 
 class _Closed:
     """Expanded conditions, indexed by their two lowest literals for fast subsumption tests:
-    a condition d is within c only if d's two lowest literals are a pair of c's literals."""
+    a condition d is within c only if d's two lowest literals are a pair of c's literals.
+    `by_first[a][b]` holds the conditions whose lowest literals are a and b (b = -1: a alone)."""
 
     def __init__(self) -> None:
-        self.by_key: dict[tuple[int, int], list[Condition]] = {}
+        self.by_first: dict[int, dict[int, list[_Key]]] = {}
+        self.empty = False
 
-    def add(self, c: Condition) -> None:
-        codes = _literal_codes(c) + [-1, -1]
-        key = (codes[0], codes[1]) if codes[0] != -1 else (-1, -1)
-        self.by_key.setdefault(key, []).append(c)
+    def add(self, pos: int, neg: int) -> None:
+        codes = _literal_codes(pos, neg)
+        if not codes:
+            self.empty = True
+            return
+        second = codes[1] if len(codes) > 1 else -1
+        self.by_first.setdefault(codes[0], {}).setdefault(second, []).append((pos, neg))
 
-    def subsumes(self, c: Condition) -> bool:
-        if (-1, -1) in self.by_key:
+    def subsumes(self, pos: int, neg: int) -> bool:
+        """Whether an expanded condition is within (pos, neg)."""
+        if self.empty:
             return True
-        codes = _literal_codes(c)
+        by_first = self.by_first
+        codes = _literal_codes(pos, neg)
         for i, first in enumerate(codes):
-            for d in self.by_key.get((first, -1), ()):
-                if d.within(c):
-                    return True
-            for second in codes[i + 1:]:
-                for d in self.by_key.get((first, second), ()):
-                    if d.within(c):
+            seconds = by_first.get(first)
+            if seconds is None:
+                continue
+            for second in (-1, *codes[i + 1:]):
+                for d_pos, d_neg in seconds.get(second, ()):
+                    if not (d_pos & ~pos or d_neg & ~neg):
                         return True
         return False
+
+
+def _pairs_a_mutex(gained: int, pre: tuple[int, ...], pos: int,
+                   partners: tuple[int, ...]) -> bool:
+    """Whether one of the `gained` atoms (among the precondition atoms `pre`) is h2-mutex
+    with an atom of `pos`."""
+    for p in pre:
+        if gained >> p & 1 and pos & ~partners[p]:
+            return True
+    return False
 
 
 def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
@@ -181,7 +196,13 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
     """Regress from `goal`. With `start`: stop at the first condition the start satisfies and
     keep only the chain from it to the goal (`cheapest`: A*, see above). Without:
     expand everything (complete). `analysis` (of the task's world) saves recomputing the
-    skill index and the cost estimates; `skills` restricts the search to those skills."""
+    skill index and the cost estimates; `skills` restricts the search to those skills.
+
+    Each expansion regresses the condition through every skill that adds one of its positive
+    atoms or deletes one of its negative ones, in skill order (`regress`); a result
+    is kept when it is new, consistent (with `analysis`: only the pairs with the atoms it
+    gains are checked, the condition it came from being consistent), cheaper than any path to
+    it so far and, with a start, not proven unreachable from it."""
     adders: _Index | _Within
     deleters: _Index | _Within
     if analysis is not None:
@@ -190,46 +211,62 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
         adders, deleters = _relevant_index(task)
     if skills is not None:
         adders, deleters = _Within(adders, skills), _Within(deleters, skills)
-    costs: tuple[float, ...] | None = None
-    if start is not None:
+    estimate: Callable[[int], float] | None = None
+    if start is not None and cheapest:
+        estimate = (analysis or WorldAnalysis(task)).relaxed_plan_estimate(start)
+    elif start is not None:
         costs = analysis.costs_from(start) if analysis is not None \
             else relaxed_costs(task, start)
+        estimate = partial(conjunction_cost, costs)
     weight = 1.0 if cheapest else HEURISTIC_WEIGHT
-    ff = (analysis or WorldAnalysis(task)) if cheapest else None
+    if start is not None and not mutex.consistent(goal.pos, goal.neg):
+        return Regression(goal, (), False, 0, True)  # no state the skills reach holds it
+    effects = analysis.skill_masks if analysis is not None else skill_masks(task)
+    reachable, partners = mutex.reachable, mutex.partners
+    gains_only = analysis is not None
     closed = _Closed()
-    best_g: dict[Condition, float] = {goal: 0.0}
-    parent: dict[Condition, tuple[Condition, int]] = {}
-    order: list[Condition] = []
-    done: set[Condition] = set()
+    root: _Key = (goal.pos, goal.neg)
+    best_g: dict[_Key, float] = {root: 0.0}
+    parent: dict[_Key, tuple[_Key, int]] = {}
+    order: list[_Key] = []
+    done: set[_Key] = set()
     counter = 0
-    queue: list[tuple[float, float, int, Condition, float]] = [(0.0, 0.0, 0, goal, 0.0)]
+    queue: list[tuple[float, float, int, _Key, float]] = [(0.0, 0.0, 0, root, 0.0)]
     while queue:
         _, _, _, c, g = heapq.heappop(queue)
-        if g > best_g.get(c, INF) or closed.subsumes(c):
+        pos, neg = c
+        if g > best_g.get(c, INF) or closed.subsumes(pos, neg):
             continue
-        closed.add(c)
+        closed.add(pos, neg)
         done.add(c)
         order.append(c)
-        if start is not None and c.holds(start):
+        if start is not None and start & pos == pos and not start & neg:
             return _chain(goal, c, parent, best_g, len(order))
-        relevant = sorted(set(k for i in bits(c.pos) for k in adders[i])
-                          | set(k for i in bits(c.neg) for k in deleters[i]))
-        for k in relevant:
-            c2 = regress(task, c, k)
+        relevant: set[int] = set()
+        for i in bits(pos):
+            relevant.update(adders[i])
+        for i in bits(neg):
+            relevant.update(deleters[i])
+        for k in sorted(relevant):
+            add, delete, pre_pos, pre_neg, cost, pre = effects[k]
+            c2 = _regressed(pos, neg, add, delete, pre_pos, pre_neg)
             if c2 is None or c2 in done:
                 continue
-            if analysis is None:
-                if not mutex.consistent(c2.pos, c2.neg):
-                    continue
-            elif not _still_consistent(mutex, c, c2, analysis.preconditions(k)):
+            pos2, neg2 = c2
+            if pos2 & ~reachable:
                 continue
-            g2 = g + task.skills[k].cost
+            if gains_only:
+                gained = pre_pos & ~pos
+                if gained and _pairs_a_mutex(gained, pre, pos2, partners):
+                    continue
+            elif not mutex.consistent(pos2, neg2):
+                continue
+            g2 = g + cost
             if g2 >= best_g.get(c2, INF):
                 continue
             h = 0.0
-            if costs is not None and start is not None:
-                h = conjunction_cost(costs, c2.pos) if ff is None \
-                    else ff.relaxed_plan_cost(start, c2.pos)
+            if estimate is not None:
+                h = estimate(pos2)
                 if h == INF:
                     continue  # no state reachable from the start satisfies c2
             budget.spend()
@@ -240,18 +277,18 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
             heapq.heappush(queue, (g2 + weight * h, tie, counter, c2, g2))
     if start is not None:
         return Regression(goal, (), goal.holds(start), len(order), True)
-    steps = tuple(Step(c, parent[c][1], parent[c][0], best_g[c]) for c in order if c != goal)
+    steps = tuple(Step(Condition(*c), parent[c][1], Condition(*parent[c][0]), best_g[c])
+                  for c in order if c != root)
     return Regression(goal, steps, False, len(order), True)
 
 
-def _chain(goal: Condition, last: Condition,
-           parent: dict[Condition, tuple[Condition, int]], best_g: dict[Condition, float],
-           expanded: int) -> Regression:
+def _chain(goal: Condition, last: _Key, parent: dict[_Key, tuple[_Key, int]],
+           best_g: dict[_Key, float], expanded: int) -> Regression:
     steps: list[Step] = []
-    c = last
-    while c != goal:
+    c, root = last, (goal.pos, goal.neg)
+    while c != root:
         up, k = parent[c]
-        steps.append(Step(c, k, up, best_g[c]))
+        steps.append(Step(Condition(*c), k, Condition(*up), best_g[c]))
         c = up
     return Regression(goal, tuple(reversed(steps)), True, expanded, False)
 
