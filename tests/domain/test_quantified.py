@@ -12,6 +12,7 @@ from btsynth.domain.pddl_export import export_pddl
 from btsynth.domain.up_bridge import to_problem
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
+from tests.support.catalogue import HOUSEHOLD
 
 LIFTED = """\
 domain: rooms
@@ -85,6 +86,9 @@ def test_export_pddl_writes_forall_and_reads_it_back(tmp_path):
     (domain, problem), _ = export_pddl(spec, str(tmp_path / "pddl"))
     text = (tmp_path / "pddl" / "domain.pddl").read_text()
     assert "(forall (" in text and "(not (= ?from ?to))" in text
+    # PDDL puts forall effects under :conditional-effects
+    assert " (:requirements :strips :typing :negative-preconditions :equality" \
+        " :conditional-effects)\n" in text
     back = load_domain([domain, problem])
     assert [str(e) for e in back.skill("go").effects if not e.positive] == ["not at(x, _)"]
     assert ground_view(ground(back), False) == ground_view(ground(spec), False)
@@ -165,10 +169,32 @@ def test_pddl_forall_misuse_is_refused_with_its_line(tmp_path, effect, fragment)
     assert fragment in caught.value.message
 
 
-def test_pddl_forall_delete_reads_as_the_yaml_form(tmp_path):
+@pytest.mark.parametrize("requirements", [":equality", ":equality :conditional-effects"])
+def test_pddl_forall_delete_reads_as_the_yaml_form(tmp_path, requirements):
     domain, problem = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
-    domain.write_text(PDDL_DOMAIN.replace("EFFECT", "(forall (?y - room) (not (at ?x ?y)))"))
+    domain.write_text(PDDL_DOMAIN.replace("EFFECT", "(forall (?y - room) (not (at ?x ?y)))")
+                      .replace(":equality", requirements))
     problem.write_text(PDDL_PROBLEM)
     from_pddl = ground(load_domain([str(domain), str(problem)]))
     from_yaml = ground(spec_of(tmp_path, LIFTED))
     assert ground_view(from_pddl, False) == ground_view(from_yaml, False)
+
+
+def test_pddl_when_effect_is_refused_at_its_line_with_conditional_effects(tmp_path):
+    domain, problem = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    domain.write_text(PDDL_DOMAIN.replace("EFFECT", "(when (visited ?to) (not (visited ?from)))")
+                      .replace(":equality", ":equality :conditional-effects"))
+    problem.write_text(PDDL_PROBLEM)
+    with pytest.raises(InputError) as caught:
+        load_domain([str(domain), str(problem)])
+    assert (caught.value.file, caught.value.line) == (str(domain), 8), str(caught.value)
+    assert "conditional effects are not supported" in caught.value.message
+
+
+@pytest.mark.slow
+def test_household_round_trips_through_export_pddl(tmp_path):
+    spec = load_domain([str(HOUSEHOLD)])
+    (domain, problem), _ = export_pddl(spec, str(tmp_path / "pddl"))
+    assert ":conditional-effects" in (tmp_path / "pddl" / "domain.pddl").read_text()
+    back = ground(load_domain([domain, problem]))
+    assert ground_view(back, False) == ground_view(ground(spec), False)

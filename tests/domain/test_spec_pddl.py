@@ -52,8 +52,8 @@ def test_shipped_pddl_pairs_load(paths):
 
 
 @pytest.mark.parametrize("requirement,name", [
-    (":numeric-fluents", "numeric fluents"), (":conditional-effects", "conditional effects"),
-    (":durative-actions", "durative actions"), (":derived-predicates", "derived predicates"),
+    (":numeric-fluents", "numeric fluents"), (":durative-actions", "durative actions"),
+    (":derived-predicates", "derived predicates"),
     (":disjunctive-preconditions", "disjunctive preconditions"), (":adl", "ADL"),
     (":universal-preconditions", "universal quantifiers"), (":action-costs", "action costs")])
 def test_unsupported_requirements_are_refused_by_name(tmp_path, requirement, name):
@@ -74,6 +74,16 @@ def test_undeclared_conditional_effect_is_refused_at_its_line(tmp_path):
     error = error_of(tmp_path, domain)
     assert "conditional effects are not supported" in error.message
     assert error.line == 13
+
+
+def test_declared_conditional_effect_is_still_refused_at_its_line(tmp_path):
+    # `:conditional-effects` is accepted for forall deletes (tests/domain/test_quantified.py);
+    # a `when` is still a conditional effect btsynth does not model
+    domain = HALL_DOMAIN.replace(":equality)", ":equality :conditional-effects)").replace(
+        "    :effect (not (open ?r))))", "    :effect (when (at dock) (not (open ?r)))))")
+    error = error_of(tmp_path, domain)
+    assert error.file.endswith("domain.pddl") and error.line == 13
+    assert "conditional effects are not supported" in error.message
 
 
 def test_undeclared_disjunction_is_refused(tmp_path):

@@ -49,6 +49,8 @@ def pddl_texts(spec: Spec) -> PddlTexts:
         writer = PDDLWriter(to_problem(spec))
         domain_text, problem_text = writer.get_domain(), writer.get_problem()
     domain_text = _with_empty_effects(_sorted_constants(domain_text))
+    if "FORALL_EFFECTS" in writer.problem.kind.features:
+        domain_text = _with_requirement(domain_text, ":conditional-effects")
     header = re.search(r"\(domain (\S+)-domain\)", domain_text)
     if header is None:
         raise ToolError("unified-planning wrote a PDDL domain without the expected header")
@@ -84,6 +86,16 @@ def _renames(spec: Spec, writer: PDDLWriter) -> tuple[Rename, ...]:
     names += [("predicate", p.name, written(p.name)) for p in spec.predicates]
     names += [("action", s.name, written(s.name)) for s in spec.skills]
     return tuple(Rename(kind, old, new) for kind, old, new in names if old != new)
+
+
+def _with_requirement(domain_text: str, requirement: str) -> str:
+    """The domain with `requirement` at the end of its `:requirements` (once). PDDL puts a
+    `forall` effect under `:conditional-effects`, which the writer only declares for `when`
+    effects."""
+    found = re.search(r"\(:requirements([^)]*)\)", domain_text)
+    if found is None or requirement in found.group(1).split():
+        return domain_text
+    return domain_text[:found.end(1)] + f" {requirement}" + domain_text[found.end(1):]
 
 
 def _with_empty_effects(domain_text: str) -> str:

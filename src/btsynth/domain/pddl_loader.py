@@ -1,8 +1,10 @@
 """A PDDL domain file and problem file -> Spec, through unified-planning's PDDL reader.
 
-Supported: STRIPS with :typing, :negative-preconditions, :equality and constants. Every
-other requirement, and every other feature found in the parsed problem, is refused by name
-with its file and line; nothing is silently dropped.
+Supported: STRIPS with :typing, :negative-preconditions, :equality and constants, and
+:conditional-effects for the one kind of them btsynth models, a `forall` delete
+(`(forall (?y - t) (not (p ?x ?y)))`, which PDDL puts under that requirement); a `when`
+effect is refused at its line. Every other requirement, and every other feature found in the
+parsed problem, is refused by name with its file and line; nothing is silently dropped.
 """
 
 from __future__ import annotations
@@ -20,10 +22,11 @@ from btsynth.domain.source import line_of, read_text
 from btsynth.domain.up_bridge import from_problem, not_supported, planning_environment
 from btsynth.errors import InputError, excerpt
 
-SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")
+SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality",
+                          ":conditional-effects")
 REFUSED_REQUIREMENTS = {
     ":numeric-fluents": "numeric fluents", ":fluents": "numeric fluents",
-    ":object-fluents": "object fluents", ":conditional-effects": "conditional effects",
+    ":object-fluents": "object fluents",
     ":existential-preconditions": "existential quantifiers (exists)",
     ":universal-preconditions": "universal quantifiers (forall)",
     ":quantified-preconditions": "quantified preconditions (exists, forall)",
@@ -157,8 +160,9 @@ def _check_requirements(text: str, file: str) -> None:
             if requirement in REFUSED_REQUIREMENTS:
                 name = REFUSED_REQUIREMENTS[requirement]
                 raise InputError(f"{not_supported(f'{name} ({requirement})')}; btsynth reads"
-                                 f" STRIPS with {', '.join(SUPPORTED_REQUIREMENTS[1:])} and"
-                                 f" constants", file, line)
+                                 f" STRIPS with {', '.join(SUPPORTED_REQUIREMENTS[1:-1])} and"
+                                 f" constants, and {SUPPORTED_REQUIREMENTS[-1]} for forall"
+                                 " deletes", file, line)
             if requirement not in SUPPORTED_REQUIREMENTS:
                 raise InputError(f"unknown PDDL requirement '{requirement}'; expected some of"
                                  f" {', '.join(SUPPORTED_REQUIREMENTS)}", file, line)
