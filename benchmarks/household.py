@@ -5,9 +5,12 @@ planner.
                                    [--planner fast-downward-opt] [--planner-timeout S]
                                    [--no-planner] [--json FILE]
 
-The domain is loaded and grounded once; what backward chaining learns about its world (h2
-mutexes, relaxed costs from the initial state) is computed once too and reported as
-"preparation". Per task: in-process synthesis time (the goal's share only), tree nodes, the
+The domain is loaded and grounded once; what backward chaining learns about its world
+whatever the goal (relaxed costs and relaxed plans from the initial state) is computed once
+too and reported as "preparation". The world's h2 mutexes are computed only if some task
+needs them (each goal's chain search prunes with the h2 pairs of its own relevant skills,
+inside its synthesis time); the summary says whether any did, and what they cost when
+computed afterwards for reference. Per task: in-process synthesis time, tree nodes, the
 nominal cost (the skills the tree runs from the initial state when every skill succeeds,
 ticked by our engine), and the cost of an optimal plan from a unified-planning engine with an
 admissible heuristic (Fast Downward, A* with LM-cut: `fast-downward-opt`), with the skills'
@@ -86,13 +89,13 @@ def main(argv: list[str] | None = None) -> int:
     loaded = time.perf_counter() - began
     began = time.perf_counter()
     analysis = WorldAnalysis(world)
-    analysis.mutexes, analysis.costs_from(world.initial)  # noqa: B018 (computed once, here)
+    analysis.relaxed_plan_estimate(world.initial)  # relaxed costs and plans, once, here
     prepared = time.perf_counter() - began
     print(f"{spec.domain}: {len(spec.objects)} objects, {len(spec.skills)} lifted skills, "
           f"{len(world.skills)} ground skills, {len(world.atoms)} fluent atoms, "
           f"{len(spec.tasks)} tasks")
-    print(f"load and ground {loaded * 1000:.0f} ms; preparation (h2 mutexes, relaxed costs) "
-          f"{prepared * 1000:.0f} ms, once for every task")
+    print(f"load and ground {loaded * 1000:.0f} ms; preparation (relaxed costs and plans "
+          f"from the initial state) {prepared * 1000:.0f} ms, once for every task")
     print(f"{'task':>4} {'ms':>9} {'nodes':>6} {'nominal':>8} {'optimal':>8}  goal")
     rows = []
     for number in _task_range(args.tasks, len(spec.tasks)):
@@ -114,6 +117,11 @@ def main(argv: list[str] | None = None) -> int:
         rows.append(row)
         print(_line(row), flush=True)
     _summary(rows, args.no_planner)
+    needed = "some task needed them" if analysis.knows_mutexes else "no task needed them"
+    began = time.perf_counter()
+    WorldAnalysis(world).mutexes  # noqa: B018 (timed for reference)
+    print(f"world h2 mutexes: {needed}; computing them takes "
+          f"{(time.perf_counter() - began) * 1000:.0f} ms")
     if args.json is not None:
         args.json.write_text(json.dumps([asdict(r) for r in rows], indent=2) + "\n",
                              encoding="utf-8")

@@ -8,8 +8,11 @@ import pytest
 
 from btsynth.domain.load import load_domain
 from btsynth.domain.tasks import select_task
+from btsynth.synth.backchain import regression
 from btsynth.synth.backchain.analysis import WorldAnalysis
 from btsynth.synth.backchain.expander import synthesize
+from btsynth.synth.backchain.reachability import Budget
+from btsynth.synth.backchain.relevance import relevant_skills
 from btsynth.task.ground import ground, retarget
 from btsynth.task.regime import Regime
 from btsynth.verify.verifier import verify
@@ -52,6 +55,30 @@ def test_a_retargeted_world_keeps_what_was_learnt(household):
     spec, world, analysis = household
     task = retarget(world, select_task(spec, 2))
     assert analysis.serves(task) and analysis.serves(world)
+
+
+def test_a_goal_its_relevant_skills_reach_never_needs_the_worlds_mutexes(household):
+    spec, world, _ = household
+    fresh = WorldAnalysis(world)
+    for number in SAMPLE:
+        synthesize(retarget(world, select_task(spec, number)), analysis=fresh)
+    assert not fresh.knows_mutexes
+
+
+@pytest.mark.parametrize("number", SAMPLE[1:])
+def test_relevant_skills_mutexes_find_the_chain_the_worlds_find(household, number):
+    # sound mutexes only prune conditions that are on no chain from the initial state: the
+    # relevant skills' own h2 pairs give the same chain as the world's
+    spec, world, analysis = household
+    task = retarget(world, select_task(spec, number))
+    relevant = relevant_skills(task, analysis)
+    goal = regression.goal_condition(task)
+
+    def chain(mutex):
+        return regression.search(task, goal, mutex, Budget(50_000, None), start=task.initial,
+                                 analysis=analysis, cheapest=True, skills=relevant)
+    own = chain(analysis.chain_mutexes(relevant))
+    assert own.covers_start and own == chain(analysis.mutexes)
 
 
 @pytest.mark.parametrize("number", SAMPLE)

@@ -58,6 +58,11 @@ class WorldAnalysis:
             task.disturbances is self.disturbances and task.initial == self.initial
 
     @property
+    def knows_mutexes(self) -> bool:
+        """Whether the world's h2 pairs have been computed (some synthesis needed them)."""
+        return self._mutexes is not None
+
+    @property
     def mutexes(self) -> Mutexes:
         if self._mutexes is None:
             self._mutexes = mutexes(self._task)
