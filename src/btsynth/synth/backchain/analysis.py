@@ -51,6 +51,7 @@ class WorldAnalysis:
         self._pre = tuple(bits(s.pre_pos) for s in task.skills)
         self._add = tuple(bits(s.add) for s in task.skills)
         self.skill_masks = skill_masks(task)  # what the regression search reads per skill
+        self.skill_objects = tuple(frozenset(s.args) for s in task.skills)
 
     def serves(self, task: GroundTask) -> bool:
         """Whether `task` has this world (it may have another goal)."""

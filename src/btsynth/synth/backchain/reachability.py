@@ -59,13 +59,12 @@ def world_transitions(task: GroundTask) -> tuple[Transition, ...]:
     return tuple(out)
 
 
-SkillMasks = tuple[tuple[int, int, int, int, float, tuple[int, ...]], ...]
+SkillMasks = tuple[tuple[int, int, int, int, float], ...]
 
 
 def skill_masks(task: GroundTask) -> SkillMasks:
-    """Per skill: (add, delete, pre_pos, pre_neg, cost, positive precondition atoms)."""
-    return tuple((s.add, s.delete, s.pre_pos, s.pre_neg, s.cost, bits(s.pre_pos))
-                 for s in task.skills)
+    """Per skill: (add, delete, pre_pos, pre_neg, cost)."""
+    return tuple((s.add, s.delete, s.pre_pos, s.pre_neg, s.cost) for s in task.skills)
 
 
 def relaxed_costs(task: GroundTask, state: int) -> tuple[float, ...]:
@@ -126,8 +125,8 @@ def skill_mutexes(task: GroundTask, skills: frozenset[int]) -> Mutexes:
     chain over them): a state such a chain passes through is reachable this way. It has at
     least the pairs of `mutexes(task)` (fewer transitions, same start), and costs time in
     proportion to the skills, not the world."""
-    transitions = [Transition(s.pre_pos, s.add, s.delete)
-                   for k, s in enumerate(task.skills) if k in skills]
+    transitions = [Transition(task.skills[k].pre_pos, task.skills[k].add, task.skills[k].delete)
+                   for k in sorted(skills)]
     return h2(len(task.atoms), transitions, (task.initial,))
 
 

@@ -155,20 +155,20 @@ class _Closed:
         self.by_first: dict[int, dict[int, list[_Key]]] = {}
         self.empty = False
 
-    def add(self, pos: int, neg: int) -> None:
-        codes = _literal_codes(pos, neg)
+    def add(self, pos: int, neg: int, codes: list[int]) -> None:
+        """Remember (pos, neg), whose `_literal_codes` are `codes`."""
         if not codes:
             self.empty = True
             return
         second = codes[1] if len(codes) > 1 else -1
         self.by_first.setdefault(codes[0], {}).setdefault(second, []).append((pos, neg))
 
-    def subsumes(self, pos: int, neg: int) -> bool:
-        """Whether an expanded condition is within (pos, neg)."""
+    def subsumes(self, pos: int, neg: int, codes: list[int]) -> bool:
+        """Whether an expanded condition is within (pos, neg), whose `_literal_codes` are
+        `codes`."""
         if self.empty:
             return True
         by_first = self.by_first
-        codes = _literal_codes(pos, neg)
         for i, first in enumerate(codes):
             seconds = by_first.get(first)
             if seconds is None:
@@ -180,14 +180,12 @@ class _Closed:
         return False
 
 
-def _pairs_a_mutex(gained: int, pre: tuple[int, ...], pos: int,
-                   partners: tuple[int, ...]) -> bool:
-    """Whether one of the `gained` atoms (among the precondition atoms `pre`) is h2-mutex
-    with an atom of `pos`."""
-    for p in pre:
-        if gained >> p & 1 and pos & ~partners[p]:
-            return True
-    return False
+def _partners_of_all(atoms: int, partners: tuple[int, ...]) -> int:
+    """The atoms that may hold together with each of `atoms` (h2)."""
+    found = -1
+    for p in bits(atoms):
+        found &= partners[p]
+    return found
 
 
 def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
@@ -201,7 +199,8 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
     Each expansion regresses the condition through every skill that adds one of its positive
     atoms or deletes one of its negative ones, in skill order (`regress`); a result
     is kept when it is new, consistent (with `analysis`: only the pairs with the atoms it
-    gains are checked, the condition it came from being consistent), cheaper than any path to
+    gains are checked, the condition it came from being consistent; what may hold with all
+    the atoms gained is remembered per set of atoms), cheaper than any path to
     it so far and, with a start, not proven unreachable from it."""
     adders: _Index | _Within
     deleters: _Index | _Within
@@ -224,6 +223,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
     effects = analysis.skill_masks if analysis is not None else skill_masks(task)
     reachable, partners = mutex.reachable, mutex.partners
     gains_only = analysis is not None
+    with_all: dict[int, int] = {}  # atoms a skill gains -> what may hold with all of them
     closed = _Closed()
     root: _Key = (goal.pos, goal.neg)
     best_g: dict[_Key, float] = {root: 0.0}
@@ -235,9 +235,12 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
     while queue:
         _, _, _, c, g = heapq.heappop(queue)
         pos, neg = c
-        if g > best_g.get(c, INF) or closed.subsumes(pos, neg):
+        if g > best_g.get(c, INF):
             continue
-        closed.add(pos, neg)
+        codes = _literal_codes(pos, neg)
+        if closed.subsumes(pos, neg, codes):
+            continue
+        closed.add(pos, neg, codes)
         done.add(c)
         order.append(c)
         if start is not None and start & pos == pos and not start & neg:
@@ -248,7 +251,7 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
         for i in bits(neg):
             relevant.update(deleters[i])
         for k in sorted(relevant):
-            add, delete, pre_pos, pre_neg, cost, pre = effects[k]
+            add, delete, pre_pos, pre_neg, cost = effects[k]
             c2 = _regressed(pos, neg, add, delete, pre_pos, pre_neg)
             if c2 is None or c2 in done:
                 continue
@@ -257,8 +260,12 @@ def search(task: GroundTask, goal: Condition, mutex: Mutexes, budget: Budget, *,
                 continue
             if gains_only:
                 gained = pre_pos & ~pos
-                if gained and _pairs_a_mutex(gained, pre, pos2, partners):
-                    continue
+                if gained:
+                    compatible = with_all.get(gained)
+                    if compatible is None:
+                        compatible = with_all[gained] = _partners_of_all(gained, partners)
+                    if pos2 & ~compatible:
+                        continue
             elif not mutex.consistent(pos2, neg2):
                 continue
             g2 = g + cost

@@ -59,4 +59,4 @@ def relevant_skills(task: GroundTask, analysis: WorldAnalysis) -> frozenset[int]
         needed |= task.skills[k].pre_pos
     for k in relaxed_plan(task, analysis, needed | task.goal_pos):
         objects.update(task.skills[k].args)
-    return frozenset(k for k, skill in enumerate(task.skills) if set(skill.args) <= objects)
+    return frozenset(k for k, args in enumerate(analysis.skill_objects) if args <= objects)
