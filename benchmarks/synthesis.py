@@ -4,9 +4,10 @@
                                    [--timeout S] [--repeat R] [--json FILE]
 
 Columns: problem, how the tree was built (ppa / regression chain / complete regression),
-milliseconds (best of --repeat runs, grounding excluded), tree nodes, tree depth, whether the
-tree withstands the domain's declared failures and disturbances. Targets: pick_place < 50 ms,
-blocksworld with 8 blocks < 1 s.
+milliseconds of wall clock and of CPU time of this process (each the best of --repeat runs,
+grounding excluded; CPU time is steadier on a shared machine), tree nodes, tree depth,
+whether the tree withstands the domain's declared failures and disturbances. Targets:
+pick_place < 50 ms, blocksworld with 8 blocks < 1 s.
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ class Row:
     problem: str
     tree: str
     ms: float | None
+    cpu_ms: float | None
     nodes: int | None
     depth: int | None
     robust: str
@@ -46,17 +48,19 @@ class Row:
 def measure(name: str, paths: tuple[str, ...], timeout: float, repeat: int) -> Row:
     try:
         task = ground(load_domain(list(paths)))
-        best, result = None, None
+        best, best_cpu, result = None, None, None
         for _ in range(repeat):
-            began = time.perf_counter()
+            began, began_cpu = time.perf_counter(), time.process_time()
             result = synthesize(task, timeout=timeout)
-            elapsed = time.perf_counter() - began
+            elapsed, cpu = time.perf_counter() - began, time.process_time() - began_cpu
             best = elapsed if best is None else min(best, elapsed)
+            best_cpu = cpu if best_cpu is None else min(best_cpu, cpu)
     except BtsynthError as error:
-        return Row(name, type(error).__name__, None, None, None, "-", str(error)[:60])
+        return Row(name, type(error).__name__, None, None, None, None, "-", str(error)[:60])
     details = dict(result.details)
     return Row(name, SHORT.get(details["tree"], details["tree"]), round(best * 1000, 2),
-               int(details["nodes"]), int(details["depth"]), details["robust"])
+               round(best_cpu * 1000, 2), int(details["nodes"]), int(details["depth"]),
+               details["robust"])
 
 
 def family_rows(families: list[str], max_size: int | None, timeout: float,
@@ -79,9 +83,11 @@ def family_rows(families: list[str], max_size: int | None, timeout: float,
 
 def _line(row: Row) -> str:
     ms = f"{row.ms:10.2f}" if row.ms is not None else f"{'-':>10}"
+    cpu = f"{row.cpu_ms:10.2f}" if row.cpu_ms is not None else f"{'-':>10}"
     nodes = f"{row.nodes:7d}" if row.nodes is not None else f"{'-':>7}"
     depth = f"{row.depth:5d}" if row.depth is not None else f"{'-':>5}"
-    return f"{row.problem:28s} {row.tree:14s} {ms} {nodes} {depth}  {row.robust:6s} {row.note}"
+    return (f"{row.problem:28s} {row.tree:14s} {ms} {cpu} {nodes} {depth}  {row.robust:6s} "
+            f"{row.note}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -102,7 +108,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"synthesis: unknown family {', '.join(unknown)}; known: {', '.join(SIZES)}",
               file=sys.stderr)
         return 2
-    print(f"{'problem':28s} {'tree':14s} {'ms':>10} {'nodes':>7} {'depth':>5}  robust")
+    print(f"{'problem':28s} {'tree':14s} {'ms':>10} {'cpu ms':>10} {'nodes':>7} {'depth':>5}"
+          "  robust")
     rows = []
     for name, paths in shipped():
         row = measure(name, paths, args.timeout, args.repeat)
