@@ -35,18 +35,12 @@ def backchained(task):
         pytest.skip("no tree for this domain")
 
 
-@pytest.fixture(scope="module")
-def verdicts():
-    return {}
-
-
 @pytest.mark.parametrize("paths", ALL_DOMAINS, ids=domain_id)
-def test_verdict_agrees_with_btcpp_runs(paths, verdicts):
+def test_verdict_agrees_with_btcpp_runs(paths):
     task = load_task(paths)
     tree = backchained(task)
     regime = regime_for(task.spec)
     result = verify(task, tree, regime)
-    verdicts[domain_id(paths)] = result.verdict
     probabilities = Probabilities(0.2, 0.1)
     engine = make_engine("btcpp", tree, task, regime, probabilities)
     report = simulate(engine, task, regime, runs=RUNS, seed=11, probabilities=probabilities,
@@ -61,10 +55,10 @@ def test_verdict_agrees_with_btcpp_runs(paths, verdicts):
             assert not result.converges, run
 
 
-def test_some_shipped_tree_is_proved_to_converge(verdicts):
-    if not verdicts:
-        pytest.skip("run together with test_verdict_agrees_with_btcpp_runs")
-    assert "converges" in verdicts.values()
+def test_the_agreement_above_is_held_to_every_run_succeeding():
+    """Not vacuous: a shipped tree is proved to converge, so its runs must all succeed."""
+    task = load_task(ALL_DOMAINS[0])
+    assert verify(task, backchained(task), regime_for(task.spec)).converges
 
 
 @pytest.mark.parametrize("paths", ALL_DOMAINS, ids=domain_id)
