@@ -12,7 +12,8 @@ A world is the ground task without its goal: atoms, skills, disturbances, initia
   prunes with, computed in time proportional to them;
 - `achievers_of(index, positive)`: the skills that make one literal true, and `deleters`;
 - `costs_from(state)`: h_add of every atom from a state, and `supports_from(state)`: each
-  atom's relaxed plan (for the FF estimate `relaxed_plan_cost`), both remembered per state.
+  atom's relaxed plan (for the FF estimate `relaxed_plan_cost`, and its fast form
+  `relaxed_plan_estimate`), both remembered per state.
 
 Everything a synthesis call needs that depends on the goal (relevance, the search itself)
 is computed by that call alone; `synthesize(task, analysis=...)` reuses the rest.
