@@ -49,6 +49,7 @@ class Row:
     name: str
     goal: str
     ms: float | None
+    cpu_ms: float | None
     nodes: int | None
     nominal_cost: float | None
     optimal_cost: float | None
@@ -104,16 +105,18 @@ def main(argv: list[str] | None = None) -> int:
         goal = ", ".join(str(literal) for literal in task_spec.goal)
         name = spec.tasks[number - 1].name
         try:
-            began = time.perf_counter()
+            began, began_cpu = time.perf_counter(), time.process_time()
             result = synthesize(task, analysis=analysis, timeout=args.timeout)
             ms = (time.perf_counter() - began) * 1000
+            cpu_ms: float | None = (time.process_time() - began_cpu) * 1000
             nominal = nominal_cost(result.tree, task)
             nodes, note = int(dict(result.details)["nodes"]), ""
         except BtsynthError as error:
-            ms, nominal, nodes, note = None, None, None, f"{type(error).__name__}: {error}"[:80]
+            ms, cpu_ms, nominal, nodes = None, None, None, None
+            note = f"{type(error).__name__}: {error}"[:80]
         optimal = None if args.no_planner else \
             optimal_cost(task_spec, args.planner, args.planner_timeout)
-        row = Row(number, name, goal, ms, nodes, nominal, optimal, note)
+        row = Row(number, name, goal, ms, cpu_ms, nodes, nominal, optimal, note)
         rows.append(row)
         print(_line(row), flush=True)
     _summary(rows, args.no_planner)
@@ -140,12 +143,13 @@ def _line(row: Row) -> str:
 
 def _summary(rows: list[Row], no_planner: bool) -> None:
     solved = [r for r in rows if r.nominal_cost is not None]
-    times = [r.ms for r in rows if r.ms is not None]
     print(f"\nsolved {len(solved)}/{len(rows)} (the tree reaches the goal from the initial "
           "state)")
-    if times:
-        print(f"synthesis: median {statistics.median(times):.1f} ms, p95 "
-              f"{_percentile(times, 0.95):.1f} ms, max {max(times):.1f} ms")
+    for what, times in (("synthesis", [r.ms for r in rows if r.ms is not None]),
+                        ("synthesis CPU time", [r.cpu_ms for r in rows if r.cpu_ms is not None])):
+        if times:
+            print(f"{what}: median {statistics.median(times):.1f} ms, p95 "
+                  f"{_percentile(times, 0.95):.1f} ms, max {max(times):.1f} ms")
     nodes = [r.nodes for r in rows if r.nodes is not None]
     if nodes:
         print(f"tree nodes: median {statistics.median(nodes):.0f}, max {max(nodes)}")
