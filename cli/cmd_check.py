@@ -7,6 +7,7 @@ import sys
 
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, EXIT_OK
 from btsynth.progress import Step
+from btsynth_cli.commands import SUMMARY
 from btsynth_cli.progress import progress_display
 
 MANIFEST_HELP = """\
@@ -34,7 +35,7 @@ Words used in the output are explained in docs/glossary.md.
 def register(sub) -> None:
     p = sub.add_parser(
         "check",
-        help="regenerate every tree in DIR from its domain, diff it, verify it (for CI)",
+        help=SUMMARY["check"],
         description="Read DIR/manifest.yaml, regenerate each generated tree from its domain "
                     "and diff the XML byte for byte, then verify every tree listed (generated "
                     "or hand-written) under the regime its entry states (default: the "

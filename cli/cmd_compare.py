@@ -7,6 +7,7 @@ import sys
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth_cli.arguments import GLOSSARY, add_task_argument, with_task
+from btsynth_cli.commands import SUMMARY
 from btsynth_cli.progress import progress_display
 
 WIDTH = 100  # columns of the table unless --wide
@@ -15,7 +16,7 @@ WIDTH = 100  # columns of the table unless --wide
 def register(sub) -> None:
     p = sub.add_parser(
         "compare",
-        help="which tree should I ship? five trees side by side, and a recommendation",
+        help=SUMMARY["compare"],
         description="Synthesize five trees for one domain: backward chaining, the planner's "
                     "RLDC, the planner's RLDC made robust, backward chaining made robust from "
                     "every state, and the good-weather sequence. Verify each under four "

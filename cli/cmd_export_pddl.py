@@ -6,10 +6,11 @@ import sys
 
 from btsynth.errors import EXIT_OK
 from btsynth_cli.arguments import add_task_argument, with_task
+from btsynth_cli.commands import SUMMARY
 
 
 def register(sub) -> None:
-    p = sub.add_parser("export-pddl", help="write the spec as a PDDL domain and problem",
+    p = sub.add_parser("export-pddl", help=SUMMARY["export-pddl"],
                        description="Write the spec as DIR/domain.pddl and DIR/problem.pddl. "
                                    "PDDL names are case-insensitive and some words are "
                                    "reserved: every name written differently from the spec "

@@ -15,10 +15,11 @@ from btsynth_cli.arguments import (
     positive_int,
     with_task,
 )
+from btsynth_cli.commands import SUMMARY
 
 
 def register(sub) -> None:
-    p = sub.add_parser("generate", help="synthesize a behavior tree from a domain",
+    p = sub.add_parser("generate", help=SUMMARY["generate"],
                        description="Synthesize a BehaviorTree.CPP v4 tree by backward chaining "
                                    "or from a PDDL planner's plan.",
                        epilog=GLOSSARY)
@@ -99,7 +100,7 @@ def _seconds_left(timeout: float | None, started: float) -> float | None:
 
 
 def run(args) -> int:
-    from btsynth.bt.xml import write_xml
+    from btsynth.bt.xml_write import write_xml
     from btsynth.domain.load import load_domain
     from btsynth.io import STDIO, check_output, write_atomic
     from btsynth.synth.generate import Request, generate, notes, summary

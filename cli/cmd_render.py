@@ -8,10 +8,11 @@ from btsynth.bt.layout import AUTO, AUTO_ASPECT, AUTO_MAX_WIDTH, ORIENTATIONS
 from btsynth.bt.render import render
 from btsynth.bt.xml import read_xml
 from btsynth.errors import EXIT_OK
+from btsynth_cli.commands import SUMMARY
 
 
 def register(sub) -> None:
-    p = sub.add_parser("render", help="draw a tree as SVG or PNG",
+    p = sub.add_parser("render", help=SUMMARY["render"],
                        description="Draw a BehaviorTree.CPP v4 tree: → sequences, ? fallbacks, "
                                    "⇉ parallels, R→/R? reactive variants, conditions as "
                                    "ellipses, negations dashed, actions as boxes.",

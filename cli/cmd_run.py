@@ -9,12 +9,13 @@ from collections import Counter
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK
 from btsynth_cli.arguments import GLOSSARY, positive_float, positive_int
 from btsynth_cli.cmd_verify import split_paths
+from btsynth_cli.commands import SUMMARY
 
 EXIT_INTERRUPTED = 130
 
 
 def register(sub) -> None:
-    p = sub.add_parser("run", help="execute a tree in BehaviorTree.CPP with your skills",
+    p = sub.add_parser("run", help=SUMMARY["run"],
                        description="Tick the tree in BehaviorTree.CPP at a fixed rate, its "
                                    "conditions and actions calling a skills module (see "
                                    "`btsynth scaffold`) or the spec's symbolic world, and "

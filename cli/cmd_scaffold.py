@@ -5,10 +5,11 @@ from __future__ import annotations
 import shlex
 
 from btsynth.errors import EXIT_OK
+from btsynth_cli.commands import SUMMARY
 
 
 def register(sub) -> None:
-    p = sub.add_parser("scaffold", help="write a skills module for `run`, one stub per skill",
+    p = sub.add_parser("scaffold", help=SUMMARY["scaffold"],
                        description="Write a Python module with one class per skill (start / "
                                    "running / halt) and one function per predicate, for "
                                    "`btsynth run --skills`. Every stub delegates to the "

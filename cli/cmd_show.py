@@ -7,10 +7,11 @@ import sys
 from btsynth.bt.show import show_text
 from btsynth.bt.xml import read_xml
 from btsynth.errors import EXIT_OK
+from btsynth_cli.commands import SUMMARY
 
 
 def register(sub) -> None:
-    p = sub.add_parser("show", help="print a tree as indented text",
+    p = sub.add_parser("show", help=SUMMARY["show"],
                        description="Print a BehaviorTree.CPP v4 tree as indented text: "
                                    "(condition), [action], not (condition), → sequence, "
                                    "? fallback, ⇉ parallel, R→/R? reactive variants.",

@@ -8,6 +8,7 @@ from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_TICKS
 from btsynth_cli.arguments import GLOSSARY, add_regime_options
 from btsynth_cli.cmd_verify import split_paths
+from btsynth_cli.commands import SUMMARY
 from btsynth_cli.progress import progress_display
 
 BAR_FROM_RUNS = 200  # fewer runs finish before a bar would be worth drawing
@@ -16,7 +17,7 @@ BAR_FROM_RUNS = 200  # fewer runs finish before a bar would be worth drawing
 def register(sub) -> None:
     from btsynth.sim.outcomes import DEFAULT_DISTURBANCE_PROBABILITY, DEFAULT_FAILURE_PROBABILITY
 
-    p = sub.add_parser("simulate", help="Monte-Carlo runs of a tree in the symbolic world",
+    p = sub.add_parser("simulate", help=SUMMARY["simulate"],
                        description="Tick the tree in the symbolic world with seeded random "
                                    "skill outcomes and disturbances.",
                        epilog=GLOSSARY)

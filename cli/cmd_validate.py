@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from btsynth.errors import EXIT_OK
+from btsynth_cli.commands import SUMMARY
 
 
 def register(sub) -> None:
-    p = sub.add_parser("validate", help="check a spec (YAML, or PDDL domain + problem) and"
-                                        " print a summary",
+    p = sub.add_parser("validate", help=SUMMARY["validate"],
                        description="Read a spec, ground it, and print what it holds: types, "
                                    "objects, predicates, skills, world states; a mistake is "
                                    "reported as file:line: what was expected, what was found.",

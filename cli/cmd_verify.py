@@ -14,11 +14,12 @@ from btsynth_cli.arguments import (
     positive_float,
     with_task,
 )
+from btsynth_cli.commands import SUMMARY
 from btsynth_cli.progress import progress_display
 
 
 def register(sub) -> None:
-    p = sub.add_parser("verify", help="prove that a tree converges, or print a counterexample",
+    p = sub.add_parser("verify", help=SUMMARY["verify"],
                        description="Explore every run of the tree in the symbolic world (all "
                                    "outcomes, all disturbances) and decide whether it "
                                    "converges to the goal: every fair run ends in SUCCESS "

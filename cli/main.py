@@ -1,7 +1,9 @@
-"""`btsynth COMMAND ...`: the table of contents of the command line.
+"""`btsynth COMMAND ...`: the entry point of the command line.
 
-Each command lives in its own module with `register(subparsers)`; this file lists them, and
-maps btsynth's one exception family to exit codes in one place.
+Each command lives in its own module with `register(subparsers)`; `commands.py` lists them.
+Only the command asked for is imported and registered in full: the others are listed by
+name and summary, so `btsynth --help` imports no command at all. This file also maps
+btsynth's one exception family to exit codes in one place.
 """
 
 from __future__ import annotations
@@ -9,27 +11,15 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from typing import NoReturn
+from importlib import import_module
 
 from btsynth import __version__
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
-from btsynth_cli import (
-    cmd_check,
-    cmd_compare,
-    cmd_export_pddl,
-    cmd_generate,
-    cmd_render,
-    cmd_run,
-    cmd_scaffold,
-    cmd_show,
-    cmd_simulate,
-    cmd_validate,
-    cmd_verify,
-)
-from btsynth_cli.arguments import with_options
+from btsynth_cli.commands import COMMANDS
 
-COMMANDS = (cmd_validate, cmd_generate, cmd_verify, cmd_simulate, cmd_compare, cmd_render,
-            cmd_show, cmd_export_pddl, cmd_check, cmd_scaffold, cmd_run)
+TYPE_CHECKING = False  # the `typing` module is not imported for one annotation: --help is faster
+if TYPE_CHECKING:
+    from typing import NoReturn
 
 
 class _Parser(argparse.ArgumentParser):
@@ -39,7 +29,9 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_BAD_INPUT)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every command (`only` None), or of command `only` with the others
+    listed by name and summary (`only` "" or not a command: none in full)."""
     parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.",
                      epilog="`btsynth COMMAND --help` describes each command. The spec language "
                             "is described in docs/spec.md, the words btsynth prints in "
@@ -47,19 +39,31 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"btsynth {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                 parser_class=_Parser)
-    for command in COMMANDS:
-        command.register(sub)
+    for name, module, summary in COMMANDS:
+        if only is None or name == only:
+            import_module(f"btsynth_cli.{module}").register(sub)
+        else:
+            sub.add_parser(name, help=summary)
     return parser
 
 
+def _command_of(argv: list[str]) -> str:
+    """The command the arguments ask for: the first one that is not an option (btsynth's own
+    options take no value), or ""."""
+    return next((word for word in argv if not word.startswith("-")), "")
+
+
 def main(argv: list[str] | None = None) -> int:
+    words = sys.argv[1:] if argv is None else argv
     try:
-        args = build_parser().parse_args(argv)
+        args = build_parser(_command_of(words)).parse_args(words)
     except SystemExit as stop:  # --help (0) or a usage error (2): already printed
         return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     try:
         code = args.run(args)
     except BtsynthError as error:
+        from btsynth_cli.arguments import with_options
+
         # bad input reads `file:line: message`; everything else is prefixed with the program
         text = str(error) if isinstance(error, InputError) else f"btsynth: {error}"
         print(with_options(text), file=sys.stderr)

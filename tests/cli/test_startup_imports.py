@@ -27,6 +27,30 @@ def test_help_does_not_import_unified_planning(tmp_path):
     assert "unified_planning" not in modules
 
 
+def _loaded(args: list[str], cwd) -> set[str]:
+    """Every module loaded once the command line has run (sys.modules: this also sees the
+    modules `importlib.import_module` loads, which -X importtime does not list)."""
+    script = ("import sys\nfrom btsynth_cli.main import main\n"
+              f"code = main({args!r})\nprint()\nprint(code, *sorted(sys.modules))")
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         cwd=cwd)
+    code, *modules = run.stdout.splitlines()[-1].split()  # after what the command printed
+    assert code == "0", run.stderr[-2000:]
+    return set(modules)
+
+
+def test_help_imports_no_command(tmp_path):
+    # the commands are listed from btsynth_cli.commands, by name and summary
+    assert not {m for m in _loaded(["--help"], tmp_path) if m.startswith("btsynth_cli.cmd_")}
+
+
+def test_a_command_imports_only_its_own_module(tmp_path):
+    modules = _loaded(["generate", str(spec_path("two_rooms")), "-o", str(tmp_path / "t.xml")],
+                      tmp_path)
+    assert {m for m in modules if m.startswith("btsynth_cli.cmd_")} == {"btsynth_cli.cmd_generate"}
+    assert "btsynth.synth.robust.loop" not in modules  # no --robust: no robust synthesis
+
+
 @pytest.mark.parametrize("command", ["validate", "generate"])
 def test_yaml_and_backchain_do_not_import_unified_planning(tmp_path, command):
     extra = ["--method", "backchain", "-o", str(tmp_path / "t.xml")] if command == "generate" \

@@ -15,7 +15,6 @@ from btsynth.bt.nodes import depth, size
 from btsynth.synth.backchain.contingency import never_triggered
 from btsynth.synth.request import Request
 from btsynth.synth.result import Synthesis, within_size
-from btsynth.synth.robust.loop import describe_result, describe_round, synthesize_robust
 from btsynth.task.ground import GroundTask
 
 __all__ = ["Request", "generate", "notes", "summary"]
@@ -28,7 +27,9 @@ def generate(task: GroundTask, request: Request = Request(),
     With `request.robust`, each round's line goes to `progress` as it happens, and the
     closing lines (what was proven, unrecoverable states met) are the result's `report`."""
     method = registry.load(registry.METHODS, request.method, "method")
-    if request.robust:
+    if request.robust:  # imported here: a command that asks for no robust tree needs none of it
+        from btsynth.synth.robust.loop import describe_result, describe_round, synthesize_robust
+
         def on_round(r) -> None:
             if progress is not None:
                 progress(describe_round(task, r))
