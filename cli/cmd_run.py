@@ -6,7 +6,9 @@ import json
 import sys
 from collections import Counter
 
+from btsynth.bt.nodes import Status
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK
+from btsynth.task.regime import DISTURBANCES, FAILURES
 from btsynth_cli.arguments import GLOSSARY, positive_float, positive_int
 from btsynth_cli.cmd_verify import split_paths
 
@@ -37,10 +39,10 @@ def register(sub) -> None:
                    help="record the run as a Groot2 replay file (.btlog) (default: none)")
     p.add_argument("--drift-log", metavar="FILE", default=None,
                    help="write spec drift as JSON lines to FILE (default: to stderr)")
-    p.add_argument("--failures", choices=("none", "declared", "any"), default="none",
+    p.add_argument("--failures", choices=FAILURES, default="none",
                    help="skill failures in the symbolic world (`sim`, and the sim hook of a "
                         "skills module); default none")
-    p.add_argument("--disturbances", choices=("none", "declared"), default="none",
+    p.add_argument("--disturbances", choices=DISTURBANCES, default="none",
                    help="disturbances in the symbolic world; default none")
     p.add_argument("--seed", type=int, default=0, metavar="S",
                    help="seed of the symbolic world's failures and disturbances: the run "
@@ -100,14 +102,15 @@ def run(args) -> int:
         print(f"Groot2 replay: {args.btlog}")
     if outcome.interrupted:
         return EXIT_INTERRUPTED
-    return EXIT_OK if outcome.status == "SUCCESS" and outcome.goal_observed else EXIT_NEGATIVE
+    reached = outcome.status == Status.SUCCESS.name and outcome.goal_observed
+    return EXIT_OK if reached else EXIT_NEGATIVE
 
 
 def format_outcome(outcome, rate: float) -> str:
     ticks = f"{outcome.ticks} tick(s) at {rate:g} Hz"
     if outcome.interrupted:
         head = f"run: interrupted after {ticks}; the tree was halted"
-    elif outcome.status == "RUNNING":
+    elif outcome.status == Status.RUNNING.name:
         head = f"run: still RUNNING after {ticks} (tick limit); the tree was halted"
     else:
         goal = "the goal holds" if outcome.goal_observed else "the goal does NOT hold"

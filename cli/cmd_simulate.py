@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 
+from btsynth.common import RunOutcome
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_TICKS
 from btsynth_cli.arguments import GLOSSARY, add_regime_options
@@ -54,9 +55,9 @@ def format_report(report) -> str:
     runs = len(report.runs)
     lines = [f"engine: {report.engine}, seed {report.seed}, {runs} run(s), "
              f"at most {report.max_ticks} ticks each; {report.regime.describe()}"]
-    for outcome in ("success", "failed", "false_success", "timeout"):
+    for outcome in RunOutcome:
         n = report.count(outcome)
-        if n or outcome == "success":
+        if n or outcome == RunOutcome.SUCCESS:
             mean = report.mean_ticks(outcome)
             ticks = f", mean {mean:.1f} ticks" if mean is not None else ""
             lines.append(f"  {outcome}: {n} ({100.0 * n / runs:.1f}%){ticks}")
@@ -104,7 +105,7 @@ def run(args) -> int:
     print(format_report(report))
     if args.btlog:
         print(_record_run(report, tree, task, regime, args.btlog, tuple(args.paths)))
-    return EXIT_OK if report.count("success") == len(report.runs) else EXIT_NEGATIVE
+    return EXIT_OK if report.count(RunOutcome.SUCCESS) == len(report.runs) else EXIT_NEGATIVE
 
 
 def _record_run(report, tree, task, regime, path: str, inputs) -> str:

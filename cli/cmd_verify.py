@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import time
 
+from btsynth.common import Verdict
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth_cli.arguments import (
@@ -72,9 +73,9 @@ def split_paths(paths: list[str]) -> tuple[list[str], str]:
 
 
 VERDICTS = {
-    "converges": "converges: every run from every recoverable start state ends in SUCCESS "
+    Verdict.CONVERGES: "converges: every run from every recoverable start state ends in SUCCESS "
                  "with the goal holding",
-    "does_not_converge": "does not converge: some run ends without the goal (see the "
+    Verdict.DOES_NOT_CONVERGE: "does not converge: some run ends without the goal (see the "
                          "violations below)",
 }
 

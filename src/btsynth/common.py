@@ -1,5 +1,5 @@
-"""The shared vocabulary of the pipeline's results: verdicts, violation kinds, run outcomes
-and the words for what an action did during a tick (docs/design.md §6).
+"""The shared vocabulary of the pipeline: the regime settings' values, verdicts, violation
+kinds, run outcomes and the words for what an action did during a tick (docs/design.md §6).
 
 String-valued enums: they compare equal to, format as, and serialize to the plain strings
 the JSON and text outputs have always carried ("converges", "dead_end", "success"...). The
@@ -11,12 +11,47 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
+# The regime settings' values (docs/design.md §6), each from the weakest to the strongest: a
+# later value checks more runs (`btsynth.task.regime` ranks them by this order). The spec
+# readers refuse other values, the command line offers these as choices.
+
+
+class Start(enum.StrEnum):
+    """Where runs start."""
+
+    INIT = "init"  # the initial state
+    ALL = "all"  # every world state reachable in the domain
+
+
+class Failures(enum.StrEnum):
+    """Which skill outcomes besides success exist."""
+
+    NONE = "none"  # skills always succeed
+    DECLARED = "declared"  # the spec's declared failures
+    ANY = "any"  # also "failed, no effect" for every skill
+
+
+class Disturbances(enum.StrEnum):
+    """Whether the spec's disturbances fire between ticks."""
+
+    NONE = "none"
+    DECLARED = "declared"
+
+
+def values(vocabulary: type[enum.StrEnum]) -> tuple[str, ...]:
+    """The plain strings of a vocabulary, in its order (for choices and messages)."""
+    return tuple(member.value for member in vocabulary)
+
 
 class Verdict(enum.StrEnum):
     """What the verifier proves about a tree."""
 
     CONVERGES = "converges"
     DOES_NOT_CONVERGE = "does_not_converge"
+
+
+# a report's verdict cell when the verifier stopped at a limit, without a verdict
+LIMIT_REACHED = "limit_reached"
 
 
 class ViolationKind(enum.StrEnum):
@@ -49,11 +84,24 @@ class EventWords:
         return f"{self.word} ({self.reason})" if self.reason else self.word
 
 
-# what an action did during a tick (the tick engine's log), besides completing with an outcome
+class Event(enum.StrEnum):
+    """What an action did during a tick: the first word of each entry of the tick engine's
+    log, (event, action index) or (COMPLETE, action index, outcome index)."""
+
+    START = "start"
+    RUNNING = "running"
+    COMPLETE = "complete"
+    FAIL_START = "fail_start"
+    FAIL_COMPLETE = "fail_complete"
+    HALT = "halt"
+    TICK = "tick"  # a condition was ticked (the scripted leaves of `btsynth.bt.scripted` only)
+
+
+# how each event besides completing with an outcome is written
 EVENTS: dict[str, EventWords] = {
-    "start": EventWords("started"),
-    "running": EventWords("running"),
-    "fail_start": EventWords("failed at start", "preconditions false"),
-    "fail_complete": EventWords("failed on completion", "preconditions no longer hold"),
-    "halt": EventWords("halted"),
+    Event.START: EventWords("started"),
+    Event.RUNNING: EventWords("running"),
+    Event.FAIL_START: EventWords("failed at start", "preconditions false"),
+    Event.FAIL_COMPLETE: EventWords("failed on completion", "preconditions no longer hold"),
+    Event.HALT: EventWords("halted"),
 }

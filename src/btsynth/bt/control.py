@@ -43,10 +43,12 @@ from typing import Any, Protocol
 
 from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
+from btsynth.common import Event
 from btsynth.errors import InputError, LimitReached
 
 RUNNING, SUCCESS, FAILURE = int(Status.RUNNING), int(Status.SUCCESS), int(Status.FAILURE)
 _STATUSES = tuple(Status)  # int status -> Status
+_HALT = Event.HALT.value  # the log's word for a halted leaf, as a plain string
 
 TickFn = Callable[[Any, Any], int]  # (mutable memory, context) -> status
 HaltFn = Callable[[Any, Any], None]
@@ -186,7 +188,7 @@ def leaf_halt(slot: int, index: int, dense: bool) -> HaltFn:
         else:
             m.pop(slot, None)
         if c.log is not None:
-            c.log.append(("halt", index))
+            c.log.append((_HALT, index))
     return halt
 
 

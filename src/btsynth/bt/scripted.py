@@ -14,6 +14,9 @@ from dataclasses import dataclass
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
 from btsynth.bt.control import RUNNING, Compiled, compile_program, leaf_halt
 from btsynth.bt.nodes import Category, Node, Status
+from btsynth.common import Event
+
+_TICK, _START, _RUNNING = Event.TICK.value, Event.START.value, Event.RUNNING.value
 
 Script = Callable[[int], int]  # leaf index -> RUNNING / SUCCESS / FAILURE (Status or int)
 
@@ -42,10 +45,10 @@ class _ScriptedBinding:
 def _condition(index: int) -> Compiled:
     def tick(m, c: _Context) -> int:
         if c.log is not None:
-            c.log.append(("tick", index))
+            c.log.append((_TICK, index))
         return c.script(index)
     return Compiled(tick, lines=("if c.log is not None:",
-                                 f"    c.log.append(('tick', {index}))",
+                                 f"    c.log.append(({_TICK!r}, {index}))",
                                  f"s = c.script({index})"))
 
 
@@ -54,7 +57,7 @@ def _action(index: int, slot: int, gen: Generator) -> Compiled:
 
     def tick(m, c: _Context) -> int:
         if c.log is not None:
-            c.log.append(("running" if (m[slot] if dense else slot in m) else "start", index))
+            c.log.append((_RUNNING if (m[slot] if dense else slot in m) else _START, index))
         status = c.script(index)
         if status == RUNNING:
             m[slot] = 1
@@ -66,7 +69,7 @@ def _action(index: int, slot: int, gen: Generator) -> Compiled:
 
     halt = leaf_halt(slot, index, dense)
     lines = ("if c.log is not None:",  # `tick`, inlined into the parent's generated code
-             f"    c.log.append(('running' if {gen.get(slot)} else 'start', {index}))",
+             f"    c.log.append(({_RUNNING!r} if {gen.get(slot)} else {_START!r}, {index}))",
              f"s = c.script({index})",
              f"if s == {RUNNING}:",
              f"    m[{slot}] = 1",

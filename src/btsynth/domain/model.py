@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from btsynth.common import Disturbances, Failures, Start
+
 EQUALITY = "="  # predicate name of the built-in equality literal (PDDL `(= ?x ?y)`)
 # An effect argument that stands for every object of the predicate parameter's type:
 # `not near(r, _)` deletes near(r, y) for every y (PDDL `(forall (?y - t) (not (near ?r ?y)))`).
@@ -120,9 +122,9 @@ class Contingency:
 class VerifyRegime:
     """The regime a domain asks to be verified under (its `verify:` block)."""
 
-    start: str = "init"  # init | all
-    failures: str = "declared"  # none | declared | any
-    disturbances: str = "declared"  # none | declared
+    start: str = Start.INIT
+    failures: str = Failures.DECLARED
+    disturbances: str = Disturbances.DECLARED
 
 
 @dataclass(frozen=True)

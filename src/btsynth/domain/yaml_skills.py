@@ -3,6 +3,7 @@ and the verify regime."""
 
 from __future__ import annotations
 
+from btsynth.common import Disturbances, Failures, Start, values
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.atoms import parse_literals
 from btsynth.domain.model import (
@@ -166,11 +167,10 @@ def read_verify(node: YNode | None) -> VerifyRegime | None:
     f.check_keys(node, VERIFY_KEYS, (), "verify")
     fields = {}
     if node.get("from") is not None:
-        fields["start"] = f.choice(node.at("from"), "verify: from", ("init", "all"))
+        fields["start"] = f.choice(node.at("from"), "verify: from", values(Start))
     if node.get("failures") is not None:
-        fields["failures"] = f.choice(node.at("failures"), "verify: failures",
-                                      ("none", "declared", "any"))
+        fields["failures"] = f.choice(node.at("failures"), "verify: failures", values(Failures))
     if node.get("disturbances") is not None:
         fields["disturbances"] = f.choice(node.at("disturbances"), "verify: disturbances",
-                                          ("none", "declared"))
+                                          values(Disturbances))
     return VerifyRegime(**fields)

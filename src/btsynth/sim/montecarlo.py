@@ -19,7 +19,7 @@ from typing import Protocol
 
 from btsynth import registry
 from btsynth.bt.nodes import Node, Status
-from btsynth.common import RunOutcome
+from btsynth.common import Event, RunOutcome
 from btsynth.errors import InputError
 from btsynth.limits import MAX_TICKS
 from btsynth.sim.outcomes import (
@@ -246,7 +246,7 @@ class _OurSession:
 
         status, after, self.memory = engine.exe.tick(world, self.memory, choose, log)
         events = tuple(_event_text(engine.names, engine.exe.actions, e) for e in log
-                       if e[0] != "running")
+                       if e[0] != Event.RUNNING)
         running = tuple(sorted(engine.names[i] for i in engine.exe.running_actions(self.memory)))
         return Status(status), after, events, running
 
@@ -256,7 +256,7 @@ class _OurSession:
 
 def _event_text(names, actions, event) -> str:
     kind, index = event[0], event[1]
-    if kind == "complete":
+    if kind == Event.COMPLETE:
         return f"{names[index]}: {actions[index].outcomes[event[2]]}"
     return f"{names[index]}: {EVENT_WORDS.get(kind, kind)}"
 

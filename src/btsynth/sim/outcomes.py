@@ -7,7 +7,7 @@ import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from btsynth.common import EVENTS
+from btsynth.common import EVENTS, Failures
 from btsynth.errors import InputError
 from btsynth.task.ground import GroundSkill
 
@@ -35,9 +35,9 @@ class Probabilities:
 def outcome_names(skill: GroundSkill | None, failures: str) -> tuple[str, ...]:
     """The outcomes of a ground skill under a failure regime; 0 is success."""
     names = ["success"]
-    if skill is not None and failures != "none":
+    if skill is not None and failures != Failures.NONE:
         names += [f.name for f in skill.failures]
-    if failures == "any":
+    if failures == Failures.ANY:
         names.append(ANY_FAILURE)
     return tuple(names)
 

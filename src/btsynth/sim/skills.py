@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
+from btsynth.common import Disturbances, Failures, Start
 from btsynth.domain.model import Atom, Predicate, Skill, Spec
 from btsynth.errors import InputError
 from btsynth.sim.montecarlo import disturbance_weights, draw_disturbance
@@ -47,7 +48,7 @@ def python_name(name: str, reserved: tuple[str, ...] = ()) -> str:
     return f"{text}_" if keyword.iskeyword(text) or text in reserved else text
 
 
-GOOD_WEATHER = Regime("init", "none", "none")
+GOOD_WEATHER = Regime(Start.INIT, Failures.NONE, Disturbances.NONE)
 
 
 class SimWorld:

@@ -25,6 +25,7 @@ from btsynth.bt.control import (
     test_node,
 )
 from btsynth.bt.nodes import Category, Node, Status
+from btsynth.common import Event, Failures
 from btsynth.domain.model import Atom
 from btsynth.errors import InputError
 from btsynth.task.ground import GroundSkill, GroundTask
@@ -33,6 +34,10 @@ from btsynth.task.regime import FAILURES
 SUCCESS_OUTCOME = "success"
 NO_EFFECT_OUTCOME = "failed_no_effect"
 STATUS = (Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE)
+# the log's words (`btsynth.common.Event`) as plain strings, looked up once: the tick is hot
+_START, _RUNNING, _COMPLETE, _FAIL_START, _FAIL_COMPLETE = (
+    e.value for e in (Event.START, Event.RUNNING, Event.COMPLETE, Event.FAIL_START,
+                      Event.FAIL_COMPLETE))
 
 Choose = Callable[[int, int], int]
 
@@ -62,9 +67,9 @@ class _Context:
 def _outcome_effects(skill: GroundSkill, failures: str) -> tuple[tuple[str, int, int, int], ...]:
     """(name, add, delete, status) per outcome, success first."""
     effects = [(SUCCESS_OUTCOME, skill.add, skill.delete, SUCCESS)]
-    if failures != "none":
+    if failures != Failures.NONE:
         effects += [(f.name, f.add, f.delete, FAILURE) for f in skill.failures]
-    if failures == "any":
+    if failures == Failures.ANY:
         effects.append((NO_EFFECT_OUTCOME, 0, 0, FAILURE))
     return tuple(effects)
 
@@ -135,7 +140,7 @@ def _never_starts(index: int, slot: int) -> Compiled:
     it is never halted; it keeps its slot only for a uniform numbering)."""
     def tick(m, c: _Context) -> int:
         if c.log is not None:
-            c.log.append(("fail_start", index))
+            c.log.append((_FAIL_START, index))
         return FAILURE
     return Compiled(tick, None, slot)
 
@@ -157,14 +162,14 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
         c.reads |= pre_mask
         if world & pre_pos != pre_pos or world & pre_neg:
             if c.log is not None:
-                c.log.append(("fail_complete", index))
+                c.log.append((_FAIL_COMPLETE, index))
             return FAILURE
         k = c.choose(index, n_outcomes) if n_outcomes > 1 else 0
         _, add, delete, status = outcomes[k] if n_outcomes > 1 else single
         c.world = (world & ~delete) | add
         c.reads |= written[k]
         if c.log is not None:
-            c.log.append(("complete", index, k))
+            c.log.append((_COMPLETE, index, k))
         return status
 
     def tick(m, c: _Context) -> int:
@@ -174,10 +179,10 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
             c.reads |= pre_mask
             if world & pre_pos != pre_pos or world & pre_neg:
                 if c.log is not None:
-                    c.log.append(("fail_start", index))
+                    c.log.append((_FAIL_START, index))
                 return FAILURE
             if c.log is not None:
-                c.log.append(("start", index))
+                c.log.append((_START, index))
             if duration <= 0:
                 return complete(c)
             m[slot] = 3  # progress 1, RUNNING
@@ -185,7 +190,7 @@ def _ground_action(index: int, slot: int, skill: GroundSkill, outcomes,
         if v >> 1 < duration:
             m[slot] = v + 2  # one more tick of progress, still RUNNING
             if c.log is not None:
-                c.log.append(("running", index))
+                c.log.append((_RUNNING, index))
             return RUNNING
         if dense:
             m[slot] = 0
@@ -264,7 +269,7 @@ def _no_choice(index: int, n: int) -> int:
     raise AssertionError("halting never completes an action")
 
 
-def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
+def compile_tree(tree: Node, task: GroundTask, failures: str = Failures.DECLARED,
                  source: str | None = None, *, dense: bool | None = None,
                  deadline: float | None = None) -> Executable:
     """Compile `tree` for ticking in `task`'s world (docs/design.md §5).

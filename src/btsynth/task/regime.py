@@ -11,22 +11,23 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from btsynth.common import Disturbances, Failures, Start, values
 from btsynth.domain.model import Spec
 from btsynth.errors import InputError
 
-# Each setting's values from the weakest to the strongest: a later value checks more runs,
-# and a value's rank is its index.
-STARTS = ("init", "all")
-FAILURES = ("none", "declared", "any")
-DISTURBANCES = ("none", "declared")
+# Each setting's values from the weakest to the strongest (`btsynth.common`): a later value
+# checks more runs, and a value's rank is its index.
+STARTS = values(Start)
+FAILURES = values(Failures)
+DISTURBANCES = values(Disturbances)
 SETTINGS = (("start", STARTS), ("failures", FAILURES), ("disturbances", DISTURBANCES))
 
 
 @dataclass(frozen=True)
 class Regime:
-    start: str = "init"
-    failures: str = "declared"
-    disturbances: str = "declared"
+    start: str = Start.INIT
+    failures: str = Failures.DECLARED
+    disturbances: str = Disturbances.DECLARED
 
     def __post_init__(self) -> None:
         for value, allowed, what in ((self.start, STARTS, "start"),
@@ -38,7 +39,7 @@ class Regime:
 
     @property
     def with_disturbances(self) -> bool:
-        return self.disturbances == "declared"
+        return self.disturbances == Disturbances.DECLARED
 
     def describe(self) -> str:
         return (f"from {self.start}, failures {self.failures}, "

@@ -32,7 +32,7 @@ from itertools import pairwise
 from typing import Any
 
 from btsynth.bt.nodes import Node, Status
-from btsynth.common import EVENTS, Verdict
+from btsynth.common import EVENTS, Event, Start, Verdict
 from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.progress import Progress
 from btsynth.sim.tick import compile_tree
@@ -151,7 +151,7 @@ class Verification:
 
 
 def start_worlds(task: GroundTask, regime: Regime) -> tuple[int, ...]:
-    if regime.start == "init":
+    if regime.start == Start.INIT:
         return (task.initial,)
     return reachable_states(task, regime.failures, regime.with_disturbances)
 
@@ -332,7 +332,7 @@ def describe_tick(exe, task: GroundTask, world: int, memory, choices: tuple[int,
         if index not in texts:
             order.append(index)
             texts[index] = []
-        if event[0] == "complete":
+        if event[0] == Event.COMPLETE:
             texts[index].append(exe.actions[index].outcomes[event[2]])
         else:
             texts[index].append(_EVENT_TEXT.get(event[0], event[0]))

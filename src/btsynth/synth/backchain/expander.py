@@ -36,6 +36,7 @@ from dataclasses import dataclass
 from functools import partial
 
 from btsynth.bt.nodes import depth, size
+from btsynth.common import Disturbances, Failures
 from btsynth.errors import InputError, LimitReached, NoTreeError
 from btsynth.limits import MAX_SEARCH_NODES
 from btsynth.synth.backchain import ppa_tree, regression
@@ -137,9 +138,9 @@ def _successors(task: GroundTask, state: int, decision: Tick, regime: Regime) ->
     if decision.status == ACT:
         skill = task.skills[decision.skill]
         out.append(skill.apply(state))
-        if regime.failures != "none":
+        if regime.failures != Failures.NONE:
             out.extend(f.apply(state) for f in skill.failures)
-    if regime.disturbances == "declared":
+    if regime.disturbances == Disturbances.DECLARED:
         out.extend(d.apply(state) for d in task.disturbances if d.applicable(state))
     return out
 
@@ -444,8 +445,8 @@ def synthesize(task: GroundTask, *, complete: bool = False, max_nodes: int = MAX
     """
     started = time.perf_counter()
     asked = task.spec.verify
-    failures = failures or (asked.failures if asked else "declared")
-    disturbances = disturbances or (asked.disturbances if asked else "declared")
+    failures = failures or (asked.failures if asked else Failures.DECLARED)
+    disturbances = disturbances or (asked.disturbances if asked else Disturbances.DECLARED)
     _check_regime(failures, disturbances)
     regime = Regime(failures=failures, disturbances=disturbances)  # what the tree withstands
     budget = Budget(max_nodes, timeout)

@@ -7,6 +7,7 @@ that turns those back into the spec's atoms, condition nodes and action nodes.
 from __future__ import annotations
 
 from btsynth.bt.nodes import Node, control
+from btsynth.common import Failures
 from btsynth.domain.model import EQUALITY, Atom, Literal
 from btsynth.synth import idioms as build
 from btsynth.task.ground import GroundSkill, GroundTask, set_bits
@@ -99,14 +100,14 @@ def conjunction_node(task: GroundTask, lits: tuple[GLit, ...], name: str | None 
 
 def needs_retry(skill: GroundSkill, failures: str) -> bool:
     """Whether the skill may fail under the failure regime (none | declared | any)."""
-    if failures == "any":
+    if failures == Failures.ANY:
         return True
-    if failures == "declared":
+    if failures == Failures.DECLARED:
         return bool(skill.failures)
     return False
 
 
-def action_node(task: GroundTask, k: int, failures: str = "declared") -> Node:
+def action_node(task: GroundTask, k: int, failures: str = Failures.DECLARED) -> Node:
     """The ground skill's action node; wrapped to retry when it may fail.
 
     A failing action becomes RUNNING (`Inverter(KeepRunningUntilFailure(Inverter(A)))`), so the

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 from btsynth import registry
 from btsynth.bt.nodes import Node
+from btsynth.common import Failures
 from btsynth.domain.model import Literal
 from btsynth.errors import InputError, LimitReached, NoTreeError, ToolError
 from btsynth.limits import MAX_COVERED_STATES
@@ -91,7 +92,7 @@ Recoveries = dict[str, tuple[Covering, tuple[int, ...]]]  # contingency -> plans
 
 def covered_states(task: GroundTask) -> tuple[int, ...]:
     """World states reachable with skills, declared failures and disturbances, sorted."""
-    states = reachable_states(task, "declared", True)
+    states = reachable_states(task, Failures.DECLARED, True)
     if len(states) > MAX_COVERED_STATES:
         raise LimitReached(f"{len(states)} reachable world states (more than "
                            f"{MAX_COVERED_STATES}); covering every one with a plan is not "

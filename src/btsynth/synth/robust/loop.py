@@ -25,6 +25,7 @@ from dataclasses import dataclass, replace
 
 from btsynth import registry
 from btsynth.bt.nodes import Node, size
+from btsynth.common import Verdict
 from btsynth.errors import InputError, LimitReached, NotCovered
 from btsynth.limits import MAX_CONFIGURATIONS, MAX_ROUNDS
 from btsynth.synth.result import Synthesis, within_size
@@ -92,7 +93,7 @@ def _examples(task: GroundTask, worlds) -> str:
 def describe_round(task: GroundTask, r: Round) -> str:
     """The round's line on stderr."""
     head = f"round {r.number}: {r.nodes} nodes, "
-    if r.verdict == "converges":
+    if r.verdict == Verdict.CONVERGES:
         return (head + f"converges ({r.configurations} configurations; reaches the goal from "
                        f"{r.region_of_attraction} of {r.states_considered} start states)")
     uncovered = r.uncovered_worlds

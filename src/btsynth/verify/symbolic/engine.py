@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 from btsynth.bt.control import FAILURE, SUCCESS
 from btsynth.bt.nodes import Node, Status
+from btsynth.common import Start
 from btsynth.sim.tick import Executable, compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
@@ -121,7 +122,7 @@ class _Verification:
     def starts(self) -> Function:
         w, task = self.worlds, self.task
         initial = w.world(task.initial)
-        if self.regime.start == "init":
+        if self.regime.start == Start.INIT:
             return initial
         moves = world_moves(w, skill_moves(task) + other_moves(
             task, self.regime.failures, self.regime.with_disturbances))

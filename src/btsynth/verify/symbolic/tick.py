@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 from btsynth.bt.control import FAILURE, RUNNING, SUCCESS
 from btsynth.bt.nodes import BUILTINS, Category, Node
+from btsynth.common import Failures
 from btsynth.domain.model import Atom
 from btsynth.sim.tick import Executable
 from btsynth.task.ground import GroundSkill
@@ -508,9 +509,9 @@ _MAPS = {"Inverter": _FLIP, "ForceSuccess": _FORCE_SUCCESS, "ForceFailure": _FOR
 def _outcome_effects(skill: GroundSkill, failures: str) -> tuple[tuple[int, int, int], ...]:
     """(add, delete, status) per outcome, success first (as `btsynth.sim.tick` has them)."""
     effects = [(skill.add, skill.delete, SUCCESS)]
-    if failures != "none":
+    if failures != Failures.NONE:
         effects += [(f.add, f.delete, FAILURE) for f in skill.failures]
-    if failures == "any":
+    if failures == Failures.ANY:
         effects.append((0, 0, FAILURE))
     return tuple(effects)
 
