@@ -165,9 +165,9 @@ def test_recommendation_is_the_smallest_converging_tree_then_fewest_ticks():
 
 
 def test_recommendation_follows_the_declared_regime():
-    settings = comparison.Settings(declared_failures="none", declared_disturbances="none")
+    settings = comparison.Settings(Regime(failures="none", disturbances="none"))
     assert comparison.declared_regime(settings).name == "nominal"
-    settings = comparison.Settings(declared_failures="any", declared_disturbances="declared")
+    settings = comparison.Settings(Regime(failures="any", disturbances="declared"))
     assert comparison.declared_regime(settings).name == "both"
 
 
@@ -189,7 +189,7 @@ def test_compare_is_deterministic_apart_from_timings(two_rooms_task):
 
 def test_a_method_without_a_tree_is_reported_not_raised(two_rooms_task):
     missing = comparison.CompareMethod(
-        "planner", "planner RLDC", comparison.Recipe("planner", planner="no-such-planner"))
+        "planner", "planner RLDC", Request("planner", engine="no-such-planner"))
     settings = comparison.Settings(runs=5)
     report = comparison.method_report(two_rooms_task, missing, settings, lambda m: None)
     assert not report.available

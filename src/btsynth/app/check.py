@@ -47,7 +47,7 @@ import difflib
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from btsynth.app.compare import Recipe, as_markdown, compare, synthesize
+from btsynth.app.compare import as_markdown, compare, synthesize
 from btsynth.app.manifest import (
     VERIFY_KEYS,
     Manifest,
@@ -57,9 +57,11 @@ from btsynth.app.manifest import (
 )
 from btsynth.bt.render import svg_text
 from btsynth.bt.xml import read_xml, write_xml
+from btsynth.common import LIMIT_REACHED
 from btsynth.domain.load import load_domain
 from btsynth.errors import InputError, LimitReached, NoTreeError
 from btsynth.io import write_atomic
+from btsynth.synth.request import Request
 from btsynth.task.ground import GroundTask, ground
 from btsynth.task.regime import Regime, regime_for
 from btsynth.task.regime import weakenings as regime_weakenings
@@ -213,9 +215,9 @@ def _load_tasks(manifest: Manifest, domains) -> dict[tuple[str, ...], GroundTask
     return tasks
 
 
-def regenerate_xml(task: GroundTask, recipe: Recipe) -> str:
-    """The XML `btsynth generate` writes for this recipe."""
-    return write_xml(synthesize(task, recipe).tree)
+def regenerate_xml(task: GroundTask, request: Request) -> str:
+    """The XML `btsynth generate` writes for this request."""
+    return write_xml(synthesize(task, request).tree)
 
 
 def _regenerate(task: GroundTask, entry: TreeEntry, checked_in: str) -> tuple[str, str]:
@@ -258,7 +260,7 @@ def check_tree(manifest: Manifest, entry: TreeEntry, task: GroundTask) -> TreeCh
         result = verify(task, tree, regime)
     except LimitReached as error:
         return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree,
-                         stale_picture=stale, verdict="limit_reached", figures=str(error),
+                         stale_picture=stale, verdict=LIMIT_REACHED, figures=str(error),
                          counterexample=f"verification stopped at a limit: {error}\n")
     converges = result.verdict == CONVERGES
     return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree, stale_picture=stale,

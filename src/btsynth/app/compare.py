@@ -17,15 +17,17 @@ import io
 import textwrap
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 from typing import TypeVar
 
 from btsynth.bt.nodes import BUILTINS, Category, Node, depth, size
+from btsynth.common import LIMIT_REACHED, Disturbances, Failures, Start
 from btsynth.errors import BtsynthError, InputError, LimitReached, NoTreeError, ToolError
 from btsynth.progress import Progress, Step, silent
 from btsynth.sim.montecarlo import OurEngine, simulate
-from btsynth.synth.generate import Request, generate
+from btsynth.synth.generate import generate
+from btsynth.synth.request import Request
 from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime, regime_for
@@ -33,60 +35,57 @@ from btsynth.verify.verifier import CONVERGES, DOES_NOT_CONVERGE, verify
 
 _T = TypeVar("_T")
 
-LIMIT = "limit_reached"
+LIMIT = LIMIT_REACHED
 
 
 @dataclass(frozen=True)
-class Recipe:
-    """How a tree is made: `btsynth generate --method M [--planner P] [--shape S]`."""
+class ComparedRegime:
+    """A regime of the report, by name; its runs start where the report says (the mission
+    start or the region start), not at `regime.start`."""
 
-    method: str  # backchain | planner
-    planner: str | None = None
-    shape: str | None = None
-    complete: bool = False
-    robust: bool = False  # `--robust`: counterexample-guided, under the domain's verify: regime
-    start: str | None = None  # `--robust --from all`: converge from every recoverable state
-
-    def describe(self) -> str:
-        parts = (self.method, self.planner, self.shape, "complete" if self.complete else None,
-                 "robust" if self.robust else None,
-                 f"from {self.start}" if self.start else None)
-        return "/".join(p for p in parts if p)
-
-
-@dataclass(frozen=True)
-class RegimeSpec:
     name: str
-    failures: str
-    disturbances: str
+    regime: Regime
+
+    def starting(self, start: str) -> Regime:
+        return replace(self.regime, start=start)
+
+
+def _compared(name: str, failures: Failures, disturbances: Disturbances) -> ComparedRegime:
+    return ComparedRegime(name, Regime(failures=failures, disturbances=disturbances))
 
 
 # The regimes every method is verified under, in report order.
-REGIMES: tuple[RegimeSpec, ...] = (
-    RegimeSpec("nominal", "none", "none"),
-    RegimeSpec("failures", "declared", "none"),
-    RegimeSpec("disturbances", "none", "declared"),
-    RegimeSpec("both", "declared", "declared"),
+REGIMES: tuple[ComparedRegime, ...] = (
+    _compared("nominal", Failures.NONE, Disturbances.NONE),
+    _compared("failures", Failures.DECLARED, Disturbances.NONE),
+    _compared("disturbances", Failures.NONE, Disturbances.DECLARED),
+    _compared("both", Failures.DECLARED, Disturbances.DECLARED),
 )
 SIMULATION_REGIME = REGIMES[-1]
+START_TEXT: dict[str, str] = {Start.INIT: "the initial state", Start.ALL: "every reachable world state"}
+
+
+def _settings_text(regime: Regime) -> str:
+    """A regime's failures and disturbances (its start is the report's)."""
+    return f"failures {regime.failures}, disturbances {regime.disturbances}"
 
 
 @dataclass(frozen=True)
 class CompareMethod:
     key: str  # the JSON key
     title: str
-    recipe: Recipe
+    request: Request  # what `btsynth generate` is asked for this tree
 
 
 # The compared methods, in report order.
 COMPARED: tuple[CompareMethod, ...] = (
-    CompareMethod("backchain", "backward chaining", Recipe("backchain")),
-    CompareMethod("planner", "planner RLDC", Recipe("planner", shape="rldc")),
+    CompareMethod("backchain", "backward chaining", Request("backchain")),
+    CompareMethod("planner", "planner RLDC", Request("planner", shape="rldc")),
     CompareMethod("planner_robust", "planner RLDC, robust",
-                  Recipe("planner", shape="rldc", robust=True)),
+                  Request("planner", shape="rldc", robust=True)),
     CompareMethod("backchain_robust_all", "backward chaining, robust from all",
-                  Recipe("backchain", robust=True, start="all")),
-    CompareMethod("sequence", "good-weather sequence", Recipe("planner", shape="sequence")),
+                  Request("backchain", robust=True, start=Start.ALL)),
+    CompareMethod("sequence", "good-weather sequence", Request("planner", shape="sequence")),
 )
 
 
@@ -137,17 +136,21 @@ class MethodReport:
 class Settings:
     """Where runs start, and the seeded Monte-Carlo runs.
 
-    The mission start (the domain's `verify:` block, default init) gives the verdicts, the
-    worst-case ticks and the Monte-Carlo runs; the region start (default all: every reachable
-    world state) gives the region of attraction, so that it says more than 0/1 or 1/1.
+    `declared` is the regime the domain's `verify:` block asks for: its start, the mission
+    start (default init), gives the verdicts, the worst-case ticks and the Monte-Carlo runs;
+    its failures and disturbances choose the regime of the recommendation. The region start
+    (default all: every reachable world state) gives the region of attraction, so that it
+    says more than 0/1 or 1/1.
     """
 
-    mission_start: str = "init"
-    region_start: str = "all"
+    declared: Regime = Regime()
+    region_start: str = Start.ALL
     runs: int = 200
     seed: int = 1
-    declared_failures: str = "declared"  # the domain's verify: block, for the recommendation
-    declared_disturbances: str = "declared"
+
+    @property
+    def mission_start(self) -> str:
+        return self.declared.start
 
 
 @dataclass(frozen=True)
@@ -160,11 +163,9 @@ class CompareReport:
 
 # --------------------------------------------------------------------------- the stages
 
-def synthesize(task: GroundTask, recipe: Recipe) -> Synthesis:
-    """The tree `btsynth generate` makes with this recipe (same library call, same bytes)."""
-    return generate(task, Request(method=recipe.method, engine=recipe.planner, shape=recipe.shape,
-                                  complete=recipe.complete, robust=recipe.robust,
-                                  start=recipe.start))
+def synthesize(task: GroundTask, request: Request) -> Synthesis:
+    """The tree `btsynth generate` makes for this request (same library call, same bytes)."""
+    return generate(task, request)
 
 
 def tree_figures(tree: Node) -> TreeFigures:
@@ -175,20 +176,19 @@ def tree_figures(tree: Node) -> TreeFigures:
     return TreeFigures(size(tree), depth(tree), conditions, actions)
 
 
-def verify_under(task: GroundTask, tree: Node, start: str, regime: RegimeSpec):
-    """The verifier's `Verification` of `tree` under one regime, or None at a search limit."""
+def verify_under(task: GroundTask, tree: Node, regime: Regime):
+    """The verifier's `Verification` of `tree` under `regime`, or None at a search limit."""
     try:
-        return verify(task, tree, Regime(start=start, failures=regime.failures,
-                                         disturbances=regime.disturbances))
+        return verify(task, tree, regime)
     except LimitReached:
         return None
 
 
 def regime_result(task: GroundTask, tree: Node, settings: Settings,
-                  regime: RegimeSpec) -> RegimeResult:
-    mission = verify_under(task, tree, settings.mission_start, regime)
+                  regime: ComparedRegime) -> RegimeResult:
+    mission = verify_under(task, tree, regime.starting(settings.mission_start))
     region = mission if settings.region_start == settings.mission_start \
-        else verify_under(task, tree, settings.region_start, regime)
+        else verify_under(task, tree, regime.starting(settings.region_start))
     return RegimeResult(
         regime.name,
         verdict=mission.verdict if mission else LIMIT,
@@ -198,11 +198,10 @@ def regime_result(task: GroundTask, tree: Node, settings: Settings,
         region_verdict=region.verdict if region else LIMIT)
 
 
-def monte_carlo(task: GroundTask, tree: Node, start: str, runs: int, seed: int,
-                regime: RegimeSpec) -> tuple[float, float | None]:
+def monte_carlo(task: GroundTask, tree: Node, regime: Regime, runs: int,
+                seed: int) -> tuple[float, float | None]:
     """(success rate, mean ticks of the successful runs) over `runs` seeded runs."""
-    ticking = Regime(start=start, failures=regime.failures, disturbances=regime.disturbances)
-    report = simulate(OurEngine(tree, task, ticking), task, ticking, runs=runs, seed=seed)
+    report = simulate(OurEngine(tree, task, regime), task, regime, runs=runs, seed=seed)
     return report.success_rate, report.mean_ticks()
 
 
@@ -215,10 +214,10 @@ def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
     def step(number: int, message: str) -> None:
         progress(Step(first_step + number, total_steps, f"{method.key}: {message}"))
 
-    step(0, f"synthesizing ({method.recipe.describe()})")
+    step(0, f"synthesizing ({method.request.describe()})")
     began = time.perf_counter()
     try:
-        synthesis = synthesize(task, method.recipe)
+        synthesis = synthesize(task, method.request)
     except (NoTreeError, ToolError, LimitReached) as error:
         step(0, f"no tree: {error}")
         return MethodReport(method.key, method.title, reason=_reason(error))
@@ -228,8 +227,9 @@ def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
         step(number, f"verifying ({regime.name})")
         results.append(regime_result(task, synthesis.tree, settings, regime))
     step(len(REGIMES) + 1, f"simulating {settings.runs} runs (seed {settings.seed})")
-    rate, mean = monte_carlo(task, synthesis.tree, settings.mission_start, settings.runs,
-                             settings.seed, SIMULATION_REGIME)
+    rate, mean = monte_carlo(task, synthesis.tree,
+                             SIMULATION_REGIME.starting(settings.mission_start), settings.runs,
+                             settings.seed)
     return MethodReport(method.key, method.title, "", seconds, tree_figures(synthesis.tree),
                         tuple(results), rate, mean, tuple(synthesis.details))
 
@@ -239,7 +239,7 @@ def _reason(error: BtsynthError) -> str:
     return f"{kinds.get(type(error), 'failed')}: {error}"
 
 
-def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all",
+def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = Start.ALL,
             progress: Progress = silent) -> CompareReport:
     """Every method of `COMPARED` on one ground task.
 
@@ -249,9 +249,7 @@ def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = "all"
     """
     if runs < 1:
         raise InputError(f"`runs`: expected at least 1 run, found {runs}")
-    declared = regime_for(task.spec)
-    settings = Settings(declared.start, Regime(start=start).start, runs, seed,
-                        declared.failures, declared.disturbances)
+    settings = Settings(regime_for(task.spec), Regime(start=start).start, runs, seed)
     total = STEPS_PER_METHOD * len(COMPARED)
     methods = tuple(method_report(task, m, settings, progress, i * STEPS_PER_METHOD, total)
                     for i, m in enumerate(COMPARED))
@@ -271,8 +269,8 @@ def as_json(report: CompareReport) -> dict:
         "region_start": report.settings.region_start,
         "runs": report.settings.runs,
         "seed": report.settings.seed,
-        "regimes": {r.name: {"failures": r.failures, "disturbances": r.disturbances}
-                    for r in REGIMES},
+        "regimes": {r.name: {"failures": r.regime.failures,
+                             "disturbances": r.regime.disturbances} for r in REGIMES},
         "simulation_regime": SIMULATION_REGIME.name,
         "methods": {m.key: _method_json(m) for m in report.methods},
         "recommendation": {"method": recommendation.method, "reason": recommendation.text},
@@ -378,11 +376,10 @@ def _known(value: _T | None) -> _T:
 
 def _heading(report: CompareReport) -> str:
     settings = report.settings
-    starts = {"all": "every reachable world state", "init": "the initial state"}
     return (f"{report.domain}: verdicts, worst-case ticks and {settings.runs} Monte-Carlo runs "
             f"(seed {settings.seed}; under {SIMULATION_REGIME.name}) from "
-            f"{starts[settings.mission_start]}; region of attraction out of "
-            f"{starts[settings.region_start]}")
+            f"{START_TEXT[settings.mission_start]}; region of attraction out of "
+            f"{START_TEXT[settings.region_start]}")
 
 
 # --------------------------------------------------------------------------- recommendation
@@ -393,13 +390,15 @@ class Recommendation:
     text: str  # "recommended: ... because ..." (or why nothing is recommended)
 
 
-def declared_regime(settings: Settings) -> RegimeSpec:
+def declared_regime(settings: Settings) -> ComparedRegime:
     """The compared regime the domain's verify: block asks for (failures `any` is judged as
     `declared`: compare verifies the declared failures only)."""
-    failures = "none" if settings.declared_failures == "none" else "declared"
-    for regime in REGIMES:
-        if (regime.failures, regime.disturbances) == (failures, settings.declared_disturbances):
-            return regime
+    declared = settings.declared
+    failures = Failures.NONE if declared.failures == Failures.NONE else Failures.DECLARED
+    for compared in REGIMES:
+        if (compared.regime.failures, compared.regime.disturbances) == \
+                (failures, declared.disturbances):
+            return compared
     return SIMULATION_REGIME
 
 
@@ -413,8 +412,8 @@ def recommend(report: CompareReport) -> Recommendation:
     order."""
     settings = report.settings
     regime = declared_regime(settings)
-    wanted = (f"the regime {report.domain} declares (from {settings.mission_start}, "
-              f"failures {regime.failures}, disturbances {regime.disturbances})")
+    wanted = (f"the regime {report.domain} declares "
+              f"({regime.starting(settings.mission_start).describe()})")
     candidates = []
     for order, method in enumerate(report.methods):
         result = method.regime(regime.name)
@@ -442,7 +441,7 @@ def recommend(report: CompareReport) -> Recommendation:
     return Recommendation(best.key, text)
 
 
-def _wider_region(report: CompareReport, regime: RegimeSpec, best: MethodReport,
+def _wider_region(report: CompareReport, regime: ComparedRegime, best: MethodReport,
                   converging: list[MethodReport]) -> tuple[MethodReport, str] | None:
     """The converging tree that reaches the goal from the most start states of the region
     start (every reachable world state), when that is more than the recommended tree's."""
@@ -477,8 +476,9 @@ def totals_note(report: CompareReport) -> str:
         return ""
     settings = report.settings
     region = "; ".join(f"{n} ({', '.join(names)})" for n, names in sorted(counts.items()))
-    note = (f"Start states: from {settings.mission_start}: "
-            f"{'1 start state' if settings.mission_start == 'init' else 'every reachable state'}"
+    mission = "1 start state" if settings.mission_start == Start.INIT else \
+        "every reachable state"
+    note = (f"Start states: from {settings.mission_start}: {mission}"
             f"; from {settings.region_start}: {region}.")
     if len(counts) > 1:
         note += (" The totals differ between regimes because declared failures and "
@@ -495,7 +495,7 @@ def _sections(report: CompareReport) -> list[tuple[str, list[list[str]]]]:
     """The terminal table as (section title, rows of [label, cell per method])."""
     methods = report.methods
     settings = report.settings
-    starts = {"init": "the initial state", "all": "every reachable world state"}
+    starts = START_TEXT
 
     def rows(*specs: tuple[str, Callable[[MethodReport], str]]) -> list[list[str]]:
         return [[label, *(cell(m) if m.available else "-" for m in methods)]
@@ -581,8 +581,7 @@ def as_text(report: CompareReport, width: int | None = TEXT_WIDTH) -> str:
 
     lines = wrapped(f"{report.domain}: which tree should I ship? {len(titles)} trees, each "
                     f"verified under {len(REGIMES)} regimes: " + "; ".join(
-                        f"{r.name} = failures {r.failures}, disturbances {r.disturbances}"
-                        for r in REGIMES) + ".")
+                        f"{r.name} = {_settings_text(r.regime)}" for r in REGIMES) + ".")
     lines.append("")
     lines += _table(_sections(report), titles, width)
     lines.append("")
@@ -606,7 +605,7 @@ def as_markdown(report: CompareReport) -> str:
            line(rows[0]), "|" + "---|" + "---:|" * (len(rows[0]) - 1)]
     out += [line(r) for r in rows[1:]]
     out += ["", "Regimes: " + "; ".join(
-        f"**{r.name}** = failures {r.failures}, disturbances {r.disturbances}" for r in REGIMES)
+        f"**{r.name}** = {_settings_text(r.regime)}" for r in REGIMES)
         + ".", "",
         "Region of attraction: world states from which the tree converges, out of the "
         "states considered. Worst-case ticks: ticks to goal after the last failure or "

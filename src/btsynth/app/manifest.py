@@ -8,11 +8,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from btsynth import registry
-from btsynth.app.compare import Recipe
 from btsynth.domain.source import read_text
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, SEQUENCE, YNode, parse_yaml
 from btsynth.errors import InputError
 from btsynth.io import check_output
+from btsynth.synth.request import Request
 from btsynth.task.regime import SETTINGS
 
 MANIFEST_NAME = "manifest.yaml"
@@ -30,7 +30,7 @@ SHAPES = tuple(registry.SHAPES)
 class TreeEntry:
     tree: str  # path relative to the manifest's directory
     domain: tuple[str, ...]  # paths relative to the domains root (YAML, or PDDL domain+problem)
-    generate: Recipe | None  # None: a hand-written tree
+    generate: Request | None  # what `btsynth generate` is asked; None: a hand-written tree
     picture: str | None
     verify: tuple[tuple[str, str], ...]  # the entry's own `verify:` keys, as Regime fields
     weaker_because: str | None
@@ -131,7 +131,7 @@ class _Reader:
         return paths
 
 
-def _read_recipe(reader: _Reader, node: YNode) -> Recipe:
+def _read_request(reader: _Reader, node: YNode) -> Request:
     items = reader.mapping(node, "generate", ("method", "planner", "shape", "complete", "robust"),
                            ("method",))
     method = reader.choice(items["method"], "generate.method", METHODS)
@@ -141,7 +141,7 @@ def _read_recipe(reader: _Reader, node: YNode) -> Recipe:
                         if key in items else False for key in ("complete", "robust"))
     if method == "backchain" and (planner or shape):
         raise reader.fail(node, "generate: 'planner' and 'shape' apply to method planner only")
-    return Recipe(method, planner, shape, complete, robust)
+    return Request(method, engine=planner, shape=shape, complete=complete, robust=robust)
 
 
 def _read_verify(reader: _Reader, node: YNode) -> tuple[tuple[str, str], ...]:
@@ -159,7 +159,7 @@ def _read_tree(reader: _Reader, node: YNode) -> TreeEntry:
     return TreeEntry(
         tree=reader.scalar(items["tree"], "tree"),
         domain=reader.domain(items["domain"]),
-        generate=_read_recipe(reader, items["generate"]) if "generate" in items else None,
+        generate=_read_request(reader, items["generate"]) if "generate" in items else None,
         picture=_read_picture(reader, items["picture"]) if "picture" in items else None,
         verify=_read_verify(reader, items["verify"]) if "verify" in items else (),
         weaker_because=(reader.scalar(items["weaker_because"], "weaker_because")

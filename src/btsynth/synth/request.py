@@ -32,6 +32,15 @@ class Request:
     max_search_nodes: int = MAX_SEARCH_NODES  # backward chaining's search budget
     max_configurations: int = MAX_CONFIGURATIONS  # each verification of robust synthesis
 
+    def describe(self) -> str:
+        """'planner/rldc/robust': the method and what it was asked beyond its defaults."""
+        parts = (self.method, self.engine, self.shape, "complete" if self.complete else None,
+                 "robust" if self.robust else None,
+                 f"from {self.start}" if self.start else None,
+                 f"failures {self.failures}" if self.failures else None,
+                 f"disturbances {self.disturbances}" if self.disturbances else None)
+        return "/".join(p for p in parts if p)
+
     @property
     def planner(self) -> str:
         return self.engine or DEFAULT_PLANNER
