@@ -77,8 +77,8 @@ def run(args) -> int:
     task = ground(with_task(load_domain(args.domain), args.task))
 
     with progress_display("compare", quiet=args.quiet) as progress:
-        report = comparison.compare(task, runs=args.runs, seed=args.seed, start=args.start,
-                                    progress=progress)
+        options = comparison.CompareOptions(args.runs, args.seed, args.start)
+        report = comparison.compare(task, options, progress=progress)
     outputs = (
         (args.json, lambda: json.dumps(comparison.as_json(report), indent=2) + "\n"),
         (args.markdown, lambda: comparison.as_markdown(report)),

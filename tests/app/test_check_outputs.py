@@ -166,7 +166,7 @@ def _check_random_manifest(root: Path, trees, reports, monkeypatch) -> None:
     # the work itself is not under test here, only where its results go
     monkeypatch.setattr(gate, "write_atomic", spy)
     monkeypatch.setattr(gate, "regenerate_xml", lambda task, recipe: HAND_TREE.read_text())
-    monkeypatch.setattr(gate, "compare", lambda task, runs, seed: None)
+    monkeypatch.setattr(gate, "compare", lambda task, options: None)
     monkeypatch.setattr(gate, "as_markdown", lambda report: "# report\n")
     try:
         manifest = gate.load_manifest(generated)

@@ -113,7 +113,7 @@ def test_markdown_and_plot_are_written(two_rooms_json):
 
 @pytest.fixture(scope="module")
 def two_rooms_report(two_rooms_task):
-    return comparison.compare(two_rooms_task, runs=5, seed=1)
+    return comparison.compare(two_rooms_task, comparison.CompareOptions(runs=5, seed=1))
 
 
 def test_text_fits_100_columns_and_ends_with_a_recommendation(two_rooms_report):
@@ -181,8 +181,8 @@ def test_totals_note_says_why_regimes_count_different_states(two_rooms_report):
 
 
 def test_compare_is_deterministic_apart_from_timings(two_rooms_task):
-    first = comparison.compare(two_rooms_task, runs=10, seed=3)
-    second = comparison.compare(two_rooms_task, runs=10, seed=3)
+    first = comparison.compare(two_rooms_task, comparison.CompareOptions(runs=10, seed=3))
+    second = comparison.compare(two_rooms_task, comparison.CompareOptions(runs=10, seed=3))
     assert comparison.table_rows(first, timings=False) == \
         comparison.table_rows(second, timings=False)
 
@@ -190,7 +190,7 @@ def test_compare_is_deterministic_apart_from_timings(two_rooms_task):
 def test_a_method_without_a_tree_is_reported_not_raised(two_rooms_task):
     missing = comparison.CompareMethod(
         "planner", "planner RLDC", Request("planner", engine="no-such-planner"))
-    settings = comparison.Settings(runs=5)
+    settings = comparison.Settings(options=comparison.CompareOptions(runs=5))
     report = comparison.method_report(two_rooms_task, missing, settings, lambda m: None)
     assert not report.available
     assert "no-such-planner" in report.reason

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from btsynth.app.compare import compare
+from btsynth.app.compare import CompareOptions, compare
 from btsynth.domain.load import load_domain
 from btsynth.synth.generate import Request, generate, notes
 from btsynth.task.ground import ground
@@ -42,7 +42,7 @@ def test_a_contingency_that_never_triggers_gets_no_branch(never_drains, method, 
 
 
 def test_compare_runs_on_a_contingency_that_never_triggers(never_drains):
-    report = compare(never_drains, runs=3)
+    report = compare(never_drains, CompareOptions(runs=3))
     assert any(method.available for method in report.methods)
 
 

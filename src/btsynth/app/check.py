@@ -317,7 +317,7 @@ def update(manifest: Manifest, progress: Callable[[str], None] = lambda m: None
                    written)
     for report in manifest.reports:
         progress(f"comparing for {report.report}")
-        result = compare(tasks[report.domain], runs=report.runs, seed=report.seed)
+        result = compare(tasks[report.domain], report.options)
         _write(manifest, report.report, as_markdown(result), written)
     return tuple(written)
 

@@ -62,7 +62,8 @@ REGIMES: tuple[ComparedRegime, ...] = (
     _compared("both", Failures.DECLARED, Disturbances.DECLARED),
 )
 SIMULATION_REGIME = REGIMES[-1]
-START_TEXT: dict[str, str] = {Start.INIT: "the initial state", Start.ALL: "every reachable world state"}
+START_TEXT: dict[str, str] = {Start.INIT: "the initial state",
+                              Start.ALL: "every reachable world state"}
 
 
 def _settings_text(regime: Regime) -> str:
@@ -133,24 +134,47 @@ class MethodReport:
 
 
 @dataclass(frozen=True)
-class Settings:
-    """Where runs start, and the seeded Monte-Carlo runs.
+class CompareOptions:
+    """The one option record of `compare`: the seeded Monte-Carlo runs, and where the region
+    of attraction starts (default all: every reachable world state, so that it says more
+    than 0/1 or 1/1)."""
 
-    `declared` is the regime the domain's `verify:` block asks for: its start, the mission
-    start (default init), gives the verdicts, the worst-case ticks and the Monte-Carlo runs;
-    its failures and disturbances choose the regime of the recommendation. The region start
-    (default all: every reachable world state) gives the region of attraction, so that it
-    says more than 0/1 or 1/1.
-    """
-
-    declared: Regime = Regime()
-    region_start: str = Start.ALL
     runs: int = 200
     seed: int = 1
+    region_start: str = Start.ALL
+
+    def __post_init__(self) -> None:
+        if self.runs < 1:
+            raise InputError(f"`runs`: expected at least 1 run, found {self.runs}")
+        Regime(start=self.region_start)  # refuses a start that is not one
+
+
+@dataclass(frozen=True)
+class Settings:
+    """What a report was made under: `declared`, the regime the domain's `verify:` block
+    asks for, and the options. The declared start, the mission start (default init), gives
+    the verdicts, the worst-case ticks and the Monte-Carlo runs; the declared failures and
+    disturbances choose the regime of the recommendation; the region start gives the region
+    of attraction."""
+
+    declared: Regime = Regime()
+    options: CompareOptions = CompareOptions()
 
     @property
     def mission_start(self) -> str:
         return self.declared.start
+
+    @property
+    def region_start(self) -> str:
+        return self.options.region_start
+
+    @property
+    def runs(self) -> int:
+        return self.options.runs
+
+    @property
+    def seed(self) -> int:
+        return self.options.seed
 
 
 @dataclass(frozen=True)
@@ -239,17 +263,15 @@ def _reason(error: BtsynthError) -> str:
     return f"{kinds.get(type(error), 'failed')}: {error}"
 
 
-def compare(task: GroundTask, runs: int = 200, seed: int = 1, start: str = Start.ALL,
+def compare(task: GroundTask, options: CompareOptions = CompareOptions(),
             progress: Progress = silent) -> CompareReport:
     """Every method of `COMPARED` on one ground task.
 
     Verdicts, worst-case ticks and the Monte-Carlo runs start where the domain's `verify:`
     block says (default the initial state); the region of attraction is measured from
-    `start` (default every reachable world state).
+    `options.region_start` (default every reachable world state).
     """
-    if runs < 1:
-        raise InputError(f"`runs`: expected at least 1 run, found {runs}")
-    settings = Settings(regime_for(task.spec), Regime(start=start).start, runs, seed)
+    settings = Settings(regime_for(task.spec), options)
     total = STEPS_PER_METHOD * len(COMPARED)
     methods = tuple(method_report(task, m, settings, progress, i * STEPS_PER_METHOD, total)
                     for i, m in enumerate(COMPARED))

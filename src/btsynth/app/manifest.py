@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from btsynth import registry
+from btsynth.app.compare import CompareOptions
 from btsynth.domain.source import read_text
 from btsynth.domain.yaml_tree import MAPPING, SCALAR, SEQUENCE, YNode, parse_yaml
 from btsynth.errors import InputError
@@ -16,8 +17,6 @@ from btsynth.synth.request import Request
 from btsynth.task.regime import SETTINGS
 
 MANIFEST_NAME = "manifest.yaml"
-DEFAULT_RUNS = 200
-DEFAULT_SEED = 1
 
 VERIFY_KEYS = {"from": "start", "failures": "failures", "disturbances": "disturbances"}
 
@@ -45,8 +44,7 @@ class TreeEntry:
 class ReportEntry:
     report: str
     domain: tuple[str, ...]
-    runs: int
-    seed: int
+    options: CompareOptions  # the entry's runs and seed
     line: int
 
 
@@ -178,11 +176,13 @@ def _read_picture(reader: _Reader, node: YNode) -> str:
 def _read_report(reader: _Reader, node: YNode) -> ReportEntry:
     items = reader.mapping(node, "reports entry", ("report", "domain", "runs", "seed"),
                            ("report", "domain"))
+    default = CompareOptions()
     return ReportEntry(
         report=reader.scalar(items["report"], "report"),
         domain=reader.domain(items["domain"]),
-        runs=reader.integer(items["runs"], "runs", 1) if "runs" in items else DEFAULT_RUNS,
-        seed=reader.integer(items["seed"], "seed", 0) if "seed" in items else DEFAULT_SEED,
+        options=CompareOptions(
+            runs=reader.integer(items["runs"], "runs", 1) if "runs" in items else default.runs,
+            seed=reader.integer(items["seed"], "seed", 0) if "seed" in items else default.seed),
         line=node.where.line)
 
 
