@@ -279,18 +279,18 @@ def test_missing_tree_file_fails(tmp_path, updated_gate, capsys):
 
 @pytest.mark.parametrize("manifest, line, message", [
     ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    colour: red\n", 4,
-     "trees entry: unknown key 'colour'"),
-    ("trees:\n  - tree: a.xml\n", 2, "trees entry: missing key 'domain'"),
+     "unknown key 'colour' in an entry of trees; allowed keys: tree, domain,"),
+    ("trees:\n  - tree: a.xml\n", 2, "missing required key 'domain' in an entry of trees"),
     ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    generate: {method: magic}\n", 4,
-     "generate.method: expected one of backchain, planner, found 'magic'"),
+     "expected one of backchain, planner for generate: method, found 'magic'"),
     ("trees:\n  - tree: a.xml\n    domain: two_rooms.yaml\n    verify: {failures: some}\n", 4,
-     "verify.failures: expected one of none, declared, any, found 'some'"),
+     "expected one of none, declared, any for verify: failures, found 'some'"),
     ("trees:\n  - tree: a.xml\n    domain: x.yaml\n    picture: a.png\n", 4,
-     "picture: expected an .svg file"),
+     "expected an .svg file for picture"),
     ("trees:\n  - {tree: a.xml, domain: x.yaml}\n  - {tree: a.xml, domain: x.yaml}\n", 3,
      "'a.xml' is listed twice (first on line 2)"),
-    ("trees: [\n", 2, "not valid YAML"),
-    ("trees: {a: 1}\n", 1, "trees: expected a list, found a mapping"),
+    ("trees: [\n", 2, "YAML syntax error"),
+    ("trees: {a: 1}\n", 1, "expected a list for trees, found a mapping"),
 ])
 def test_bad_manifest_is_input_error_at_its_line(tmp_path, manifest, line, message):
     (tmp_path / "manifest.yaml").write_text(manifest)

@@ -9,8 +9,9 @@ from pathlib import Path
 
 from btsynth import registry
 from btsynth.app.compare import CompareOptions
+from btsynth.domain import yaml_fields as f
 from btsynth.domain.source import read_text
-from btsynth.domain.yaml_tree import MAPPING, SCALAR, SEQUENCE, YNode, parse_yaml
+from btsynth.domain.yaml_tree import SCALAR, YNode, parse_yaml
 from btsynth.errors import InputError
 from btsynth.io import check_output
 from btsynth.synth.request import Request
@@ -63,126 +64,97 @@ class Manifest:
         return tuple(str(self.domains_root / d) for d in domain)
 
 
-class _Reader:
-    """Reads the manifest's nodes (parsed as the domain readers parse a spec), reporting
-    errors at file:line."""
+# Read with the domain readers' field functions (`btsynth.domain.yaml_fields`), so that a
+# manifest's errors read as a spec's do: "expected X for Y, found Z", "unknown key 'k' in Y;
+# allowed keys: ...", "missing required key 'k' in Y (required: ...)", each at its line.
 
-    def __init__(self, file: str):
-        self.file = file
-
-    def fail(self, node: YNode | None, message: str) -> InputError:
-        line = node.where.line if node is not None else None
-        return InputError(message, self.file, line)
-
-    def mapping(self, node: YNode, what: str, allowed: tuple[str, ...],
-                required: tuple[str, ...] = ()) -> dict[str, YNode]:
-        if node.kind != MAPPING:
-            raise self.fail(node, f"{what}: expected a mapping, found {node.describe()}")
-        items: dict[str, YNode] = {}
-        for _, key_node, value_node in node.entries:
-            key = self.scalar(key_node, f"a key of {what}")
-            if key in items:
-                raise self.fail(key_node, f"{what}: duplicate key '{key}'")
-            if key not in allowed:
-                raise self.fail(key_node, f"{what}: unknown key '{key}'; expected one of "
-                                          f"{', '.join(allowed)}")
-            items[key] = value_node
-        for key in required:
-            if key not in items:
-                raise self.fail(node, f"{what}: missing key '{key}'")
-        return items
-
-    def sequence(self, node: YNode, what: str) -> list[YNode]:
-        if node.kind != SEQUENCE:
-            raise self.fail(node, f"{what}: expected a list, found {node.describe()}")
-        return list(node.items)
-
-    def scalar(self, node: YNode, what: str) -> str:
-        if node.kind != SCALAR or node.raw == "":
-            raise self.fail(node, f"{what}: expected a non-empty string, found "
-                                  f"{node.describe()}")
-        return node.raw
-
-    def choice(self, node: YNode, what: str, options) -> str:
-        value = self.scalar(node, what)
-        if value not in options:
-            raise self.fail(node, f"{what}: expected one of {', '.join(options)}, found '{value}'")
-        return value
-
-    def integer(self, node: YNode, what: str, minimum: int) -> int:
-        text = self.scalar(node, what)
-        try:
-            value = int(text)
-        except ValueError:
-            raise self.fail(node, f"{what}: expected an integer, found '{text}'") from None
-        if value < minimum:
-            raise self.fail(node, f"{what}: expected at least {minimum}, found {value}")
-        return value
-
-    def domain(self, node: YNode) -> tuple[str, ...]:
-        if node.kind == SCALAR:
-            return (self.scalar(node, "domain"),)
-        paths = tuple(self.scalar(n, "domain") for n in self.sequence(node, "domain"))
-        if len(paths) not in (1, 2):
-            raise self.fail(node, "domain: expected a YAML spec or a PDDL domain and problem "
-                                  f"(1 or 2 paths), found {len(paths)}")
-        return paths
+TOP_KEYS = ("domains", "trees", "reports")
+TREE_KEYS = ("tree", "domain", "generate", "picture", "verify", "weaker_because")
+GENERATE_KEYS = ("method", "planner", "shape", "complete", "robust")
+REPORT_KEYS = ("report", "domain", "runs", "seed")
+BOOLEANS = ("true", "false")
 
 
-def _read_request(reader: _Reader, node: YNode) -> Request:
-    items = reader.mapping(node, "generate", ("method", "planner", "shape", "complete", "robust"),
-                           ("method",))
-    method = reader.choice(items["method"], "generate.method", METHODS)
-    planner = reader.scalar(items["planner"], "generate.planner") if "planner" in items else None
-    shape = reader.choice(items["shape"], "generate.shape", SHAPES) if "shape" in items else None
-    complete, robust = (reader.choice(items[key], f"generate.{key}", ("true", "false")) == "true"
-                        if key in items else False for key in ("complete", "robust"))
-    if method == "backchain" and (planner or shape):
-        raise reader.fail(node, "generate: 'planner' and 'shape' apply to method planner only")
-    return Request(method, engine=planner, shape=shape, complete=complete, robust=robust)
+def _mapping(node: YNode, what: str, allowed: tuple[str, ...],
+             required: tuple[str, ...] = ()) -> YNode:
+    f.check_keys(f.expect_mapping(node, what), allowed, required, what)
+    return node
 
 
-def _read_verify(reader: _Reader, node: YNode) -> tuple[tuple[str, str], ...]:
-    items = reader.mapping(node, "verify", tuple(VERIFY_KEYS))
-    values = dict(SETTINGS)
-    return tuple((VERIFY_KEYS[key], reader.choice(value, f"verify.{key}",
-                                                  values[VERIFY_KEYS[key]]))
-                 for key, value in items.items())
-
-
-def _read_tree(reader: _Reader, node: YNode) -> TreeEntry:
-    items = reader.mapping(node, "trees entry",
-                           ("tree", "domain", "generate", "picture", "verify", "weaker_because"),
-                           ("tree", "domain"))
-    return TreeEntry(
-        tree=reader.scalar(items["tree"], "tree"),
-        domain=reader.domain(items["domain"]),
-        generate=_read_request(reader, items["generate"]) if "generate" in items else None,
-        picture=_read_picture(reader, items["picture"]) if "picture" in items else None,
-        verify=_read_verify(reader, items["verify"]) if "verify" in items else (),
-        weaker_because=(reader.scalar(items["weaker_because"], "weaker_because")
-                        if "weaker_because" in items else None),
-        line=node.where.line)
-
-
-def _read_picture(reader: _Reader, node: YNode) -> str:
-    name = reader.scalar(node, "picture")
-    if not name.lower().endswith(".svg"):
-        raise reader.fail(node, f"picture: expected an .svg file (SVG pictures are "
-                                f"deterministic, so check can diff them), found '{name}'")
+def _path(node: YNode, what: str) -> str:
+    """A file or directory name: text, not empty."""
+    name = f.text(node, what)
+    if not name:
+        raise f.fail(node, f"expected a file name for {what}, found {node.describe()}")
     return name
 
 
-def _read_report(reader: _Reader, node: YNode) -> ReportEntry:
-    items = reader.mapping(node, "reports entry", ("report", "domain", "runs", "seed"),
-                           ("report", "domain"))
+def _domain(node: YNode) -> tuple[str, ...]:
+    if node.kind == SCALAR:
+        return (_path(node, "domain"),)
+    paths = tuple(_path(n, "domain") for n in f.expect_list(node, "domain"))
+    if len(paths) not in (1, 2):
+        raise f.fail(node, f"expected a YAML spec or a PDDL domain and problem (1 or 2 paths) "
+                           f"for domain, found {len(paths)} paths")
+    return paths
+
+
+def _read_request(node: YNode) -> Request:
+    _mapping(node, "generate", GENERATE_KEYS, ("method",))
+    method = f.choice(node.at("method"), "generate: method", METHODS)
+    planner = _optional(node, "planner", lambda n: f.text(n, "generate: planner"))
+    shape = _optional(node, "shape", lambda n: f.choice(n, "generate: shape", SHAPES))
+    complete, robust = (f.choice(node.at(key), f"generate: {key}", BOOLEANS) == "true"
+                        if key in node.keys() else False for key in ("complete", "robust"))
+    if method == "backchain" and (planner or shape):
+        raise f.fail(node, "'planner' and 'shape' in generate apply to method planner only")
+    return Request(method, engine=planner, shape=shape, complete=complete, robust=robust)
+
+
+def _optional(node: YNode, key: str, read):
+    """`read` of the value under `key`; None when the key is absent."""
+    value = node.get(key)
+    return None if value is None else read(value)
+
+
+def _read_verify(node: YNode) -> tuple[tuple[str, str], ...]:
+    _mapping(node, "verify", tuple(VERIFY_KEYS))
+    values = dict(SETTINGS)
+    return tuple((VERIFY_KEYS[key], f.choice(value, f"verify: {key}", values[VERIFY_KEYS[key]]))
+                 for key, _, value in node.entries)
+
+
+def _read_tree(node: YNode) -> TreeEntry:
+    _mapping(node, "an entry of trees", TREE_KEYS, ("tree", "domain"))
+    return TreeEntry(
+        tree=_path(node.at("tree"), "tree"),
+        domain=_domain(node.at("domain")),
+        generate=_optional(node, "generate", _read_request),
+        picture=_optional(node, "picture", _read_picture),
+        verify=_optional(node, "verify", _read_verify) or (),
+        weaker_because=_optional(node, "weaker_because",
+                                 lambda n: f.text(n, "weaker_because")),
+        line=node.where.line)
+
+
+def _read_picture(node: YNode) -> str:
+    name = _path(node, "picture")
+    if not name.lower().endswith(".svg"):
+        raise f.fail(node, f"expected an .svg file for picture (SVG pictures are "
+                           f"deterministic, so check can diff them), found {node.describe()}")
+    return name
+
+
+def _read_report(node: YNode) -> ReportEntry:
+    _mapping(node, "an entry of reports", REPORT_KEYS, ("report", "domain"))
     default = CompareOptions()
+    runs = _optional(node, "runs", lambda n: f.integer(n, "runs", 1, None))
+    seed = _optional(node, "seed", lambda n: f.integer(n, "seed", 0, None))
     return ReportEntry(
-        report=reader.scalar(items["report"], "report"),
-        domain=reader.domain(items["domain"]),
-        options=CompareOptions(
-            runs=reader.integer(items["runs"], "runs", 1) if "runs" in items else default.runs,
-            seed=reader.integer(items["seed"], "seed", 0) if "seed" in items else default.seed),
+        report=_path(node.at("report"), "report"),
+        domain=_domain(node.at("domain")),
+        options=CompareOptions(runs=default.runs if runs is None else runs,
+                               seed=default.seed if seed is None else seed),
         line=node.where.line)
 
 
@@ -196,26 +168,19 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
     if not file.is_file():
         raise InputError(f"expected a manifest {MANIFEST_NAME} listing the trees to check "
                          f"(the help of `btsynth check` shows its format), found none", str(file))
-    reader = _Reader(str(file))
-    try:  # the domain readers' parser: positions kept, duplicate keys, aliases and
-        root = parse_yaml(read_text(str(file)), str(file))  # nesting bounded
-    except InputError as error:
-        raise InputError(f"not valid YAML: {error.message}", error.file, error.line,
-                         error.column) from None
+    # the domain readers' parser: positions kept, duplicate keys, aliases and nesting bounded
+    root = parse_yaml(read_text(str(file)), str(file))
     if root is None:
-        raise InputError("expected a manifest with a 'trees:' list, found an empty file",
-                         str(file))
-    items = reader.mapping(root, "manifest", ("domains", "trees", "reports"), ("trees",))
-    trees = tuple(_read_tree(reader, n) for n in reader.sequence(items["trees"], "trees"))
-    reports = tuple(_read_report(reader, n)
-                    for n in reader.sequence(items["reports"], "reports")) \
-        if "reports" in items else ()
+        raise InputError("empty file: expected a mapping with a 'trees:' list", str(file), 1)
+    _mapping(root, "the manifest (the top level of the file)", TOP_KEYS, ("trees",))
+    trees = tuple(_read_tree(n) for n in f.expect_list(root.at("trees"), "trees"))
+    reports = _optional(root, "reports", lambda n: tuple(
+        _read_report(item) for item in f.expect_list(n, "reports"))) or ()
     if domains_root is not None:
         root_dir = Path(domains_root)
-    elif "domains" in items:
-        root_dir = directory / reader.scalar(items["domains"], "domains")
     else:
-        root_dir = directory
+        domains = root.get("domains")
+        root_dir = directory if domains is None else directory / _path(domains, "domains")
     if not root_dir.is_dir():
         raise InputError(f"domains root {root_dir} is not a directory", str(file))
     manifest = Manifest(directory, file, root_dir, trees, reports)

@@ -29,13 +29,18 @@ def mapping_or_empty(node: YNode | None, what: str,
     return expect_mapping(node, what, example).entries
 
 
-def list_or_empty(node: YNode | None, what: str, example: str = "") -> tuple[YNode, ...]:
-    if node is None or node.is_null:
-        return ()
+def expect_list(node: YNode, what: str, example: str = "") -> tuple[YNode, ...]:
+    """The items of the node, if it is a list (an empty value is not one)."""
     if node.kind != SEQUENCE:
         raise fail(node, f"{what}: expected a list such as `{example}`, found {node.describe()}"
                    if example else f"expected a list for {what}, found {node.describe()}")
     return node.items
+
+
+def list_or_empty(node: YNode | None, what: str, example: str = "") -> tuple[YNode, ...]:
+    if node is None or node.is_null:
+        return ()
+    return expect_list(node, what, example)
 
 
 def check_keys(node: YNode, allowed: tuple[str, ...], required: tuple[str, ...],
@@ -70,12 +75,15 @@ def names(node: YNode | None, what: str) -> tuple[tuple[str, Where], ...]:
     return tuple((name(item, what), item.where) for item in list_or_empty(node, what))
 
 
-def integer(node: YNode, what: str, minimum: int, maximum: int) -> int:
+def integer(node: YNode, what: str, minimum: int, maximum: int | None) -> int:
+    """A whole number in [minimum, maximum]; `maximum` None: no upper bound."""
     value = node.value
     if node.kind != SCALAR or isinstance(value, bool) or not isinstance(value, int) \
-            or not minimum <= value <= maximum:
-        raise fail(node, f"expected a whole number between {minimum:,} and {maximum:,} for "
-                         f"{what}, found {node.describe()}")
+            or not minimum <= value <= (value if maximum is None else maximum):
+        bounds = f"of at least {minimum:,}" if maximum is None else \
+            f"between {minimum:,} and {maximum:,}"
+        raise fail(node, f"expected a whole number {bounds} for {what}, "
+                         f"found {node.describe()}")
     return value
 
 
