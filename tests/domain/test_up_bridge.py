@@ -3,6 +3,7 @@ problems `to_problem` makes, and `btsynth export-pddl`."""
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 
 import pytest
@@ -10,9 +11,9 @@ from unified_planning.io import PDDLWriter
 from unified_planning.shortcuts import OneshotPlanner
 
 from btsynth.domain.load import load_domain
-from btsynth.domain.model import Atom
+from btsynth.domain.model import Atom, TypeDecl
 from btsynth.domain.pddl_export import export_pddl
-from btsynth.domain.up_bridge import ALLOWED_FEATURES, to_problem, up_type_names
+from btsynth.domain.up_bridge import ALLOWED_FEATURES, ancestry, to_problem, up_type_names
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
 from btsynth_cli.main import main
@@ -87,6 +88,27 @@ def test_problem_kind_is_plain_strips(tmp_path):
     assert set(problem.kind.features) <= ALLOWED_FEATURES
     # a spec type called `object` beside other root types is not PDDL's root `object`
     assert sorted(t.name for t in problem.user_types) == ["location", "object_type"]
+
+
+def test_ancestry_follows_parents_and_stops_at_a_cycle():
+    parents = {"seat": "surface", "surface": "place", "place": None, "a": "b", "b": "a",
+               "self": "self"}
+    assert ancestry("seat", parents) == ("seat", "surface", "place")
+    assert ancestry("place", parents) == ("place",)
+    assert ancestry("undeclared", parents) == ("undeclared",)
+    assert ancestry("a", parents) == ("a", "b", "a")
+    assert ancestry("self", parents) == ("self", "self")
+
+
+def test_user_types_are_made_parents_first_whatever_the_declaration_order(tmp_path):
+    path = tmp_path / "pp.yaml"
+    path.write_text(PICK_AND_PLACE)
+    spec = load_domain([str(path)])
+    types = (TypeDecl("seat", "surface"), TypeDecl("surface", "location"), *spec.types)
+    fathers = {t.name: t.father.name if t.father else None
+               for t in to_problem(dataclasses.replace(spec, types=types)).user_types}
+    assert fathers == {"seat": "surface", "surface": "location", "location": None,
+                       "object_type": None}
 
 
 def solve(problem, directory, monkeypatch):

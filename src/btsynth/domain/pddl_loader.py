@@ -17,7 +17,7 @@ from unified_planning.io import PDDLReader
 from btsynth import limits
 from btsynth.domain.model import Spec, Where
 from btsynth.domain.source import line_of, read_text
-from btsynth.domain.up_bridge import from_problem, not_supported, planning_environment
+from btsynth.domain.up_bridge import ancestry, from_problem, not_supported, planning_environment
 from btsynth.errors import InputError, excerpt
 
 SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")
@@ -190,19 +190,17 @@ def _declared_types(text: str) -> list[tuple[str, str, int]]:
 def _check_type_hierarchy(text: str, file: str) -> None:
     """Refuse a cycle among the declared types (`a - b`, `b - a`): unified-planning's reader
     recurses along it for ever."""
-    parents: dict[str, tuple[str, int]] = {}
+    lines: dict[str, int] = {}
+    parents: dict[str, str | None] = {}
     for name, parent, line in _declared_types(text):
-        parents.setdefault(name, (parent, line))
+        if name not in parents:
+            parents[name], lines[name] = parent, line
     for start in parents:
-        chain = [start]
-        while chain[-1] in parents and len(chain) <= len(parents):
-            parent = parents[chain[-1]][0]
-            if parent in chain:
-                cycle = chain[chain.index(parent):] + [parent]
-                raise InputError(f"the type hierarchy has a cycle: {' - '.join(cycle)} (each "
-                                 f"type declared a subtype of the next)", file,
-                                 parents[parent][1])
-            chain.append(parent)
+        chain = ancestry(start, parents)
+        if chain[-1] in chain[:-1]:
+            cycle = chain[chain.index(chain[-1]):]
+            raise InputError(f"the type hierarchy has a cycle: {' - '.join(cycle)} (each "
+                             f"type declared a subtype of the next)", file, lines[chain[-1]])
 
 
 def _domain_name(text: str, file: str) -> str:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import warnings
 from collections import OrderedDict
+from collections.abc import Mapping
 
 from unified_planning.environment import Environment, get_environment
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem, Variable
@@ -112,21 +113,31 @@ def up_type_names(spec: Spec) -> dict[str, str]:
     return names
 
 
+def ancestry(name: str, parents: Mapping[str, str | None]) -> tuple[str, ...]:
+    """`name`, its parent, the parent's parent, ... up to a type without a declared parent
+    (PDDL's `object` is declared by none). A chain that comes back to a type already on it
+    ends with that type a second time: the type tree has a cycle there."""
+    chain = [name]
+    on_chain = {name}
+    while (parent := parents.get(chain[-1])) is not None:
+        chain.append(parent)
+        if parent in on_chain:
+            break
+        on_chain.add(parent)
+    return tuple(chain)
+
+
 def _user_types(spec: Spec, env: Environment) -> dict:
-    """UP user types, parents first."""
+    """UP user types, parents first (a spec's type tree has no cycle: its reader refuses one)."""
     declared = {t.name: t.parent for t in spec.types}
     up_names = up_type_names(spec)
     types: dict = {}
-
-    def make(name: str):
-        if name not in types:
-            parent = declared[name]
-            types[name] = env.type_manager.UserType(up_names[name],
-                                                    make(parent) if parent else None)
-        return types[name]
-
     for t in spec.types:
-        make(t.name)
+        for name in reversed(ancestry(t.name, declared)):
+            if name not in types:
+                parent = declared[name]
+                types[name] = env.type_manager.UserType(up_names[name],
+                                                        types[parent] if parent else None)
     return types
 
 
