@@ -6,9 +6,9 @@ import random
 
 import pytest
 
-from btsynth.bt.nodes import Category, Node, control
-from btsynth.bt.randtree import name_leaves, random_tree
+from btsynth.bt.randtree import random_tree
 from btsynth.bt.scripted import compile_scripted
+from tests.support.node_tables import TABLES
 from tests.support.scripted_runs import Scripts, our_run, reference_run
 
 btcpp = pytest.importorskip("behaviortreepy")
@@ -47,34 +47,11 @@ def test_every_supported_kind_is_exercised():
             "C", "A"} <= kinds
 
 
-def _edge_trees():
-    k = control
-
-    def A():  # noqa: N802
-        return Node("A", Category.ACTION)
-
-    def C():  # noqa: N802
-        return Node("C", Category.CONDITION)
-    trees = [
-        k("Parallel", A(), A(), A(), success_count="0", failure_count="2"),
-        k("Parallel", A(), C(), A(), success_count="2", failure_count="0"),
-        k("Parallel", A(), A(), success_count="-1", failure_count="-1"),
-        k("RetryUntilSuccessful", A(), num_attempts="0"),
-        k("Repeat", C(), num_cycles="0"),
-        k("Repeat", A(), num_cycles="-1"),
-        k("RetryUntilSuccessful", k("Sequence", C(), A()), num_attempts="-1"),
-        k("ReactiveFallback", C(), k("SequenceWithMemory", A(), C(), A())),
-        k("ReactiveSequence", A(), A(), A()),
-        k("ReactiveFallback", A(), A(), C()),
-        k("Sequence", k("SequenceWithMemory", C(), C(), A()), k("KeepRunningUntilFailure", A())),
-        k("Fallback", k("ForceFailure", A()), k("ForceSuccess", C()), A()),
-    ]
-    return [name_leaves(t) for t in trees]
-
-
-@pytest.mark.parametrize("index", range(12))
-def test_edge_cases_match_behaviortree_cpp(index):
-    tree = _edge_trees()[index]
+@pytest.mark.parametrize("t", TABLES, ids=[t.name for t in TABLES])
+def test_table_trees_match_behaviortree_cpp_on_random_scripts(t):
+    """The trees of the tick-expectation tables (every node kind, its edge-case ports) beyond
+    their rows: 40 random scripts of 10 ticks each."""
+    tree = t.named_tree
     leaves = compile_scripted(tree).leaves
     for seed in range(40):
         ours, _ = our_run(tree, Scripts(random.Random(seed), leaves), 10)
