@@ -1,5 +1,6 @@
-"""The shared vocabulary of the pipeline: the regime settings' values, verdicts, violation
-kinds, run outcomes and the words for what an action did during a tick (docs/design.md §6).
+"""The shared vocabulary of the pipeline: the regime and its settings' values, verdicts,
+violation kinds, run outcomes and the words for what an action did during a tick
+(docs/design.md §6).
 
 String-valued enums: they compare equal to, format as, and serialize to the plain strings
 the JSON and text outputs have always carried ("converges", "dead_end", "success"...). The
@@ -10,6 +11,8 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
+
+from btsynth.errors import InputError
 
 # The regime settings' values (docs/design.md §6), each from the weakest to the strongest: a
 # later value checks more runs (`btsynth.task.regime` ranks them by this order). The spec
@@ -41,6 +44,33 @@ class Disturbances(enum.StrEnum):
 def values(vocabulary: type[enum.StrEnum]) -> tuple[str, ...]:
     """The plain strings of a vocabulary, in its order (for choices and messages)."""
     return tuple(member.value for member in vocabulary)
+
+
+@dataclass(frozen=True)
+class Regime:
+    """The regime a tree is simulated or verified under, and the one a domain asks for in its
+    `verify:` block (docs/design.md §6); `btsynth.task.regime` ranks and combines them."""
+
+    start: str = Start.INIT
+    failures: str = Failures.DECLARED
+    disturbances: str = Disturbances.DECLARED
+
+    def __post_init__(self) -> None:
+        for value, vocabulary, what in ((self.start, Start, "start"),
+                                        (self.failures, Failures, "failures"),
+                                        (self.disturbances, Disturbances, "disturbances")):
+            allowed = values(vocabulary)
+            if value not in allowed:
+                raise InputError(f"{what} regime must be one of {', '.join(allowed)}; "
+                                 f"found {value!r}")
+
+    @property
+    def with_disturbances(self) -> bool:
+        return self.disturbances == Disturbances.DECLARED
+
+    def describe(self) -> str:
+        return (f"from {self.start}, failures {self.failures}, "
+                f"disturbances {self.disturbances}")
 
 
 class Verdict(enum.StrEnum):

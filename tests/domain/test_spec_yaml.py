@@ -6,8 +6,9 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from btsynth.common import Regime
 from btsynth.domain.load import load_domain
-from btsynth.domain.model import EQUALITY, Atom, Literal, TypeDecl, VerifyRegime
+from btsynth.domain.model import EQUALITY, Atom, Literal, TypeDecl
 from btsynth.domain.names import node_id_of
 from btsynth.errors import InputError
 from tests.support.spec_examples import DESIGN_EXAMPLE, SMALL
@@ -134,7 +135,7 @@ disturbances:
         probability: 0.1
       - blocked""")
     spec = load(tmp_path, text)
-    assert spec.verify == VerifyRegime(start="all", failures="any", disturbances="none")
+    assert spec.verify == Regime(start="all", failures="any", disturbances="none")
     go = spec.skill("Go")
     assert (go.duration, go.cost) == (0, 2.5)
     assert [(f.name, f.probability) for f in go.failures] == [("slipped", 0.1), ("blocked", None)]

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from btsynth.common import Disturbances, Failures, Start
+from btsynth.common import Regime
 
 EQUALITY = "="  # predicate name of the built-in equality literal (PDDL `(= ?x ?y)`)
 # An effect argument that stands for every object of the predicate parameter's type:
@@ -119,15 +119,6 @@ class Contingency:
 
 
 @dataclass(frozen=True)
-class VerifyRegime:
-    """The regime a domain asks to be verified under (its `verify:` block)."""
-
-    start: str = Start.INIT
-    failures: str = Failures.DECLARED
-    disturbances: str = Disturbances.DECLARED
-
-
-@dataclass(frozen=True)
 class TypeDecl:
     name: str
     parent: str | None = None
@@ -160,7 +151,7 @@ class Spec:
     goal: tuple[Literal, ...]  # ground
     contingencies: tuple[Contingency, ...] = ()
     disturbances: tuple[Disturbance, ...] = ()
-    verify: VerifyRegime | None = None
+    verify: Regime | None = None  # the regime the domain asks for
     problem: str = ""  # problem name (PDDL problem name, or the domain name for YAML)
     tasks: tuple[Task, ...] = ()  # further goals over the same world (YAML `tasks:`)
 

@@ -3,7 +3,7 @@ and the verify regime."""
 
 from __future__ import annotations
 
-from btsynth.common import Disturbances, Failures, Start, values
+from btsynth.common import Disturbances, Failures, Regime, Start, values
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.atoms import parse_literals
 from btsynth.domain.model import (
@@ -13,7 +13,6 @@ from btsynth.domain.model import (
     Literal,
     Parameter,
     Skill,
-    VerifyRegime,
     Where,
 )
 from btsynth.domain.names import check_name, node_id_of
@@ -160,7 +159,7 @@ def _check_unique_names(items, what: str) -> None:
         first[item.name] = item.where.line
 
 
-def read_verify(node: YNode | None) -> VerifyRegime | None:
+def read_verify(node: YNode | None) -> Regime | None:
     if node is None or node.is_null:
         return None
     f.expect_mapping(node, "verify")
@@ -173,4 +172,4 @@ def read_verify(node: YNode | None) -> VerifyRegime | None:
     if node.get("disturbances") is not None:
         fields["disturbances"] = f.choice(node.at("disturbances"), "verify: disturbances",
                                           values(Disturbances))
-    return VerifyRegime(**fields)
+    return Regime(**fields)

@@ -1,4 +1,7 @@
-"""The regime a tree is simulated or verified under (docs/design.md §6, §8).
+"""The regime a tree is simulated or verified under (docs/design.md §6, §8): its settings'
+ranks, the domain's regime with flags over it, and how one regime is weaker than another.
+The record itself, `Regime`, lives with the vocabulary in `btsynth.common`, below the spec
+that carries one in its `verify:` block.
 
 A regime says where runs start (`init`: the initial state; `all`: every world state reachable
 in the domain), which skill outcomes exist (`none`: skills always succeed; `declared`: success
@@ -9,11 +12,11 @@ the spec's disturbances fire between ticks. A domain may ask for its own default
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-from btsynth.common import Disturbances, Failures, Start, values
+from btsynth.common import Disturbances, Failures, Regime, Start, values
 from btsynth.domain.model import Spec
-from btsynth.errors import InputError
+
+__all__ = ["DISTURBANCES", "FAILURES", "SETTINGS", "STARTS", "Regime", "rank", "regime_for",
+           "weakenings"]
 
 # Each setting's values from the weakest to the strongest (`btsynth.common`): a later value
 # checks more runs, and a value's rank is its index.
@@ -23,35 +26,11 @@ DISTURBANCES = values(Disturbances)
 SETTINGS = (("start", STARTS), ("failures", FAILURES), ("disturbances", DISTURBANCES))
 
 
-@dataclass(frozen=True)
-class Regime:
-    start: str = Start.INIT
-    failures: str = Failures.DECLARED
-    disturbances: str = Disturbances.DECLARED
-
-    def __post_init__(self) -> None:
-        for value, allowed, what in ((self.start, STARTS, "start"),
-                                     (self.failures, FAILURES, "failures"),
-                                     (self.disturbances, DISTURBANCES, "disturbances")):
-            if value not in allowed:
-                raise InputError(f"{what} regime must be one of {', '.join(allowed)}; "
-                                 f"found {value!r}")
-
-    @property
-    def with_disturbances(self) -> bool:
-        return self.disturbances == Disturbances.DECLARED
-
-    def describe(self) -> str:
-        return (f"from {self.start}, failures {self.failures}, "
-                f"disturbances {self.disturbances}")
-
-
 def regime_for(spec: Spec, start: str | None = None, failures: str | None = None,
                disturbances: str | None = None) -> Regime:
     """The spec's `verify:` block (else the defaults: from init, failures and disturbances
     declared), overridden by the given settings."""
-    base = spec.verify
-    default = Regime() if base is None else Regime(base.start, base.failures, base.disturbances)
+    default = spec.verify or Regime()
     return Regime(start if start is not None else default.start,
                   failures if failures is not None else default.failures,
                   disturbances if disturbances is not None else default.disturbances)

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from btsynth.domain.model import Parameter, Spec, VerifyRegime
+from btsynth.common import Regime
+from btsynth.domain.model import Parameter, Spec
 from btsynth.task.ground import GroundTask
 
 
@@ -81,8 +82,8 @@ def _disturbances(spec: Spec, task: GroundTask) -> list[str]:
     return lines
 
 
-def _verify(regime: VerifyRegime | None) -> str:
-    shown = regime or VerifyRegime()
+def _verify(regime: Regime | None) -> str:
+    shown = regime or Regime()
     source = "" if regime else "  (defaults)"
     return (f"verify: from {shown.start}, failures {shown.failures}, disturbances"
             f" {shown.disturbances}{source}")
