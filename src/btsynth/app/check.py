@@ -49,7 +49,6 @@ from dataclasses import dataclass
 
 from btsynth.app.compare import as_markdown, compare, synthesize
 from btsynth.app.manifest import (
-    VERIFY_KEYS,
     Manifest,
     TreeEntry,
     load_manifest,
@@ -59,6 +58,7 @@ from btsynth.bt.render import svg_text
 from btsynth.bt.xml import read_xml, write_xml
 from btsynth.common import LIMIT_REACHED
 from btsynth.domain.load import load_domain
+from btsynth.domain.yaml_skills import VERIFY_FIELDS
 from btsynth.errors import InputError, LimitReached, NoTreeError
 from btsynth.io import write_atomic
 from btsynth.synth.request import Request
@@ -92,7 +92,7 @@ def weakenings(regime: Regime, domain: Regime) -> tuple[str, ...]:
     """Each respect in which `regime` checks fewer runs than `domain`.
 
     E.g. 'disturbances none < declared'."""
-    names = {attribute: key for key, attribute in VERIFY_KEYS.items()}
+    names = {attribute: key for key, attribute in VERIFY_FIELDS.items()}
     return tuple(f"{names[setting]} {weaker} < {stronger}"
                  for setting, weaker, stronger in regime_weakenings(regime, domain))
 

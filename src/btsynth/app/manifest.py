@@ -11,15 +11,14 @@ from btsynth import registry
 from btsynth.app.compare import CompareOptions
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.source import read_text
+from btsynth.domain.yaml_skills import read_verify_settings
 from btsynth.domain.yaml_tree import SCALAR, YNode, parse_yaml
 from btsynth.errors import InputError
 from btsynth.io import check_output
 from btsynth.synth.request import Request
-from btsynth.task.regime import SETTINGS
 
 MANIFEST_NAME = "manifest.yaml"
 
-VERIFY_KEYS = {"from": "start", "failures": "failures", "disturbances": "disturbances"}
 
 
 METHODS = tuple(registry.METHODS)
@@ -32,7 +31,8 @@ class TreeEntry:
     domain: tuple[str, ...]  # paths relative to the domains root (YAML, or PDDL domain+problem)
     generate: Request | None  # what `btsynth generate` is asked; None: a hand-written tree
     picture: str | None
-    verify: tuple[tuple[str, str], ...]  # the entry's own `verify:` keys, as Regime fields
+    verify: tuple[tuple[str, str], ...]  # the entry's `verify:` block (read as a spec's is),
+    # as (Regime field, value) for the fields it sets
     weaker_because: str | None
     line: int
 
@@ -117,13 +117,6 @@ def _optional(node: YNode, key: str, read):
     return None if value is None else read(value)
 
 
-def _read_verify(node: YNode) -> tuple[tuple[str, str], ...]:
-    _mapping(node, "verify", tuple(VERIFY_KEYS))
-    values = dict(SETTINGS)
-    return tuple((VERIFY_KEYS[key], f.choice(value, f"verify: {key}", values[VERIFY_KEYS[key]]))
-                 for key, _, value in node.entries)
-
-
 def _read_tree(node: YNode) -> TreeEntry:
     _mapping(node, "an entry of trees", TREE_KEYS, ("tree", "domain"))
     return TreeEntry(
@@ -131,7 +124,7 @@ def _read_tree(node: YNode) -> TreeEntry:
         domain=_domain(node.at("domain")),
         generate=_optional(node, "generate", _read_request),
         picture=_optional(node, "picture", _read_picture),
-        verify=_optional(node, "verify", _read_verify) or (),
+        verify=_optional(node, "verify", lambda n: tuple(read_verify_settings(n).items())) or (),
         weaker_because=_optional(node, "weaker_because",
                                  lambda n: f.text(n, "weaker_because")),
         line=node.where.line)

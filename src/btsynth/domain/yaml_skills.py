@@ -29,7 +29,10 @@ MAX_COST = MAX_SKILL_COST
 FAILURE_KEYS = ("name", "effects", "probability")
 DISTURBANCE_KEYS = ("name", "parameters", "preconditions", "effects", "probability")
 CONTINGENCY_KEYS = ("name", "when", "achieve")
-VERIFY_KEYS = ("from", "failures", "disturbances")
+# a `verify:` block's keys -> the Regime fields they set, and each field's values
+VERIFY_FIELDS = {"from": "start", "failures": "failures", "disturbances": "disturbances"}
+VERIFY_KEYS = tuple(VERIFY_FIELDS)
+_VERIFY_VALUES = {"start": Start, "failures": Failures, "disturbances": Disturbances}
 
 
 def read_skills(node: YNode, vocabulary: Vocabulary) -> tuple[Skill, ...]:
@@ -162,14 +165,14 @@ def _check_unique_names(items, what: str) -> None:
 def read_verify(node: YNode | None) -> Regime | None:
     if node is None or node.is_null:
         return None
+    return Regime(**read_verify_settings(node))
+
+
+def read_verify_settings(node: YNode) -> dict[str, str]:
+    """The settings a `verify:` block gives, as Regime fields (`from:` sets `start`), in
+    field order; the fields it leaves out are not there."""
     f.expect_mapping(node, "verify")
     f.check_keys(node, VERIFY_KEYS, (), "verify")
-    fields = {}
-    if node.get("from") is not None:
-        fields["start"] = f.choice(node.at("from"), "verify: from", values(Start))
-    if node.get("failures") is not None:
-        fields["failures"] = f.choice(node.at("failures"), "verify: failures", values(Failures))
-    if node.get("disturbances") is not None:
-        fields["disturbances"] = f.choice(node.at("disturbances"), "verify: disturbances",
-                                          values(Disturbances))
-    return Regime(**fields)
+    given = {VERIFY_FIELDS[key]: (key, value) for key, _, value in node.entries}
+    return {field: f.choice(given[field][1], f"verify: {given[field][0]}", values(vocabulary))
+            for field, vocabulary in _VERIFY_VALUES.items() if field in given}
