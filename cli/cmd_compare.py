@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import sys
 
+from btsynth.common import Start
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.task.regime import STARTS
 from btsynth_cli.arguments import GLOSSARY, add_task_argument, with_task
@@ -40,7 +41,7 @@ def register(sub) -> None:
                    help="also write a bar chart (PNG) (default: none)")
     p.add_argument("--runs", type=int, default=200, help="Monte-Carlo runs (default 200)")
     p.add_argument("--seed", type=int, default=1, help="Monte-Carlo seed (default 1)")
-    p.add_argument("--from", dest="start", choices=STARTS, default="all",
+    p.add_argument("--from", dest="start", choices=STARTS, default=Start.ALL.value,
                    help="start states of the region of attraction (default all: every "
                         "reachable world state); verdicts, worst-case ticks and Monte-Carlo "
                         "runs start where the domain's verify: block says (default init)")

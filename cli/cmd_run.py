@@ -7,6 +7,7 @@ import sys
 from collections import Counter
 
 from btsynth.bt.nodes import Status
+from btsynth.common import Disturbances, Failures, Start
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK
 from btsynth.task.regime import DISTURBANCES, FAILURES
 from btsynth_cli.arguments import GLOSSARY, positive_float, positive_int
@@ -39,10 +40,10 @@ def register(sub) -> None:
                    help="record the run as a Groot2 replay file (.btlog) (default: none)")
     p.add_argument("--drift-log", metavar="FILE", default=None,
                    help="write spec drift as JSON lines to FILE (default: to stderr)")
-    p.add_argument("--failures", choices=FAILURES, default="none",
+    p.add_argument("--failures", choices=FAILURES, default=Failures.NONE.value,
                    help="skill failures in the symbolic world (`sim`, and the sim hook of a "
                         "skills module); default none")
-    p.add_argument("--disturbances", choices=DISTURBANCES, default="none",
+    p.add_argument("--disturbances", choices=DISTURBANCES, default=Disturbances.NONE.value,
                    help="disturbances in the symbolic world; default none")
     p.add_argument("--seed", type=int, default=0, metavar="S",
                    help="seed of the symbolic world's failures and disturbances: the run "
@@ -68,8 +69,8 @@ def run(args) -> int:
     spec = load_domain(domain)
     task = ground(spec)
     tree = read_xml(tree_path)
-    compile_tree(tree, task, "none", tree_path)  # the tree fits the spec (file:line if not)
-    world = SimWorld(task, Regime("init", args.failures, args.disturbances), args.seed)
+    compile_tree(tree, task, Failures.NONE, tree_path)  # the tree fits the spec (file:line if not)
+    world = SimWorld(task, Regime(Start.INIT, args.failures, args.disturbances), args.seed)
     if args.skills == "sim":
         binding = sim_binding(world)
     else:

@@ -84,6 +84,18 @@ class Verdict(enum.StrEnum):
 LIMIT_REACHED = "limit_reached"
 
 
+class StepKind(enum.StrEnum):
+    """What moves a run on by one step, in simulated runs and in counterexamples."""
+
+    TICK = "tick"  # a tick of the tree
+    DISTURBANCE = "disturbance"  # a disturbance, between ticks
+
+
+# the names of the outcomes every action has besides its spec's declared failures
+SUCCESS_OUTCOME = "success"  # outcome 0
+NO_EFFECT_OUTCOME = "failed_no_effect"  # failures `any`: failed, with no effect
+
+
 class ViolationKind(enum.StrEnum):
     """Why a tree does not converge (docs/design.md §6)."""
 

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
+from btsynth.common import Event
 from btsynth.domain.model import Atom, Spec
 from btsynth.errors import InputError, ToolError
 from btsynth.sim.outcomes import EVENT_WORDS, Draw, Probabilities, outcome_names, outcome_weights
@@ -197,7 +198,7 @@ class _BtcppSession:
             world.progress.pop(index, None)
             skill = leaf.skill
             if skill is None or not skill.applicable(world.state):
-                world.events.append(f"{leaf.name}: {EVENT_WORDS['fail_complete']}")
+                world.events.append(f"{leaf.name}: {EVENT_WORDS[Event.FAIL_COMPLETE]}")
                 return bt.NodeStatus.FAILURE
             k = world.draw(leaf.weights) if len(leaf.outcomes) > 1 else 0
             world.events.append(f"{leaf.name}: {leaf.outcomes[k]}")
@@ -211,9 +212,9 @@ class _BtcppSession:
 
         def on_start(node):
             if not ready():
-                world.events.append(f"{leaf.name}: {EVENT_WORDS['fail_start']}")
+                world.events.append(f"{leaf.name}: {EVENT_WORDS[Event.FAIL_START]}")
                 return bt.NodeStatus.FAILURE
-            world.events.append(f"{leaf.name}: {EVENT_WORDS['start']}")
+            world.events.append(f"{leaf.name}: {EVENT_WORDS[Event.START]}")
             if leaf.duration == 0:
                 return complete()
             world.progress[index] = 1
@@ -227,7 +228,7 @@ class _BtcppSession:
             return complete()
 
         def on_halted(node):
-            world.events.append(f"{leaf.name}: {EVENT_WORDS['halt']}")
+            world.events.append(f"{leaf.name}: {EVENT_WORDS[Event.HALT]}")
             world.progress.pop(index, None)
             session.running.pop(index, None)
         return on_start, on_running, on_halted

@@ -24,6 +24,7 @@ import time
 from collections.abc import Sequence
 
 from btsynth.bt.nodes import Node
+from btsynth.common import StepKind
 from btsynth.errors import InputError, ToolError
 from btsynth.io import check_output, write_atomic
 from btsynth.task.ground import GroundTask
@@ -132,4 +133,4 @@ def record_replay(tree: Node, task: GroundTask, regime: Regime, start: int, step
     except BaseException:
         recorder.discard()
         raise
-    recorder.finish(ticked=any(step.event == "tick" for step in steps))
+    recorder.finish(ticked=any(step.event == StepKind.TICK for step in steps))

@@ -19,7 +19,7 @@ from typing import Protocol
 
 from btsynth import registry
 from btsynth.bt.nodes import Node, Status
-from btsynth.common import Event, RunOutcome
+from btsynth.common import Event, RunOutcome, Start, StepKind
 from btsynth.errors import InputError
 from btsynth.limits import MAX_TICKS
 from btsynth.sim.outcomes import (
@@ -191,7 +191,7 @@ def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: 
         raise InputError(f"`max_ticks` must be at least 1; found {max_ticks}")
     rng = random.Random(seed)
     starts = reachable_states(task, regime.failures, regime.with_disturbances) \
-        if regime.start == "all" else (task.initial,)
+        if regime.start == Start.ALL else (task.initial,)
     results = []
     for i in range(runs):
         start = starts[rng.randrange(len(starts))] if len(starts) > 1 else starts[0]
@@ -291,9 +291,9 @@ def recorded_steps(run: RunResult) -> tuple[RecordedStep, ...]:
     """The events of a traced run, for `replay`: each tick, then the disturbance it fired."""
     steps: list[RecordedStep] = []
     for record in run.trace:
-        steps.append(RecordedStep("tick", record.status, record.choices))
+        steps.append(RecordedStep(StepKind.TICK, record.status, record.choices))
         if record.disturbance_index is not None:
-            steps.append(RecordedStep("disturbance", "", (), record.disturbance_index))
+            steps.append(RecordedStep(StepKind.DISTURBANCE, "", (), record.disturbance_index))
     return tuple(steps)
 
 
@@ -322,7 +322,7 @@ def replay_in_session(session: Session, task: GroundTask, start: int, steps
     """`replay` in a session the caller made (to attach a logger to it first)."""
     world, replayed = start, []
     for step in steps:
-        if step.event == "disturbance":
+        if step.event == StepKind.DISTURBANCE:
             after = task.disturbances[step.disturbance].apply(world)
             replayed.append(ReplayedStep(world, "", after))
         else:

@@ -7,13 +7,12 @@ import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from btsynth.common import EVENTS, Failures
+from btsynth.common import EVENTS, NO_EFFECT_OUTCOME, SUCCESS_OUTCOME, Failures
 from btsynth.errors import InputError
 from btsynth.task.ground import GroundSkill
 
 DEFAULT_FAILURE_PROBABILITY = 0.1
 DEFAULT_DISTURBANCE_PROBABILITY = 0.05
-ANY_FAILURE = "failed_no_effect"  # the extra "failed, no effect" outcome of `--failures any`
 
 
 Draw = Callable[[Sequence[float]], int]
@@ -34,11 +33,11 @@ class Probabilities:
 
 def outcome_names(skill: GroundSkill | None, failures: str) -> tuple[str, ...]:
     """The outcomes of a ground skill under a failure regime; 0 is success."""
-    names = ["success"]
+    names = [SUCCESS_OUTCOME]
     if skill is not None and failures != Failures.NONE:
         names += [f.name for f in skill.failures]
     if failures == Failures.ANY:
-        names.append(ANY_FAILURE)
+        names.append(NO_EFFECT_OUTCOME)
     return tuple(names)
 
 

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
+from btsynth.bt.nodes import Status
 from btsynth.common import Disturbances, Failures, Start
 from btsynth.domain.model import Atom, Predicate, Skill, Spec
 from btsynth.errors import InputError
@@ -34,7 +35,7 @@ from btsynth.sim.outcomes import Probabilities, draw_index, outcome_names, outco
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 
-RUNNING, SUCCESS, FAILURE = "RUNNING", "SUCCESS", "FAILURE"
+RUNNING, SUCCESS, FAILURE = (s.name for s in (Status.RUNNING, Status.SUCCESS, Status.FAILURE))
 STATUSES = (RUNNING, SUCCESS, FAILURE)
 SIM_HOOK = "sim"  # the module-level name a skills module exposes for the sim hook
 SKILL_METHODS = ("start", "running", "halt")

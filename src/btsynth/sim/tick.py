@@ -25,14 +25,12 @@ from btsynth.bt.control import (
     test_node,
 )
 from btsynth.bt.nodes import Category, Node, Status
-from btsynth.common import Event, Failures
+from btsynth.common import NO_EFFECT_OUTCOME, SUCCESS_OUTCOME, Event, Failures
 from btsynth.domain.model import Atom
 from btsynth.errors import InputError
 from btsynth.task.ground import GroundSkill, GroundTask
 from btsynth.task.regime import FAILURES
 
-SUCCESS_OUTCOME = "success"
-NO_EFFECT_OUTCOME = "failed_no_effect"
 STATUS = (Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE)
 # the log's words (`btsynth.common.Event`) as plain strings, looked up once: the tick is hot
 _START, _RUNNING, _COMPLETE, _FAIL_START, _FAIL_COMPLETE = (

@@ -14,6 +14,7 @@ import time
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from btsynth.common import Failures
 from btsynth.errors import LimitReached
 from btsynth.task.ground import GroundTask, set_bits
 
@@ -27,7 +28,7 @@ def skill_moves(task: GroundTask) -> tuple[Move, ...]:
 def other_moves(task: GroundTask, failures: str, disturbances: bool) -> tuple[Move, ...]:
     """World changes besides skill successes: failure outcomes, disturbances."""
     moves = set()
-    if failures != "none":
+    if failures != Failures.NONE:
         moves |= {(s.pre_pos, s.pre_neg, f.add, f.delete) for s in task.skills
                   for f in s.failures}
     if disturbances:
@@ -101,7 +102,7 @@ class StateSpace:
     recoverable: frozenset[int]  # those from which skill successes can reach the goal
 
 
-def state_space(task: GroundTask, failures: str = "none", disturbances: bool = False,
+def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: bool = False,
                 seeds: Iterable[int] | None = None, max_states: int | None = None,
                 deadline: float | None = None) -> StateSpace:
     """States reachable from `seeds` (default: the initial state) and which are recoverable.
@@ -163,7 +164,7 @@ def _check_bounds(found: int, max_states: int | None, deadline: float | None) ->
                            "world states", "timeout")
 
 
-def reachable_states(task: GroundTask, failures: str = "none",
+def reachable_states(task: GroundTask, failures: str = Failures.NONE,
                      disturbances: bool = False) -> tuple[int, ...]:
     """The world states reachable from the initial state, sorted (start set of `--from all`)."""
     return state_space(task, failures, disturbances).states
@@ -173,7 +174,7 @@ def recoverable(task: GroundTask, states: Iterable[int], max_states: int | None 
                 deadline: float | None = None) -> frozenset[int]:
     """Those of `states` (and of their successors) from which the skills can reach the goal.
     LimitReached beyond `max_states` states or at `deadline` (time.monotonic())."""
-    return state_space(task, "none", False, states, max_states, deadline).recoverable
+    return state_space(task, Failures.NONE, False, states, max_states, deadline).recoverable
 
 
 class Recoverability:

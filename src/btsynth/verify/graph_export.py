@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import io
 
+from btsynth.common import StepKind
 from btsynth.errors import LimitReached
 from btsynth.task.ground import GroundTask
 from btsynth.verify.analysis import DEAD_END, FALSE_SUCCESS, LIVELOCK, NEVER
@@ -77,11 +78,11 @@ def closed_loop_graph(task: GroundTask, loop: ClosedLoop, max_nodes: int):
             choices = graph.labels[graph.tick_label[e]]
             step, _, _ = describe_tick(loop.exe, task, graph.world[c], memory, choices)
             g.add_edge(f"c{c}", f"c{target}" if target >= 0 else f"t{-1 - target}",
-                       kind="tick", action=step.action, outcome=step.outcome,
+                       kind=str(StepKind.TICK), action=step.action, outcome=step.outcome,
                        status=step.status, choices=" ".join(map(str, choices)),
                        nominal=e == nominal)
         for target, index in graph.disturbances(c):
-            g.add_edge(f"c{c}", f"c{target}", kind="disturbance",
+            g.add_edge(f"c{c}", f"c{target}", kind=str(StepKind.DISTURBANCE),
                        action=task.disturbances[index].label, outcome="fired", status="",
                        choices="", nominal=False)
     return g

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from btsynth.bt.nodes import Node, Status
+from btsynth.common import StepKind
 from btsynth.errors import InputError, ToolError
 from btsynth.sim.btlog import world_of
 from btsynth.sim.montecarlo import make_engine
@@ -66,7 +67,7 @@ def _run(task: GroundTask, session, steps: Sequence[Step], first_number: int, wh
     for number, step in enumerate(steps, first_number):
         if world_of(task, step.world) != world:
             raise _difference(task, what, number, step, engine, "", world)
-        if step.event == "disturbance":
+        if step.event == StepKind.DISTURBANCE:
             if step.disturbance is None:
                 raise InputError(f"step {number} is a disturbance without an index")
             after, status = task.disturbances[step.disturbance].apply(world), ""

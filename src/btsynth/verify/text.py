@@ -3,6 +3,7 @@ and the CI gate `btsynth check` both print it this way)."""
 
 from __future__ import annotations
 
+from btsynth.common import StepKind
 from btsynth.verify.verifier import Step
 
 
@@ -10,7 +11,7 @@ def step_text(number: int, step: Step) -> str:
     """Step `number` of a counterexample run: the world it starts in, then the disturbance
     that fires or the tick (each ticked action with its outcome, and the root's status)."""
     world = ", ".join(step.world) or "(nothing true)"
-    if step.event == "disturbance":
+    if step.event == StepKind.DISTURBANCE:
         return f"  {number:>3}. [{world}]\n       disturbance {step.action}"
     pairs = zip(step.action.split(" | "), step.outcome.split(" | "), strict=True)
     what = "; ".join(f"{a}: {o}" for a, o in pairs) if step.action else "no action ticked"

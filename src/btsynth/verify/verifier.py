@@ -32,7 +32,7 @@ from itertools import pairwise
 from typing import Any
 
 from btsynth.bt.nodes import Node, Status
-from btsynth.common import EVENTS, Event, Start, Verdict
+from btsynth.common import EVENTS, Event, Start, StepKind, Verdict
 from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.progress import Progress
 from btsynth.sim.tick import compile_tree
@@ -217,7 +217,7 @@ def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
     began = time.perf_counter() if began is None else began
     deadline = None if timeout is None else time.monotonic() + timeout
     with _collector_paused():
-        if regime.start == "all":
+        if regime.start == Start.ALL:
             space = regime_space(task, regime, max_configurations, deadline)
             starts = space.states
             recoverability = Recoverability(task, space, max_configurations, deadline)
@@ -337,7 +337,7 @@ def describe_tick(exe, task: GroundTask, world: int, memory, choices: tuple[int,
         else:
             texts[index].append(_EVENT_TEXT.get(event[0], event[0]))
     names = [_action_name(exe.actions[i]) for i in order]
-    step = Step(tuple(map(str, task.true_atoms(world))), "tick", " | ".join(names),
+    step = Step(tuple(map(str, task.true_atoms(world))), StepKind.TICK, " | ".join(names),
                 " | ".join(", ".join(texts[i]) for i in order), Status(status).name,
                 tuple(map(str, task.true_atoms(new_world))), tuple(choices))
     return step, new_world, new_memory
@@ -346,7 +346,7 @@ def describe_tick(exe, task: GroundTask, world: int, memory, choices: tuple[int,
 def _disturbance_step(task: GroundTask, world: int, index: int) -> tuple[Step, int]:
     d = task.disturbances[index]
     after = d.apply(world)
-    return Step(tuple(map(str, task.true_atoms(world))), "disturbance", d.label, "fired", "",
+    return Step(tuple(map(str, task.true_atoms(world))), StepKind.DISTURBANCE, d.label, "fired", "",
                 tuple(map(str, task.true_atoms(after))), (), index), after
 
 

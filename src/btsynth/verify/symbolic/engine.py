@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 from btsynth.bt.control import FAILURE, SUCCESS
 from btsynth.bt.nodes import Node, Status
-from btsynth.common import Start
+from btsynth.common import Start, StepKind
 from btsynth.sim.tick import Executable, compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
@@ -131,7 +131,7 @@ class _Verification:
     def space(self, starts: Function) -> Function:
         """Every world the closed loop can meet: the start worlds and what skills, failure
         outcomes and disturbances lead to (closed under skill successes)."""
-        if self.regime.start == "all":
+        if self.regime.start == Start.ALL:
             return starts
         moves = world_moves(self.worlds, skill_moves(self.task) + other_moves(
             self.task, self.regime.failures, self.regime.with_disturbances))
@@ -276,14 +276,14 @@ class _Verification:
                 world, memory = w.pick(options)
                 flag = 0 if w.holds(f0, world, memory) else 1
                 branch = self.running_branch(world, memory, current.world, current.memory)
-                events.append(("tick", world, branch.choices))
+                events.append((StepKind.TICK, world, branch.choices))
             else:
                 options = move_preimage(w, point, self.disturbances) & f1
                 world, memory = w.pick(options)
                 flag = 1
                 index = next(i for i, d in enumerate(task.disturbances)
                              if d.applicable(world) and d.apply(world) == current.world)
-                events.append(("disturbance", world, index))
+                events.append((StepKind.DISTURBANCE, world, index))
             current = _Node(depth, flag, world, memory)
         return events[::-1]
 
@@ -310,12 +310,12 @@ class _Verification:
         for event, before, data in events:
             if before != world:
                 raise AssertionError("the explicit tick disagrees with the symbolic one")
-            if event == "tick":
+            if event == StepKind.TICK:
                 step, world, memory = describe_tick(exe, task, before, memory, data)
             else:
                 d = task.disturbances[data]
                 world = d.apply(before)
-                step = Step(tuple(map(str, task.true_atoms(before))), "disturbance", d.label,
+                step = Step(tuple(map(str, task.true_atoms(before))), StepKind.DISTURBANCE, d.label,
                             "fired", "", tuple(map(str, task.true_atoms(world))), (), data)
             steps.append(step)
         return steps, world, memory
@@ -330,7 +330,7 @@ class _Verification:
                      if b.status == status and
                      (w.holds(recoverable, _after(b, node.world)) if kind == DEAD_END
                       else not task.goal_holds(_after(b, node.world))))
-        events = self.path(node) + [("tick", node.world, final.choices)]
+        events = self.path(node) + [(StepKind.TICK, node.world, final.choices)]
         steps, last, _ = self.replay(events)
         count = sum(w.count(reached & s) for s in sources.values())
         goal = _goal_text(task)
