@@ -19,8 +19,6 @@ from btsynth.synth.request import Request
 
 MANIFEST_NAME = "manifest.yaml"
 
-
-
 METHODS = tuple(registry.METHODS)
 SHAPES = tuple(registry.SHAPES)
 
@@ -81,12 +79,22 @@ def _mapping(node: YNode, what: str, allowed: tuple[str, ...],
     return node
 
 
+def _optional(node: YNode, key: str, read):
+    """`read` of the value under `key`; None when the key is absent."""
+    value = node.get(key)
+    return None if value is None else read(value)
+
+
+def _filled(node: YNode, what: str, kind: str = "text") -> str:
+    """Text that is not empty (`kind` says what it is, in the message)."""
+    value = f.text(node, what)
+    if not value:
+        raise f.fail(node, f"expected {kind} for {what}, found {node.describe()}")
+    return value
+
+
 def _path(node: YNode, what: str) -> str:
-    """A file or directory name: text, not empty."""
-    name = f.text(node, what)
-    if not name:
-        raise f.fail(node, f"expected a file name for {what}, found {node.describe()}")
-    return name
+    return _filled(node, what, "a file name")
 
 
 def _domain(node: YNode) -> tuple[str, ...]:
@@ -102,19 +110,13 @@ def _domain(node: YNode) -> tuple[str, ...]:
 def _read_request(node: YNode) -> Request:
     _mapping(node, "generate", GENERATE_KEYS, ("method",))
     method = f.choice(node.at("method"), "generate: method", METHODS)
-    planner = _optional(node, "planner", lambda n: f.text(n, "generate: planner"))
+    planner = _optional(node, "planner", lambda n: _filled(n, "generate: planner", "a name"))
     shape = _optional(node, "shape", lambda n: f.choice(n, "generate: shape", SHAPES))
     complete, robust = (f.choice(node.at(key), f"generate: {key}", BOOLEANS) == "true"
                         if key in node.keys() else False for key in ("complete", "robust"))
     if method == "backchain" and (planner or shape):
         raise f.fail(node, "'planner' and 'shape' in generate apply to method planner only")
     return Request(method, engine=planner, shape=shape, complete=complete, robust=robust)
-
-
-def _optional(node: YNode, key: str, read):
-    """`read` of the value under `key`; None when the key is absent."""
-    value = node.get(key)
-    return None if value is None else read(value)
 
 
 def _read_tree(node: YNode) -> TreeEntry:
@@ -126,7 +128,7 @@ def _read_tree(node: YNode) -> TreeEntry:
         picture=_optional(node, "picture", _read_picture),
         verify=_optional(node, "verify", lambda n: tuple(read_verify_settings(n).items())) or (),
         weaker_because=_optional(node, "weaker_because",
-                                 lambda n: f.text(n, "weaker_because")),
+                                 lambda n: _filled(n, "weaker_because", "a reason")),
         line=node.where.line)
 
 
