@@ -291,6 +291,17 @@ def test_missing_tree_file_fails(tmp_path, updated_gate, capsys):
      "'a.xml' is listed twice (first on line 2)"),
     ("trees: [\n", 2, "YAML syntax error"),
     ("trees: {a: 1}\n", 1, "expected a list for trees, found a mapping"),
+    ("trees:\n  - {tree: '', domain: x.yaml}\n", 2, "expected a file name for tree, found ''"),
+    ("trees:\n  - {tree: a.xml, domain: [a, b, c]}\n", 2,
+     "expected a YAML spec or a PDDL domain and problem (1 or 2 paths) for domain, found 3"),
+    ("trees:\n  - tree: a.xml\n    domain: x.yaml\n    generate: {method: planner, "
+     "complete: yes}\n", 4, "expected one of true, false for generate: complete, found 'yes'"),
+    ("trees:\n  - tree: a.xml\n    domain: x.yaml\n    verify: {start: all}\n", 4,
+     "unknown key 'start' in verify; allowed keys: from, failures, disturbances"),
+    ("trees: []\nreports:\n  - {report: r.md, domain: x.yaml, runs: 0}\n", 3,
+     "expected a whole number of at least 1 for runs, found '0'"),
+    ("trees: []\ncolour: red\n", 2, "unknown key 'colour' in the manifest"),
+    ("", 1, "empty file: expected a mapping with a 'trees:' list"),
 ])
 def test_bad_manifest_is_input_error_at_its_line(tmp_path, manifest, line, message):
     (tmp_path / "manifest.yaml").write_text(manifest)
