@@ -4,15 +4,20 @@ BehaviorTree.CPP: both engines are held to the same rows."""
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import pytest
 
-from btsynth.bt.nodes import BUILTINS, Status
+from btsynth.bt.nodes import BUILTINS, Category, Node, Status
+from btsynth.bt.randtree import ACTION_KIND, CONDITION_KIND
 from btsynth.bt.scripted import compile_scripted
 from btsynth.common import Event
-from tests.support.node_tables import LETTERS, NOT_TICKED, TABLES, F, Row, Table
+from btsynth.domain.model import Atom, ObjectDecl, Predicate, Spec
+from btsynth.sim.tick import compile_tree
+from btsynth.task.ground import GroundTask
+from tests.support.node_tables import LETTERS, NOT_TICKED, TABLES, F, Row, S, Table
 
 # --------------------------------------------------------------------------- the engines
 
@@ -131,6 +136,54 @@ def test_engines_agree_on_every_leaf_event(t):
     ours_ticks, _ = ours(t, dense=True)
     reference_ticks, _ = behaviortree_cpp(t)
     assert [x.events for x in ours_ticks] == [x.events for x in reference_ticks]
+
+
+# The world binding (`btsynth.sim.tick`) ticks conditions as tests of world bits, and folds
+# neighbouring ones into one test; it logs no condition ticks, so only the statuses show.
+# A table whose leaves are all conditions, each ticked at most once a tick, runs there too:
+# condition i reads atom f<i>, set when its column says S; a column `-` may read either way.
+
+def conditions_only(t: Table) -> bool:
+    return all(n.kind != ACTION_KIND for n in t.tree.walk()) and \
+        all(len(column) == 1 for row in t.rows for column in row.leaves.split())
+
+
+def world_task(n_atoms: int) -> GroundTask:
+    predicates = tuple(Predicate(f"f{i}", (), f"F{i}") for i in range(n_atoms))
+    spec = Spec("tables", "tables", (), (ObjectDecl("o", "object"),), predicates, (), (), ())
+    return GroundTask(spec, tuple(Atom(f"f{i}") for i in range(n_atoms)), frozenset(), 0, 0, 0,
+                      ())
+
+
+def world_tree(tree: Node) -> Node:
+    counter = itertools.count()
+
+    def fill(node: Node) -> Node:
+        if node.kind == CONDITION_KIND:
+            return Node(f"F{next(counter)}", Category.CONDITION)
+        return replace(node, children=tuple(fill(c) for c in node.children))
+    return fill(tree)
+
+
+@pytest.mark.parametrize("t", [t for t in TABLES if conditions_only(t)],
+                         ids=[t.name for t in TABLES if conditions_only(t)])
+@pytest.mark.parametrize("dense", [True, False])
+def test_condition_tables_in_the_world_binding(t, dense):
+    columns = len(t.rows[0].leaves.split())
+    exe = compile_tree(world_tree(t.tree), world_task(columns), dense=dense)
+    memories = [exe.initial_memory]
+    for number, row in enumerate(t.rows, 1):
+        letters = row.leaves.split()
+        unticked = [i for i, c in enumerate(letters) if c == NOT_TICKED]
+        set_bits = sum(1 << i for i, c in enumerate(letters) if LETTERS.get(c) is S)
+        after = set()
+        for memory in memories:  # every memory the earlier rows' worlds could leave
+            for free in itertools.product((0, 1), repeat=len(unticked)):
+                world = set_bits | sum(bit << i for bit, i in zip(free, unticked, strict=True))
+                status, _, memory_after = exe.tick(world, memory, lambda i, n: 0)
+                assert status is row.status, f"dense={dense}, tick {number}, world {world:b}"
+                after.add(memory_after)
+        memories = sorted(after, key=repr)
 
 
 def test_every_built_in_node_has_a_table():
