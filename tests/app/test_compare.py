@@ -147,7 +147,8 @@ def test_recommendation_is_the_smallest_converging_tree_then_fewest_ticks():
     def method(key, nodes, verdict, ticks):
         results = tuple(comparison.RegimeResult(r.name, verdict, ticks, 1, 1, verdict)
                         for r in comparison.REGIMES)
-        return comparison.MethodReport(key, key, "", 0.1, comparison.TreeFigures(nodes, 2, 1, 1),
+        return comparison.MethodReport(comparison.CompareMethod(key, key, Request()), "", 0.1,
+                                       comparison.TreeFigures(nodes, 2, 1, 1),
                                        results, 1.0, 3.0)
 
     def report(*methods):
@@ -229,7 +230,8 @@ def test_recommendation_names_a_tree_with_a_wider_region():
     def method(key, nodes, region):
         results = tuple(comparison.RegimeResult(r.name, "converges", 3, region, 10, "x")
                         for r in comparison.REGIMES)
-        return comparison.MethodReport(key, key, "", 0.1, comparison.TreeFigures(nodes, 2, 1, 1),
+        return comparison.MethodReport(comparison.CompareMethod(key, key, Request()), "", 0.1,
+                                       comparison.TreeFigures(nodes, 2, 1, 1),
                                        results, 1.0, 3.0)
 
     report = comparison.CompareReport("d", "d.yaml", comparison.Settings(),

@@ -112,8 +112,7 @@ class TreeFigures:
 
 @dataclass(frozen=True)
 class MethodReport:
-    key: str
-    title: str
+    method: CompareMethod
     reason: str  # why there is no tree; "" when there is one
     synthesis_seconds: float | None = None
     figures: TreeFigures | None = None
@@ -121,6 +120,14 @@ class MethodReport:
     success_rate: float | None = None
     mean_ticks: float | None = None  # over the Monte-Carlo runs that reached the goal
     details: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def key(self) -> str:
+        return self.method.key
+
+    @property
+    def title(self) -> str:
+        return self.method.title
 
     @property
     def available(self) -> bool:
@@ -244,7 +251,7 @@ def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
         synthesis = synthesize(task, method.request)
     except (NoTreeError, ToolError, LimitReached) as error:
         step(0, f"no tree: {error}")
-        return MethodReport(method.key, method.title, reason=_reason(error))
+        return MethodReport(method, reason=_reason(error))
     seconds = synthesis.seconds if synthesis.seconds else time.perf_counter() - began
     results = []
     for number, regime in enumerate(REGIMES, 1):
@@ -254,7 +261,7 @@ def method_report(task: GroundTask, method: CompareMethod, settings: Settings,
     rate, mean = monte_carlo(task, synthesis.tree,
                              SIMULATION_REGIME.starting(settings.mission_start), settings.runs,
                              settings.seed)
-    return MethodReport(method.key, method.title, "", seconds, tree_figures(synthesis.tree),
+    return MethodReport(method, "", seconds, tree_figures(synthesis.tree),
                         tuple(results), rate, mean, tuple(synthesis.details))
 
 
