@@ -236,3 +236,16 @@ def test_a_wrong_world_form_shows_the_expected_one(tmp_path, types, objects, pre
                                                    expected):
     text = WORLD.format(types=types, objects=objects, predicates=predicates)
     assert_error(tmp_path, text, line, expected)
+
+
+@pytest.mark.parametrize("types, line, message", [
+    ("  room:\n  item: place\n  place: shelf\n  shelf: place\n", 5,
+     "type 'place' is its own ancestor (place -> shelf -> place)"),
+    ("  room:\n  item: item\n", 4, "type 'item' is its own ancestor (item -> item)"),
+    ("  room:\n  item: place\n  place: nowhere\n", 5,
+     "unknown parent type 'nowhere' of type 'place'"),
+])
+def test_a_type_tree_that_is_not_a_tree_is_refused_at_the_type(tmp_path, types, line, message):
+    """Also when the cycle or the unknown parent is met on the way up from an earlier type."""
+    assert_error(tmp_path, SMALL.replace("types: [room, item]\n", "types:\n" + types), line,
+                 message)

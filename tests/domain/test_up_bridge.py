@@ -11,9 +11,9 @@ from unified_planning.io import PDDLWriter
 from unified_planning.shortcuts import OneshotPlanner
 
 from btsynth.domain.load import load_domain
-from btsynth.domain.model import Atom, TypeDecl
+from btsynth.domain.model import Atom, TypeDecl, ancestry
 from btsynth.domain.pddl_export import export_pddl
-from btsynth.domain.up_bridge import ALLOWED_FEATURES, ancestry, to_problem, up_type_names
+from btsynth.domain.up_bridge import ALLOWED_FEATURES, to_problem, up_type_names
 from btsynth.errors import InputError
 from btsynth.task.ground import ground
 from btsynth_cli.main import main

@@ -8,6 +8,7 @@ loaders (grounding, unified-planning conversion, XML node catalogue) reads only 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from btsynth.common import Regime
@@ -122,6 +123,20 @@ class Contingency:
 class TypeDecl:
     name: str
     parent: str | None = None
+
+
+def ancestry(name: str, parents: Mapping[str, str | None]) -> tuple[str, ...]:
+    """`name`, its parent, the parent's parent, ... up to a type without a declared parent
+    (PDDL's `object` is declared by none). A chain that comes back to a type already on it
+    ends with that type a second time: the type tree has a cycle there."""
+    chain = [name]
+    on_chain = {name}
+    while (parent := parents.get(chain[-1])) is not None:
+        chain.append(parent)
+        if parent in on_chain:
+            break
+        on_chain.add(parent)
+    return tuple(chain)
 
 
 @dataclass(frozen=True)

@@ -15,9 +15,9 @@ from unified_planning.exceptions import UPException
 from unified_planning.io import PDDLReader
 
 from btsynth import limits
-from btsynth.domain.model import Spec, Where
+from btsynth.domain.model import Spec, Where, ancestry
 from btsynth.domain.source import line_of, read_text
-from btsynth.domain.up_bridge import ancestry, from_problem, not_supported, planning_environment
+from btsynth.domain.up_bridge import from_problem, not_supported, planning_environment
 from btsynth.errors import InputError, excerpt
 
 SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")

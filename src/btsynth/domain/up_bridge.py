@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import warnings
 from collections import OrderedDict
-from collections.abc import Mapping
 
 from unified_planning.environment import Environment, get_environment
 from unified_planning.model import Fluent, InstantaneousAction, Object, Problem, Variable
@@ -33,6 +32,7 @@ from btsynth.domain.model import (
     Spec,
     TypeDecl,
     Where,
+    ancestry,
 )
 from btsynth.domain.names import node_id_of
 from btsynth.errors import InputError, excerpt
@@ -111,20 +111,6 @@ def up_type_names(spec: Spec) -> dict[str, str]:
             candidate, n = f"object_type_{n}", n + 1
         names["object"] = candidate
     return names
-
-
-def ancestry(name: str, parents: Mapping[str, str | None]) -> tuple[str, ...]:
-    """`name`, its parent, the parent's parent, ... up to a type without a declared parent
-    (PDDL's `object` is declared by none). A chain that comes back to a type already on it
-    ends with that type a second time: the type tree has a cycle there."""
-    chain = [name]
-    on_chain = {name}
-    while (parent := parents.get(chain[-1])) is not None:
-        chain.append(parent)
-        if parent in on_chain:
-            break
-        on_chain.add(parent)
-    return tuple(chain)
 
 
 def _user_types(spec: Spec, env: Environment) -> dict:

@@ -9,6 +9,7 @@ parameter's type or one of its subtypes.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 from btsynth.domain.model import (
     ANY,
@@ -19,6 +20,7 @@ from btsynth.domain.model import (
     Predicate,
     TypeDecl,
     Where,
+    ancestry,
 )
 from btsynth.errors import InputError
 
@@ -32,19 +34,12 @@ class Vocabulary:
     def type_names(self) -> frozenset[str]:
         return frozenset(t.name for t in self.types)
 
-    def parent(self, type_name: str) -> str | None:
-        for t in self.types:
-            if t.name == type_name:
-                return t.parent
-        return None
+    @cached_property
+    def parents(self) -> dict[str, str | None]:
+        return {t.name: t.parent for t in self.types}
 
     def is_subtype(self, sub: str, sup: str) -> bool:
-        current: str | None = sub
-        while current is not None:
-            if current == sup:
-                return True
-            current = self.parent(current)
-        return False
+        return sup in ancestry(sub, self.parents)
 
     def object_type(self, name: str) -> str | None:
         for o in self.objects:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from btsynth import limits
 from btsynth.domain import yaml_fields as f
 from btsynth.domain.atoms import parse_literals
-from btsynth.domain.model import Atom, Literal, ObjectDecl, Predicate, TypeDecl, Where
+from btsynth.domain.model import Atom, Literal, ObjectDecl, Predicate, TypeDecl, Where, ancestry
 from btsynth.domain.names import check_name, node_id_of
 from btsynth.domain.vocabulary import Vocabulary
 from btsynth.domain.yaml_tree import MAPPING, YNode
@@ -50,13 +50,10 @@ def _checked_types(declared: list[tuple[str, str | None, Where]]) -> tuple[TypeD
         if parent is not None and parent not in parents:
             raise InputError(f"unknown parent type '{parent}' of type '{type_name}'; expected"
                              f" one of: {', '.join(sorted(parents))}", where.file, where.line)
-        chain, current = [type_name], parent
-        while current is not None:
-            if current == type_name:
-                raise InputError(f"type '{type_name}' is its own ancestor"
-                                 f" ({' -> '.join(chain + [current])})", where.file, where.line)
-            chain.append(current)
-            current = parents[current]
+        chain = ancestry(type_name, parents)
+        if len(chain) > 1 and chain[-1] == type_name:
+            raise InputError(f"type '{type_name}' is its own ancestor ({' -> '.join(chain)})",
+                             where.file, where.line)
     return tuple(TypeDecl(t, p) for t, p, _ in declared)
 
 
