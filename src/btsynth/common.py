@@ -2,9 +2,11 @@
 violation kinds, run outcomes and the words for what an action did during a tick
 (docs/design.md §6).
 
-String-valued enums: they compare equal to, format as, and serialize to the plain strings
-the JSON and text outputs have always carried ("converges", "dead_end", "success"...). The
-tick status itself is `btsynth.bt.nodes.Status` (BehaviorTree.CPP's values).
+String-valued enums: they compare equal to, format as, and serialize to JSON as the plain
+strings the outputs have always carried ("converges", "dead_end", "success"...); where a
+writer wants exactly `str` (networkx's GraphML, the generated tick code), `str(member)` or
+`member.value` gives it. The tick status itself is `btsynth.bt.nodes.Status`
+(BehaviorTree.CPP's values).
 """
 
 from __future__ import annotations
@@ -84,18 +86,6 @@ class Verdict(enum.StrEnum):
 LIMIT_REACHED = "limit_reached"
 
 
-class StepKind(enum.StrEnum):
-    """What moves a run on by one step, in simulated runs and in counterexamples."""
-
-    TICK = "tick"  # a tick of the tree
-    DISTURBANCE = "disturbance"  # a disturbance, between ticks
-
-
-# the names of the outcomes every action has besides its spec's declared failures
-SUCCESS_OUTCOME = "success"  # outcome 0
-NO_EFFECT_OUTCOME = "failed_no_effect"  # failures `any`: failed, with no effect
-
-
 class ViolationKind(enum.StrEnum):
     """Why a tree does not converge (docs/design.md §6)."""
 
@@ -111,6 +101,18 @@ class RunOutcome(enum.StrEnum):
     FAILED = "failed"  # the root failed
     FALSE_SUCCESS = "false_success"  # the root succeeded, the goal does not hold
     TIMEOUT = "timeout"  # still running after the tick limit
+
+
+class StepKind(enum.StrEnum):
+    """What moves a run on by one step, in simulated runs and in counterexamples."""
+
+    TICK = "tick"  # a tick of the tree
+    DISTURBANCE = "disturbance"  # a disturbance, between ticks
+
+
+# the names of the outcomes every action has besides its spec's declared failures
+SUCCESS_OUTCOME = "success"  # outcome 0
+NO_EFFECT_OUTCOME = "failed_no_effect"  # failures `any`: failed, with no effect
 
 
 @dataclass(frozen=True)
