@@ -8,7 +8,10 @@ loaders (grounding, unified-planning conversion, XML node catalogue) reads only 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+
+from btsynth.common import Regime
 
 EQUALITY = "="  # predicate name of the built-in equality literal (PDDL `(= ?x ?y)`)
 # An effect argument that stands for every object of the predicate parameter's type:
@@ -117,18 +120,23 @@ class Contingency:
 
 
 @dataclass(frozen=True)
-class VerifyRegime:
-    """The regime a domain asks to be verified under (its `verify:` block)."""
-
-    start: str = "init"  # init | all
-    failures: str = "declared"  # none | declared | any
-    disturbances: str = "declared"  # none | declared
-
-
-@dataclass(frozen=True)
 class TypeDecl:
     name: str
     parent: str | None = None
+
+
+def ancestry(name: str, parents: Mapping[str, str | None]) -> tuple[str, ...]:
+    """`name`, its parent, the parent's parent, ... up to a type without a declared parent
+    (PDDL's `object` is declared by none). A chain that comes back to a type already on it
+    ends with that type a second time: the type tree has a cycle there."""
+    chain = [name]
+    on_chain = {name}
+    while (parent := parents.get(chain[-1])) is not None:
+        chain.append(parent)
+        if parent in on_chain:
+            break
+        on_chain.add(parent)
+    return tuple(chain)
 
 
 @dataclass(frozen=True)
@@ -158,7 +166,7 @@ class Spec:
     goal: tuple[Literal, ...]  # ground
     contingencies: tuple[Contingency, ...] = ()
     disturbances: tuple[Disturbance, ...] = ()
-    verify: VerifyRegime | None = None
+    verify: Regime | None = None  # the regime the domain asks for
     problem: str = ""  # problem name (PDDL problem name, or the domain name for YAML)
     tasks: tuple[Task, ...] = ()  # further goals over the same world (YAML `tasks:`)
 

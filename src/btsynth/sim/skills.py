@@ -26,6 +26,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
+from btsynth.bt.nodes import Status
+from btsynth.common import Disturbances, Failures, Start
 from btsynth.domain.model import Atom, Predicate, Skill, Spec
 from btsynth.errors import InputError
 from btsynth.sim.montecarlo import disturbance_weights, draw_disturbance
@@ -33,7 +35,7 @@ from btsynth.sim.outcomes import Probabilities, draw_index, outcome_names, outco
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
 
-RUNNING, SUCCESS, FAILURE = "RUNNING", "SUCCESS", "FAILURE"
+RUNNING, SUCCESS, FAILURE = (s.name for s in (Status.RUNNING, Status.SUCCESS, Status.FAILURE))
 STATUSES = (RUNNING, SUCCESS, FAILURE)
 SIM_HOOK = "sim"  # the module-level name a skills module exposes for the sim hook
 SKILL_METHODS = ("start", "running", "halt")
@@ -47,7 +49,7 @@ def python_name(name: str, reserved: tuple[str, ...] = ()) -> str:
     return f"{text}_" if keyword.iskeyword(text) or text in reserved else text
 
 
-GOOD_WEATHER = Regime("init", "none", "none")
+GOOD_WEATHER = Regime(Start.INIT, Failures.NONE, Disturbances.NONE)
 
 
 class SimWorld:
