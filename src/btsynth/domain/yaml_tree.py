@@ -5,10 +5,18 @@ where each value came from. Here the document is composed into PyYAML nodes and 
 `YNode`s that keep their file position, and a repeated key is an InputError at its line.
 Scalars keep their source text (`raw`): names such as `on` or `yes` stay names instead of
 becoming YAML 1.1 booleans; `value` is the YAML-typed value, for numbers.
+
+The document is read by libyaml's parser where PyYAML was built with it (`CSafeLoader`,
+some thirty times faster), and by PyYAML's own parser where it was not, where libyaml refuses
+the document (PyYAML words the error) and where the two disagree: a tab or a `?` (libyaml
+accepts some that PyYAML refuses), a tag (`!x,` ends at the comma in libyaml only). Lines and
+values are the same; only the column of an empty value in a flow mapping (`{x: , y: 1}`) can
+differ by one.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import yaml
@@ -21,6 +29,7 @@ SCALAR, SEQUENCE, MAPPING = "scalar", "sequence", "mapping"
 MAX_NESTING = 100  # lists and mappings within each other; a spec needs about 6
 MAX_NODES = MAX_YAML_NODES  # scalars, lists and mappings once aliases are expanded
 _NULL_TAG = "tag:yaml.org,2002:null"
+_LIBYAML = getattr(yaml, "CSafeLoader", None)  # PyYAML built with libyaml, or None
 
 
 @dataclass(frozen=True)
@@ -75,9 +84,39 @@ class YNode:
 
 def parse_yaml(text: str, file: str) -> YNode | None:
     """The document's root node; None for a document with no content."""
-    _check_nesting(text, file)
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = _compose_with_libyaml(text, file)
+    except _PyYamlDecides:
+        root = _compose(text, file)
+    if root is None:
+        return None
+    return _convert(root, file, yaml.SafeLoader(""), ())
+
+
+class _PyYamlDecides(Exception):
+    """libyaml is not built in, refuses the document, or the document has a tab, a `?` or a
+    tag, where the two parsers disagree: PyYAML's own parser reads it."""
+
+
+def _compose_with_libyaml(text: str, file: str) -> yaml.Node | None:
+    if _LIBYAML is None or "\t" in text or "?" in text:
+        raise _PyYamlDecides
+    try:
+        events = list(yaml.parse(text, Loader=_LIBYAML))
+        if any(getattr(event, "tag", None) for event in events):
+            raise _PyYamlDecides
+        _check_nesting(events, file)
+        return yaml.compose(text, Loader=_LIBYAML)
+    except yaml.YAMLError:
+        raise _PyYamlDecides from None
+
+
+def _compose(text: str, file: str) -> yaml.Node | None:
+    """The document composed by PyYAML's own parser, a syntax error an InputError at its
+    line."""
+    try:
+        _check_nesting(yaml.parse(text, Loader=yaml.SafeLoader), file)
+        return yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         problem = error.problem or "malformed YAML"
@@ -90,12 +129,9 @@ def parse_yaml(text: str, file: str) -> YNode | None:
                          text.count("\n", 0, error.position) + 1) from None
     except yaml.YAMLError as error:
         raise InputError(f"YAML error: {error}", file) from None
-    if root is None:
-        return None
-    return _convert(root, file, yaml.SafeLoader(""), ())
 
 
-def _check_nesting(text: str, file: str) -> None:
+def _check_nesting(events: Iterable[yaml.Event], file: str) -> None:
     """Refuse lists and mappings nested deeper than MAX_NESTING (PyYAML's composer, and the
     conversion below, recurse once per level), and a document whose aliases expand it to more
     than MAX_NODES nodes (a "billion laughs": each alias stands for a whole copy of its
@@ -106,43 +142,40 @@ def _check_nesting(text: str, file: str) -> None:
     total = 0
     anchored: dict[str, int] = {}  # anchor -> expanded size of the node it names
     open_sizes: list[tuple[str | None, int]] = []  # (anchor, size so far) per open collection
-    try:
-        for event in yaml.parse(text, Loader=yaml.SafeLoader):
-            size = 0
-            if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
-                depth += 1
-                if depth > MAX_NESTING:
-                    mark = event.start_mark
-                    raise InputError(f"expected lists and mappings nested at most {MAX_NESTING}"
-                                     f" deep, found deeper nesting", file,
-                                     mark.line + 1 if mark is not None else None)
-                open_sizes.append((event.anchor, 1))
-                total += 1
-            elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
-                depth -= 1
-                anchor, size = open_sizes.pop()
-                if anchor is not None:
-                    anchored[anchor] = size
-            elif isinstance(event, yaml.ScalarEvent):
-                size = 1
-                total += 1
-                if event.anchor is not None:
-                    anchored[event.anchor] = 1
-            elif isinstance(event, yaml.AliasEvent):
-                size = 0 if event.anchor is None else anchored.get(event.anchor, 0)
-                total += size
-            if open_sizes and size:
-                anchor, inner = open_sizes[-1]
-                open_sizes[-1] = (anchor, min(inner + size, MAX_NODES + 1))
-            if total > MAX_NODES:
-                what = "its aliases expand it to" if isinstance(event, yaml.AliasEvent) \
-                    else "it has"
+    for event in events:
+        size = 0
+        if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+            depth += 1
+            if depth > MAX_NESTING:
                 mark = event.start_mark
-                raise InputError(f"expected a document of at most {MAX_NODES:,} YAML nodes, "
-                                 f"but {what} more (the size limit of a spec)", file,
+                raise InputError(f"expected lists and mappings nested at most {MAX_NESTING}"
+                                 f" deep, found deeper nesting", file,
                                  mark.line + 1 if mark is not None else None)
-    except yaml.YAMLError:
-        return  # a syntax error: `yaml.compose` reports it, with its line, next
+            open_sizes.append((event.anchor, 1))
+            total += 1
+        elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+            depth -= 1
+            anchor, size = open_sizes.pop()
+            if anchor is not None:
+                anchored[anchor] = size
+        elif isinstance(event, yaml.ScalarEvent):
+            size = 1
+            total += 1
+            if event.anchor is not None:
+                anchored[event.anchor] = 1
+        elif isinstance(event, yaml.AliasEvent):
+            size = 0 if event.anchor is None else anchored.get(event.anchor, 0)
+            total += size
+        if open_sizes and size:
+            anchor, inner = open_sizes[-1]
+            open_sizes[-1] = (anchor, min(inner + size, MAX_NODES + 1))
+        if total > MAX_NODES:
+            what = "its aliases expand it to" if isinstance(event, yaml.AliasEvent) \
+                else "it has"
+            mark = event.start_mark
+            raise InputError(f"expected a document of at most {MAX_NODES:,} YAML nodes, "
+                             f"but {what} more (the size limit of a spec)", file,
+                             mark.line + 1 if mark is not None else None)
 
 
 def _where(node: yaml.Node, file: str) -> Where:
