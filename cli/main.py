@@ -15,7 +15,7 @@ from importlib import import_module
 
 from btsynth import __version__
 from btsynth.errors import EXIT_BAD_INPUT, EXIT_NEGATIVE, BtsynthError, InputError
-from btsynth_cli.commands import COMMANDS
+from btsynth_cli.commands import COMMANDS, SUMMARY
 
 TYPE_CHECKING = False  # the `typing` module is not imported for one annotation: --help is faster
 if TYPE_CHECKING:
@@ -29,9 +29,10 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_BAD_INPUT)
 
 
-def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+def build_parser(only: str | None = None, others: bool = True) -> argparse.ArgumentParser:
     """The parser of every command (`only` None), or of command `only` with the others
-    listed by name and summary (`only` "" or not a command: none in full)."""
+    listed by name and summary (`only` "" or not a command: none in full), or left out
+    (`others` False)."""
     parser = _Parser(prog="btsynth", description="Behavior trees from robot skill specifications.",
                      epilog="`btsynth COMMAND --help` describes each command. The spec language "
                             "is described in docs/spec.md, the words btsynth prints in "
@@ -42,7 +43,7 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     for name, module, summary in COMMANDS:
         if only is None or name == only:
             import_module(f"btsynth_cli.{module}").register(sub)
-        else:
+        elif others:
             sub.add_parser(name, help=summary)
     return parser
 
@@ -55,8 +56,12 @@ def _command_of(argv: list[str]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     words = sys.argv[1:] if argv is None else argv
+    command = _command_of(words)
+    # a command given first is parsed alone: only `btsynth --help` or a name that is not a
+    # command prints the list of the others, and building it costs start-up time
+    alone = command in SUMMARY and words[0] == command
     try:
-        args = build_parser(_command_of(words)).parse_args(words)
+        args = build_parser(command, others=not alone).parse_args(words)
     except SystemExit as stop:  # --help (0) or a usage error (2): already printed
         return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     try:

@@ -13,9 +13,12 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Mapping
-from typing import Any
 
 from btsynth.errors import InputError
+
+TYPE_CHECKING = False  # `typing` is not imported at run time for one annotation: start-up
+if TYPE_CHECKING:
+    from typing import Any
 
 # load(paths...) -> Spec
 READERS: Mapping[str, str] = {
