@@ -65,3 +65,20 @@ def test_reading_pddl_imports_unified_planning(tmp_path):
     modules = _imported(["validate", str(pddl / "domain.pddl"), str(pddl / "sussman.pddl")],
                         tmp_path)
     assert "unified_planning" in modules
+
+
+# what backward chaining on a YAML spec does not use, by module name or package prefix
+NOT_ON_THE_BACKCHAIN_PATH = ("typing", "unified_planning", "btsynth.app", "btsynth.sim",
+                             "btsynth.verify", "btsynth.synth.planner", "btsynth.synth.robust",
+                             "btsynth.domain.pddl_loader", "btsynth.domain.up_bridge",
+                             "btsynth.bt.xml_read", "btsynth.bt.render", "btsynth.progress",
+                             "btsynth_cli.progress")
+
+
+def test_backchain_generate_loads_only_what_it_uses(tmp_path):
+    modules = _loaded(["generate", str(REPO / "domains" / "pick_place.yaml"),
+                       "-o", str(tmp_path / "t.xml")], tmp_path)
+    assert "btsynth.synth.backchain.expander" in modules  # the synthesis ran
+    unused = {m for m in modules for name in NOT_ON_THE_BACKCHAIN_PATH
+              if m == name or m.startswith(name + ".")}
+    assert not unused
