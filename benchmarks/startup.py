@@ -3,7 +3,8 @@
     python -m benchmarks.startup [--repeat 5]
 
 Each command runs in a fresh interpreter on a small input (the two-room example spec and
-its tree), so the time is mostly imports: the ratio shows what a command pays before its own
+its tree; `generate` also on the shipped pick-and-place domain), so the time is mostly
+imports: the ratio shows what a command pays before its own
 work. Figures are the best of --repeat wall-clock runs. Only the commands that read PDDL,
 plan (`--method planner`) or export PDDL import unified-planning (`btsynth.registry`).
 """
@@ -20,6 +21,7 @@ from pathlib import Path
 from benchmarks.common import REPO
 
 SPEC = REPO / "tests" / "specs" / "two_rooms.yaml"
+PICK_PLACE = REPO / "domains" / "pick_place.yaml"  # the start-up target's domain (README)
 PDDL = REPO / "domains" / "pddl" / "blocksworld"
 
 
@@ -28,6 +30,8 @@ def commands(scratch: Path) -> list[tuple[str, list[str]]]:
     return [
         ("--help", ["--help"]),
         ("generate (backchain)", ["generate", str(SPEC), "-o", str(tree)]),
+        ("generate pick_place", ["generate", str(PICK_PLACE),
+                                 "-o", str(scratch / "pick_place.xml")]),
         ("validate", ["validate", str(SPEC)]),
         ("show", ["show", str(tree)]),
         ("render (svg)", ["render", str(tree), "-o", str(scratch / "two_rooms.svg")]),
