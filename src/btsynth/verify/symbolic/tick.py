@@ -28,7 +28,7 @@ from btsynth.sim.tick import Executable
 from btsynth.task.ground import GroundSkill
 from btsynth.verify.symbolic.worlds import Function, WorldVars
 
-Memory = tuple[int, ...]
+Memory = tuple[tuple[int, int], ...]  # (slot, value) for the slots that are not 0, by slot
 Key = tuple[Memory, int, int, tuple[int, ...]]  # memory, bits set, bits cleared, choices
 States = dict[Key, Function]
 NEVER = (-1, 0)  # a test that never holds
@@ -71,17 +71,49 @@ def _add(states: States, key: Key, guard: Function) -> None:
     states[key] = guard if found is None else found | guard
 
 
+def _get(memory: Memory, slot: int) -> int:
+    for s, value in memory:
+        if s >= slot:
+            return value if s == slot else 0
+    return 0
+
+
 def _put(memory: Memory, slot: int, value: int) -> Memory:
-    return memory if memory[slot] == value else memory[:slot] + (value,) + memory[slot + 1:]
+    for i, (s, old) in enumerate(memory):
+        if s == slot:
+            if old == value:
+                return memory
+            return memory[:i] + ((slot, value),) * bool(value) + memory[i + 1:]
+        if s > slot:
+            return memory[:i] + ((slot, value),) + memory[i:] if value else memory
+    return memory + ((slot, value),) if value else memory
+
+
+def _span(memory: Memory, first: int, end: int) -> tuple[int, int]:
+    """The positions in `memory` of the slots first..end - 1."""
+    i = 0
+    while i < len(memory) and memory[i][0] < first:
+        i += 1
+    j = i
+    while j < len(memory) and memory[j][0] < end:
+        j += 1
+    return i, j
 
 
 def _with_memory(key: Key, memory: Memory) -> Key:
     return (memory,) + key[1:]
 
 
+# one memoised tick of a subtree from one input state: per outcome (status, the subtree's
+# slots after, bits set, bits cleared, choices added, the worlds of the input that take it)
+Transfer = tuple[tuple[int, Memory, int, int, tuple[int, ...], Function], ...]
+
+
 class _Context:
     def __init__(self, worlds: WorldVars) -> None:
         self.worlds = worlds
+        # (subtree, its slots, bits set, bits cleared) -> its tick from that state
+        self.transfers: dict[tuple[_Node, Memory, int, int], Transfer] = {}
 
     def split(self, states: States, test: tuple[int, int]) -> tuple[States, States]:
         """(states where the test holds on the current world, states where it does not)."""
@@ -104,15 +136,55 @@ class _Context:
 
 class _Node:
     slot: int | None = None
+    slots: tuple[int, int] = (0, 0)  # the memory slots of the subtree: [first, end)
 
     def tick(self, states: States, ctx: _Context) -> Results:
+        """The tick of the subtree from every state of `states`. It reads and writes only
+        its own slots, and its outcomes are those from the input worlds "true" restricted
+        to the input worlds, so one tick per (own slots, bits set, bits cleared) is
+        computed (`step`) and kept: across the memories of a tree, most subtrees are
+        ticked from the same state again and again."""
+        results = _empty()
+        first, end = self.slots
+        false = ctx.worlds.false
+        for (memory, set_, clear, choices), guard in states.items():
+            i, j = _span(memory, first, end)
+            own = memory[i:j]
+            found = ctx.transfers.get((self, own, set_, clear))
+            if found is None:
+                found = ctx.transfers[(self, own, set_, clear)] = self._transfer(
+                    memory, set_, clear, ctx)
+            for status, after, set_after, clear_after, made, worlds in found:
+                inside = guard if worlds == ctx.worlds.true else guard & worlds
+                if inside == false:
+                    continue
+                key = (memory[:i] + after + memory[j:] if after != own else memory,
+                       set_after, clear_after, choices + made if made else choices)
+                _add(results.of(status), key, inside)
+        return results
+
+    def _transfer(self, memory: Memory, set_: int, clear: int, ctx: _Context) -> Transfer:
+        first, end = self.slots
+        i, j = _span(memory, first, end)
+        outside = memory[:i] + memory[j:]
+        results = self.step({(memory, set_, clear, ()): ctx.worlds.true}, ctx)
+        out = []
+        for status in (RUNNING, SUCCESS, FAILURE):
+            for (after, set_after, clear_after, made), worlds in results.of(status).items():
+                i, j = _span(after, first, end)
+                if after[:i] + after[j:] != outside:
+                    raise AssertionError("a subtree wrote a memory slot outside its own")
+                out.append((status, after[i:j], set_after, clear_after, made, worlds))
+        return tuple(out)
+
+    def step(self, states: States, ctx: _Context) -> Results:
         raise NotImplementedError
 
     def halt(self, memory: Memory) -> Memory:
         return memory
 
     def running(self, memory: Memory) -> bool:
-        return self.slot is not None and bool(memory[self.slot] & 1)
+        return self.slot is not None and bool(_get(memory, self.slot) & 1)
 
 
 class _Test(_Node):
@@ -144,7 +216,7 @@ class _Action(_Node):
         self.skill = skill
         self.outcomes = outcomes  # (add, delete, status) per outcome, success first
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         results = _empty()
         skill, slot = self.skill, self.own_slot
         if skill is None:  # the ground skill does not exist: it fails at start
@@ -153,7 +225,7 @@ class _Action(_Node):
         fresh: States = {}
         finishing: States = {}
         for key, guard in states.items():
-            v = key[0][slot]
+            v = _get(key[0], slot)
             if not v:
                 fresh[key] = guard
             elif v >> 1 < skill.duration:
@@ -191,7 +263,7 @@ class _Map(_Node):
         self.kid = kid
         self.table = table
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         inner = self.kid.tick(states, ctx)
         results = _empty()
         for status in (RUNNING, SUCCESS, FAILURE):
@@ -219,12 +291,12 @@ class _Chain(_Node):
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         results = _empty()
         slot, go_on = self.slot, self.go_on
         resume: dict[int, States] = {}
         for key, guard in states.items():
-            resume.setdefault(key[0][slot] >> 1, {})[key] = guard
+            resume.setdefault(_get(key[0], slot) >> 1, {})[key] = guard
         current: States = {}
         for k, kid in enumerate(self.kids):
             for key, guard in resume.get(k, {}).items():
@@ -244,7 +316,7 @@ class _Chain(_Node):
         return results
 
     def halt(self, memory):
-        v = memory[self.slot]
+        v = _get(memory, self.slot)
         memory = _put(memory, self.slot, 0)
         i = v >> 1
         return _halt_child(self.kids[i], memory) if i < len(self.kids) else memory
@@ -259,12 +331,12 @@ class _SequenceWithMemory(_Node):
     def __init__(self, slot: int, kids: tuple[_Node, ...]) -> None:
         self.slot, self.kids = slot, kids
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         results = _empty()
         slot, n = self.slot, len(self.kids)
         resume: dict[int, States] = {}
         for key, guard in states.items():
-            resume.setdefault(key[0][slot] >> 1, {})[key] = guard
+            resume.setdefault(_get(key[0], slot) >> 1, {})[key] = guard
         current: States = {}
         for k, kid in enumerate(self.kids):
             for key, guard in resume.get(k, {}).items():
@@ -296,7 +368,7 @@ class _SequenceWithMemory(_Node):
         return results
 
     def halt(self, memory):
-        v = memory[self.slot]
+        v = _get(memory, self.slot)
         memory = _put(memory, self.slot, v & -2)
         i = v >> 1
         return _halt_child(self.kids[i], memory) if i < len(self.kids) else memory
@@ -311,7 +383,7 @@ class _Reactive(_Node):
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         results = _empty()
         slot, go_on = self.slot, self.go_on
         current = states
@@ -325,7 +397,7 @@ class _Reactive(_Node):
                 value = (k << 1) | 1 if status == RUNNING else 0
                 for key, guard in inner.of(status).items():
                     memory = key[0]
-                    r = memory[slot] >> 1
+                    r = _get(memory, slot) >> 1
                     if r > k:
                         memory = self.kids[r].halt(memory)
                     _add(results.of(status), _with_memory(key, _put(memory, slot, value)),
@@ -336,7 +408,7 @@ class _Reactive(_Node):
         return results
 
     def halt(self, memory):
-        v = memory[self.slot]
+        v = _get(memory, self.slot)
         memory = _put(memory, self.slot, 0)
         i = v >> 1
         return _halt_child(self.kids[i], memory) if i < len(self.kids) else memory
@@ -356,7 +428,7 @@ class _Parallel(_Node):
 
     def _finished(self, memory: Memory) -> tuple[int, int]:
         n = len(self.kids)
-        v = memory[self.own_slot]
+        v = _get(memory, self.own_slot)
         return (v >> 1) & ((1 << n) - 1), v >> (n + 1)
 
     def _halt_unfinished(self, memory: Memory, unfinished: int) -> Memory:
@@ -375,7 +447,7 @@ class _Parallel(_Node):
             return FAILURE
         return None
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         results = _empty()
         n, slot = len(self.kids), self.slot
         full = (1 << n) - 1
@@ -432,20 +504,20 @@ class _Loop(_Node):
     def __init__(self, slot: int, kid: _Node, stop_on: int, limit: int) -> None:
         self.slot, self.kid, self.stop_on, self.limit = slot, kid, stop_on, limit
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         results = _empty()
         slot, kid, limit = self.slot, self.kid, self.limit
         forever = limit == -1
         exhausted = FAILURE if self.stop_on == SUCCESS else SUCCESS
         looping = exhausted
         # states keyed with the attempt count in the slot while the loop runs
-        current = {_with_memory(key, _put(key[0], slot, 0 if forever else key[0][slot] >> 1)):
+        current = {_with_memory(key, _put(key[0], slot, 0 if forever else _get(key[0], slot) >> 1)):
                    guard for key, guard in states.items()}
         for _ in range(_MAX_LOOPS):
             if not current:
                 return results
             ticking = {key: g for key, g in current.items()
-                       if forever or key[0][slot] < limit}
+                       if forever or _get(key[0], slot) < limit}
             for key, guard in current.items():
                 if key not in ticking:
                     _add(results.of(exhausted), _with_memory(key, _put(key[0], slot, 0)), guard)
@@ -456,14 +528,14 @@ class _Loop(_Node):
                     continue
                 inner = kid.tick(part, ctx)
                 for key, guard in inner.running.items():
-                    count = key[0][slot]
+                    count = _get(key[0], slot)
                     value = 1 if forever else (count << 1) | 1
                     _add(results.running, _with_memory(key, _put(key[0], slot, value)), guard)
                 for key, guard in inner.of(self.stop_on).items():
                     _add(results.of(self.stop_on), _with_memory(key, _put(key[0], slot, 0)),
                          guard)
                 for key, guard in inner.of(looping).items():
-                    count = key[0][slot] if forever else key[0][slot] + 1
+                    count = _get(key[0], slot) if forever else _get(key[0], slot) + 1
                     if idle and (forever or count < limit):  # BT.CPP's wake-up yield
                         value = 1 if forever else (count << 1) | 1
                         _add(results.running, _with_memory(key, _put(key[0], slot, value)),
@@ -484,7 +556,7 @@ class _KeepRunningUntilFailure(_Node):
     def __init__(self, slot: int, kid: _Node) -> None:
         self.slot, self.kid = slot, kid
 
-    def tick(self, states, ctx):
+    def step(self, states, ctx):
         results = _empty()
         inner = self.kid.tick(states, ctx)
         for key, guard in inner.failure.items():
@@ -535,13 +607,19 @@ class SymbolicTree:
         self._actions = list(exe.actions)
         self._next_action = 0
         self.root = self._build(exe.tree)
-        self.fresh: Memory = (0,) * self.slots
+        self.fresh: Memory = ()
 
     def _slot(self) -> int:
         self.slots += 1
         return self.slots - 1
 
     def _build(self, node: Node) -> _Node:
+        first = self.slots
+        built = self._build_node(node)
+        built.slots = (first, self.slots)
+        return built
+
+    def _build_node(self, node: Node) -> _Node:
         if node.kind not in BUILTINS:
             if node.category is Category.CONDITION:
                 return _Test(self._condition(node))
