@@ -102,21 +102,20 @@ class _Verification:
     def _closure(self, seeds: Function, groups: tuple[Group, ...], backward: bool,
                  doing: str, within: Function | None = None) -> Function:
         """Everything `groups` lead to from `seeds` (forward), or that leads to them
-        (backward), within `within`. Chained: each group is applied to the set found so
-        far, so that few passes are needed (no layers are kept: none are asked for)."""
+        (backward), within `within`: breadth first, each layer from the states the layer
+        before found (no layers are kept: none are asked for)."""
         w = self.worlds
-        found = seeds
         step = move_preimage if backward else move_image
-        while True:
-            before = found
+        found = frontier = seeds
+        while frontier != w.false:
+            new = w.false
             for g in groups:
                 self._check(doing)
-                new = step(w, found, (g,))
-                if within is not None:
-                    new &= within
-                found |= new
-            if found == before:
-                return found
+                moved = step(w, frontier, (g,))
+                new |= moved if within is None else moved & within
+            frontier = new & ~found
+            found |= frontier
+        return found
 
     def starts(self) -> Function:
         w, task = self.worlds, self.task

@@ -3,7 +3,8 @@
 World bit i is variable `x{i}`. A tree memory is a dense id (`model.MemoryTable`), held in
 the bits `m{j}` (and `n{j}`, the memory after a tick, in tick relations). A set of
 configurations is then one BDD over the x and m variables. Counts are exact Python ints
-(CUDD's own count is a double, exact only below 2**53): `count` walks the diagram.
+(CUDD's own count is a double, exact only below 2**53): `count` takes CUDD's below that
+and walks the diagram itself above.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import dd.cudd as cudd  # type: ignore[import-not-found]  # compiled, no type in
 
 Function: TypeAlias = Any  # dd.cudd.Function: a BDD node (&, |, ~, ==; low, high, level)
 and_exists = cudd.and_exists  # (u, v, qvars) -> exists qvars: u and v
+_EXACT_DOUBLES = 2 ** 53  # every integer below it is a double
 
 
 class WorldVars:
@@ -86,10 +88,15 @@ class WorldVars:
         """The exact number of (world, memory) assignments in `u` (only worlds when
         `memory` is False: `u` must then not depend on memory bits)."""
         care = list(self.x) + (list(self.m) if memory else [])
-        levels = sorted(self.bdd.level_of_var(v) for v in care)
-        counter = _Counter({level: k for k, level in enumerate(levels)}, len(levels))
         if u == self.false:
             return 0
+        fast = self.bdd.count(u, nvars=len(care))
+        if fast < _EXACT_DOUBLES:
+            # CUDD counts in doubles: every partial count it adds is at most the total, so
+            # below 2**53 all of them, and the total, are exact
+            return int(fast)
+        levels = sorted(self.bdd.level_of_var(v) for v in care)
+        counter = _Counter({level: k for k, level in enumerate(levels)}, len(levels))
         return counter.models(u) << counter.position(u)
 
     def pick(self, u: Function) -> tuple[int, int]:
