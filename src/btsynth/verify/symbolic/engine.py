@@ -39,6 +39,7 @@ from btsynth.verify.symbolic.model import (
     memory_table,
     move_image,
     move_preimage,
+    undone_by,
     world_moves,
 )
 from btsynth.verify.symbolic.tick import Branch, SymbolicTree
@@ -138,8 +139,18 @@ class _Verification:
     def recoverable(self, space: Function) -> Function:
         """The worlds of `space` from which skill successes reach the goal (exact there:
         `space` is closed under them)."""
-        return self._closure(self.goal & space, world_moves(self.worlds, skill_moves(self.task)),
-                             True, "deciding recoverability", space)
+        w, task = self.worlds, self.task
+        skills = skill_moves(task)
+        goal = self.goal & space
+        changes = {m for m in other_moves(task, self.regime.failures,
+                                          self.regime.with_disturbances) if m[2] | m[3]}
+        if changes <= set(skills) and undone_by(w, space, skills, skills):
+            # space is what skills reach from the initial world, and each skill move in it
+            # is undone by another: skills connect its worlds both ways, so the goal is
+            # reachable from all of them or from none
+            return space if goal != w.false else w.false
+        return self._closure(goal, world_moves(w, skills), True, "deciding recoverability",
+                             space)
 
     # ------------------------------------------------------------------ R
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from btsynth.bt.control import RUNNING
 from btsynth.errors import LimitReached
 from btsynth.verify.symbolic.tick import Branch, Memory, SymbolicTree
-from btsynth.verify.symbolic.worlds import Function, WorldVars, and_exists
+from btsynth.verify.symbolic.worlds import Function, WorldVars, and_exists, bits
 
 
 @dataclass(frozen=True)
@@ -189,3 +189,46 @@ def world_moves(worlds: WorldVars, moves) -> tuple[Group, ...]:
     """Groups of (pre_pos, pre_neg, add, delete) moves."""
     return grouped(worlds, ((add, delete, worlds.cube(pos, neg))
                             for pos, neg, add, delete in moves))
+
+
+def undone_by(worlds: WorldVars, states: Function, moves, undo) -> bool:
+    """Whether every one of `moves` (pre_pos, pre_neg, add, delete) from a state of
+    `states` changes nothing or is undone by one move of `undo`: h(g(s)) = s. For a pair
+    (g, h) the states s where that holds are a cube, found from the masks alone."""
+    adders: dict[int, set[int]] = {}
+    deleters: dict[int, set[int]] = {}
+    for k, (_, _, add, delete) in enumerate(undo):
+        for b in bits(add):
+            adders.setdefault(b, set()).add(k)
+        for b in bits(delete & ~add):
+            deleters.setdefault(b, set()).add(k)
+    checks = []
+    for pos, neg, add, delete in moves:
+        cleared = delete & ~add
+        written = add | cleared
+        candidates = set(range(len(undo)))
+        for b in bits(add & neg):  # set by g for sure: h must clear it
+            candidates &= deleters.get(b, set())
+        for b in bits(cleared & pos):  # cleared by g for sure: h must set it
+            candidates &= adders.get(b, set())
+        cubes = [(pos | add, neg | cleared)]  # g changes nothing
+        for k in sorted(candidates):
+            h_pos, h_neg, h_add, h_delete = undo[k]
+            h_cleared = h_delete & ~h_add
+            h_written = h_add | h_cleared
+            if h_pos & cleared or h_neg & add:
+                continue  # h cannot follow g
+            need_pos = pos | (h_pos & ~written) | h_add | (add & ~h_written)
+            need_neg = neg | (h_neg & ~written) | h_cleared | (cleared & ~h_written)
+            cubes.append((need_pos, need_neg))
+        cubes = [(p, n) for p, n in cubes if not p & n]
+        if not cubes and states & worlds.cube(pos, neg) != worlds.false:
+            return False
+        checks.append((pos, neg, cubes))
+    for pos, neg, cubes in checks:
+        undone = ~worlds.cube(pos, neg)
+        for p, n in cubes:
+            undone |= worlds.cube(p, n)
+        if not states <= undone:
+            return False
+    return True
