@@ -104,6 +104,12 @@ def _with_memory(key: Key, memory: Memory) -> Key:
     return (memory,) + key[1:]
 
 
+def _write_slot(target: States, states: States, slot: int, value: int) -> None:
+    """Add `states` to `target` with `value` written in memory slot `slot`."""
+    for key, guard in states.items():
+        _add(target, _with_memory(key, _put(key[0], slot, value)), guard)
+
+
 # one memoised tick of a subtree from one input state: per outcome (status, the subtree's
 # slots after, bits set, bits cleared, choices added, the worlds of the input that take it)
 Transfer = tuple[tuple[int, Memory, int, int, tuple[int, ...], Function], ...]
@@ -304,15 +310,11 @@ class _Chain(_Node):
             if not current:
                 continue
             inner = kid.tick(current, ctx)
-            for key, guard in inner.running.items():
-                _add(results.running, _with_memory(key, _put(key[0], slot, (k << 1) | 1)),
-                     guard)
+            _write_slot(results.running, inner.running, slot, (k << 1) | 1)
             stop = FAILURE if go_on == SUCCESS else SUCCESS
-            for key, guard in inner.of(stop).items():
-                _add(results.of(stop), _with_memory(key, _put(key[0], slot, 0)), guard)
+            _write_slot(results.of(stop), inner.of(stop), slot, 0)
             current = inner.of(go_on)
-        for key, guard in current.items():
-            _add(results.of(go_on), _with_memory(key, _put(key[0], slot, 0)), guard)
+        _write_slot(results.of(go_on), current, slot, 0)
         return results
 
     def halt(self, memory):
@@ -350,21 +352,15 @@ class _SequenceWithMemory(_Node):
                 if not part:
                     continue
                 inner = kid.tick(part, ctx)
-                for key, guard in inner.running.items():
-                    _add(results.running,
-                         _with_memory(key, _put(key[0], slot, (k << 1) | 1)), guard)
-                for key, guard in inner.failure.items():
-                    _add(results.failure, _with_memory(key, _put(key[0], slot, k << 1)),
-                         guard)
-                for key, guard in inner.success.items():
-                    if k < n - 1 and idle:
-                        _add(results.running,
-                             _with_memory(key, _put(key[0], slot, ((k + 1) << 1) | 1)), guard)
-                    else:
+                _write_slot(results.running, inner.running, slot, (k << 1) | 1)
+                _write_slot(results.failure, inner.failure, slot, k << 1)
+                if k < n - 1 and idle:  # BT.CPP's wake-up yield
+                    _write_slot(results.running, inner.success, slot, ((k + 1) << 1) | 1)
+                else:
+                    for key, guard in inner.success.items():
                         _add(following, key, guard)
             current = following
-        for key, guard in current.items():
-            _add(results.success, _with_memory(key, _put(key[0], slot, 0)), guard)
+        _write_slot(results.success, current, slot, 0)
         return results
 
     def halt(self, memory):
@@ -403,8 +399,7 @@ class _Reactive(_Node):
                     _add(results.of(status), _with_memory(key, _put(memory, slot, value)),
                          guard)
             current = inner.of(go_on)
-        for key, guard in current.items():
-            _add(results.of(go_on), _with_memory(key, _put(key[0], slot, 0)), guard)
+        _write_slot(results.of(go_on), current, slot, 0)
         return results
 
     def halt(self, memory):
@@ -511,16 +506,16 @@ class _Loop(_Node):
         exhausted = FAILURE if self.stop_on == SUCCESS else SUCCESS
         looping = exhausted
         # states keyed with the attempt count in the slot while the loop runs
-        current = {_with_memory(key, _put(key[0], slot, 0 if forever else _get(key[0], slot) >> 1)):
-                   guard for key, guard in states.items()}
+        current = {_with_memory(key, _put(key[0], slot,
+                                          0 if forever else _get(key[0], slot) >> 1)): guard
+                   for key, guard in states.items()}
         for _ in range(_MAX_LOOPS):
             if not current:
                 return results
             ticking = {key: g for key, g in current.items()
                        if forever or _get(key[0], slot) < limit}
-            for key, guard in current.items():
-                if key not in ticking:
-                    _add(results.of(exhausted), _with_memory(key, _put(key[0], slot, 0)), guard)
+            _write_slot(results.of(exhausted),
+                        {key: g for key, g in current.items() if key not in ticking}, slot, 0)
             following: States = {}
             for idle in (False, True):
                 part = {key: g for key, g in ticking.items() if kid.running(key[0]) != idle}
@@ -531,9 +526,7 @@ class _Loop(_Node):
                     count = _get(key[0], slot)
                     value = 1 if forever else (count << 1) | 1
                     _add(results.running, _with_memory(key, _put(key[0], slot, value)), guard)
-                for key, guard in inner.of(self.stop_on).items():
-                    _add(results.of(self.stop_on), _with_memory(key, _put(key[0], slot, 0)),
-                         guard)
+                _write_slot(results.of(self.stop_on), inner.of(self.stop_on), slot, 0)
                 for key, guard in inner.of(looping).items():
                     count = _get(key[0], slot) if forever else _get(key[0], slot) + 1
                     if idle and (forever or count < limit):  # BT.CPP's wake-up yield
@@ -559,11 +552,9 @@ class _KeepRunningUntilFailure(_Node):
     def step(self, states, ctx):
         results = _empty()
         inner = self.kid.tick(states, ctx)
-        for key, guard in inner.failure.items():
-            _add(results.failure, _with_memory(key, _put(key[0], self.slot, 0)), guard)
+        _write_slot(results.failure, inner.failure, self.slot, 0)
         for status in (RUNNING, SUCCESS):
-            for key, guard in inner.of(status).items():
-                _add(results.running, _with_memory(key, _put(key[0], self.slot, 1)), guard)
+            _write_slot(results.running, inner.of(status), self.slot, 1)
         return results
 
     def halt(self, memory):
