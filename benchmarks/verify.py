@@ -1,11 +1,12 @@
 """Verifier speed: configurations per second and seconds, per domain and per size, for the
 explicit and the symbolic engine on the same rows.
 
-    python -m benchmarks.verify                 # shipped domains, blocksworld 4-7 --from all
+    python -m benchmarks.verify                 # shipped domains, blocksworld 4-7 --from all,
+                                                # household, blocksworld 10-14 --from all
     python -m benchmarks.verify --blocks 4 5 6  # choose the blocksworld sizes
     python -m benchmarks.verify --repeat 3      # best of 3 runs per row
-    python -m benchmarks.verify --large 10 14   # then blocksworld 10..14 --from all, symbolic
-                                                # only, each within --large-timeout seconds
+    python -m benchmarks.verify --large 10 12   # the large blocksworld sizes (symbolic only,
+                                                # each within --large-timeout seconds)
 
 Trees come from backward chaining (`btsynth generate --method backchain`), the fastest
 generator, so that the table measures the verifier (compiling the tree included). `seconds`
@@ -110,24 +111,29 @@ def rows(blocks: list[int], large: list[int], large_timeout: float, repeat: int,
         for start in ("init", "all"):
             yield from measure("household", [str(household)], start, 1,
                                timeout=large_timeout)
+    stopped = False
     for n in large:
+        name = f"blocksworld {n} blocks"
+        if stopped:  # a smaller size ran out of time: this one would too
+            yield Row(name, "all", "symbolic", "not run", 0, 0, 0.0, 0.0)
+            continue
         domain, problem = write_pair(blocksworld(n), directory / f"blocks{n}")
-        found = list(measure(f"blocksworld {n} blocks", [str(domain), str(problem)], "all", 1,
-                             ("symbolic",), large_timeout))
+        found = list(measure(name, [str(domain), str(problem)], "all", 1, ("symbolic",),
+                             large_timeout))
         yield from found
-        if found[-1].verdict == "limit":
-            return  # a larger size will not fit either
+        stopped = found[-1].verdict == "limit"
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--blocks", type=int, nargs="*", default=[4, 5, 6, 7])
     parser.add_argument("--repeat", type=int, default=1)
-    parser.add_argument("--large", type=int, nargs=2, default=None, metavar=("FROM", "TO"),
-                        help="blocksworld sizes FROM..TO from all states, symbolic only")
+    parser.add_argument("--large", type=int, nargs=2, default=(10, 14), metavar=("FROM", "TO"),
+                        help="blocksworld sizes FROM..TO from all states, symbolic only; "
+                             "after a size runs out of time the larger ones are not run")
     parser.add_argument("--large-timeout", type=float, default=60.0, metavar="S")
     args = parser.parse_args(argv)
-    large = list(range(args.large[0], args.large[1] + 1)) if args.large else []
+    large = list(range(args.large[0], args.large[1] + 1))
     header = f"{'domain':<24} {'from':<5} {'engine':<9} {'verdict':<18} {'configs':>14} " \
              f"{'states':>12} {'seconds':>8} {'cpu s':>7} {'configs/s':>12} {'per cpu s':>12}"
     print(header)

@@ -19,6 +19,7 @@ from pathlib import Path
 PDDL_DIR = Path(__file__).resolve().parent.parent.parent / "domains" / "pddl"
 
 BLOCKS_RANGE = range(3, 13)
+BLOCKS_LARGEST = 14  # the verifier's benchmark goes beyond BLOCKS_RANGE (from all states)
 BALLS_RANGE = range(2, 21)
 PACKAGES_RANGE = range(1, 13)
 
@@ -63,7 +64,7 @@ def _tower_atoms(towers: list[list[str]]) -> list[str]:
 
 def blocksworld(n_blocks: int, seed: int = 0) -> PddlPair:
     """n blocks in random towers, to be rearranged into other random towers."""
-    _check_size("blocksworld blocks", n_blocks, BLOCKS_RANGE)
+    _check_size("blocksworld blocks", n_blocks, range(BLOCKS_RANGE.start, BLOCKS_LARGEST + 1))
     rng = random.Random(f"blocksworld-{n_blocks}-{seed}")
     blocks = [f"b{i}" for i in range(1, n_blocks + 1)]
     initial = _random_towers(blocks, rng)
