@@ -32,6 +32,7 @@ from btsynth.domain.model import (
     Spec,
     TypeDecl,
     Where,
+    ancestry,
 )
 from btsynth.domain.names import node_id_of
 from btsynth.errors import InputError, excerpt
@@ -113,20 +114,16 @@ def up_type_names(spec: Spec) -> dict[str, str]:
 
 
 def _user_types(spec: Spec, env: Environment) -> dict:
-    """UP user types, parents first."""
+    """UP user types, parents first (a spec's type tree has no cycle: its reader refuses one)."""
     declared = {t.name: t.parent for t in spec.types}
     up_names = up_type_names(spec)
     types: dict = {}
-
-    def make(name: str):
-        if name not in types:
-            parent = declared[name]
-            types[name] = env.type_manager.UserType(up_names[name],
-                                                    make(parent) if parent else None)
-        return types[name]
-
     for t in spec.types:
-        make(t.name)
+        for name in reversed(ancestry(t.name, declared)):
+            if name not in types:
+                parent = declared[name]
+                types[name] = env.type_manager.UserType(up_names[name],
+                                                        types[parent] if parent else None)
     return types
 
 
