@@ -143,7 +143,7 @@ def test_blocksworld_family_varies_with_seed_and_is_solvable(tmp_path):
     assert _fast_downward_plan(str(domain), str(problem)) is not None
 
 
-@pytest.mark.parametrize("family,size", [("blocksworld", 2), ("blocksworld", 13),
+@pytest.mark.parametrize("family,size", [("blocksworld", 2), ("blocksworld", 15),
                                          ("gripper", 1), ("gripper", 21), ("logistics", 0)])
 def test_families_refuse_sizes_out_of_range(family, size):
     with pytest.raises(ValueError):
