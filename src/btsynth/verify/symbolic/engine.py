@@ -6,7 +6,9 @@ configuration with a flag (0: the next event is a tick; 1: reached by a tick, so
 disturbance may fire before the next tick), as in the explicit search (`explore.py`).
 
 1. R, breadth first by forward images, layer by layer (the layers give shortest runs);
-2. recoverable worlds: the least fixpoint of skill-success pre-images from the goal;
+2. recoverable worlds: the least fixpoint of skill-success pre-images from the goal (or,
+   when every skill move in the world space is undone by another skill move, all of the
+   space or none of it: skills then connect its worlds both ways);
 3. the tick's terminal outcomes: dead ends (root FAILURE in a recoverable world), false
    successes (root SUCCESS, goal false), goal-SUCCESS by the nominal tick;
 4. nominal convergence: the least fixpoint of nominal pre-images (every action that

@@ -6,7 +6,11 @@ applies the effects of the actions that complete, and writes the memory. `branch
 follows all paths at once: a *symbolic state* is (memory, bits set, bits cleared, choices
 so far) together with the BDD of the start worlds that are in it; a test splits the BDD,
 an effect changes the set / cleared bits, and states that meet again with the same key are
-merged (their BDDs OR-ed), so the work grows with the tree, not with the worlds.
+merged (their BDDs OR-ed), so the work grows with the tree, not with the worlds. A
+subtree reads and writes only its own memory slots, so its tick from one (own slots, bits
+set, bits cleared) is computed once and kept (`_Node.tick`): from the memories of a
+reactive tree, which differ only along the path to the running action, most subtrees are
+ticked from the same state. A memory lists only its slots that are not 0.
 
 The semantics are the ones of `btsynth.bt.control` and `btsynth.sim.tick`, node kind by
 node kind, with the same memory slot values (so the configurations are the same as the
