@@ -10,6 +10,7 @@ from btsynth.bt.xml import read_xml
 from btsynth.errors import NoTreeError
 from btsynth.sim.tick import compile_tree
 from btsynth.task.regime import Regime
+from btsynth.verify.symbolic import engine as symbolic_engine
 from btsynth.verify.symbolic.engine import verify_symbolic
 from btsynth.verify.verifier import verify
 from tests.support.catalogue import ALL_DOMAINS, REPO, domain_id, load_task
@@ -109,3 +110,24 @@ def test_random_cases_agree(block):
     for seed in range(block * 50, (block + 1) * 50):
         if seed not in SAMPLE:
             assert_agree(*random_case(seed))
+
+
+# From the initial state the engine decides the few worlds it asks about one by one (the
+# explicit search); the fixpoint over the world space it falls back to must agree as well.
+INIT_REGIMES = [r for r in REGIMES if r.start == "init"]
+
+
+@pytest.mark.parametrize("seed", range(0, 500, 50))
+def test_random_case_agrees_with_recoverability_as_a_fixpoint(seed, monkeypatch):
+    monkeypatch.setattr(symbolic_engine, "_FEW_WORLDS", -1)
+    task, tree, regime = random_case(seed)
+    assert_agree(task, tree, Regime("init", regime.failures, regime.disturbances))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", range(len(CASES)), ids=IDS)
+def test_catalogue_agrees_with_recoverability_as_a_fixpoint(case, monkeypatch):
+    monkeypatch.setattr(symbolic_engine, "_FEW_WORLDS", -1)
+    task, tree = _task_and_tree(*CASES[case])
+    for regime in INIT_REGIMES:
+        assert_agree(task, tree, regime)

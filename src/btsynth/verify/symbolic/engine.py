@@ -30,10 +30,11 @@ from dataclasses import dataclass
 from btsynth.bt.control import FAILURE, SUCCESS
 from btsynth.bt.nodes import Node, Status
 from btsynth.common import Start, StepKind
+from btsynth.errors import LimitReached
 from btsynth.sim.tick import Executable, compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.task.statespace import other_moves, skill_moves
+from btsynth.task.statespace import Recoverability, other_moves, skill_moves
 from btsynth.verify.symbolic.model import (
     Group,
     Model,
@@ -60,6 +61,8 @@ from btsynth.verify.verifier import (
 )
 
 _LASSO_LIMIT = 200
+_FEW_WORLDS = 4096  # worlds asked about from the initial state, decided one by one,
+_SEARCH_BUDGET = 100_000  # each search within this many world states
 
 
 def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
@@ -139,6 +142,27 @@ class _Verification:
             self.task, self.regime.failures, self.regime.with_disturbances))
         return self._closure(starts, moves, False, "enumerating the world states")
 
+    def recoverable_among(self, asked: Function, starts: Function) -> Function:
+        """A set of worlds that agrees with recoverability on `asked`. From the initial
+        state, when few worlds are asked about, each is decided by the explicit engine's
+        search (`Recoverability`, within a budget): the world space need not be enumerated
+        then."""
+        w = self.worlds
+        if asked == w.false:
+            return w.false
+        if self.regime.start == Start.INIT and w.count(asked, memory=False) <= _FEW_WORLDS:
+            decide = Recoverability(self.task, None, _SEARCH_BUDGET, self.deadline)
+            try:
+                good = [world for world in w.members(asked) if decide.recoverable(world)]
+            except LimitReached:
+                pass  # a search too large: the fixpoint below decides instead
+            else:
+                out = w.false
+                for world in good:
+                    out |= w.world(world)
+                return out
+        return self.recoverable(self.space(starts))
+
     def recoverable(self, space: Function) -> Function:
         """The worlds of `space` from which skill successes reach the goal (exact there:
         `space` is closed under them)."""
@@ -210,11 +234,15 @@ class _Verification:
         w, model, task = self.worlds, self.model, self.task
         starts = self.starts()
         reached = self.reach(starts)
-        recoverable = self.recoverable(self.space(starts))
-        dead = model.terminal_sources((FAILURE,), recoverable)
-        false_success = model.terminal_sources((SUCCESS,), ~self.goal)
         goal_ticks = _union(w, model.terminal_sources((SUCCESS,), self.goal, nominal_only=True))
         good, worst = self.nominal_good(goal_ticks, reached)
+        worlds_in_r = w.bdd.exist(set(w.m), reached)
+        met = worlds_in_r | self.failure_worlds(reached)  # where recoverability is asked
+        # a nominal run to the goal moves by skill successes only: its worlds are recoverable
+        known = w.bdd.exist(set(w.m), reached & good)
+        recoverable = self.recoverable_among(met & ~known, starts) | known
+        dead = model.terminal_sources((FAILURE,), recoverable)
+        false_success = model.terminal_sources((SUCCESS,), ~self.goal)
         dead_sources, false_sources = _union(w, dead), _union(w, false_success)
         livelocked = reached & recoverable & ~good
         violations = []
@@ -231,8 +259,7 @@ class _Verification:
         if bad != w.false:
             region &= ~self.reaches_bad(bad, reached)
         region = w.bdd.exist(set(w.m), region)
-        worlds_in_r = w.bdd.exist(set(w.m), reached)
-        unrecoverable = (worlds_in_r | self.failure_worlds(reached)) & ~recoverable
+        unrecoverable = met & ~recoverable
         converges = not violations
         return dict(
             verdict=CONVERGES if converges else DOES_NOT_CONVERGE, regime=self.regime,

@@ -106,6 +106,12 @@ class WorldVars:
         memory_id = sum(1 << j for j, name in enumerate(self.m) if assignment[name])
         return world, memory_id
 
+    def members(self, u: Function) -> list[int]:
+        """Every world of `u`, a set of worlds (as integers, in no particular order)."""
+        index = {name: 1 << i for i, name in enumerate(self.x)}
+        return [sum(index[name] for name, value in assignment.items() if value)
+                for assignment in self.bdd.pick_iter(u, care_vars=set(self.x))]
+
     def smallest(self, u: Function, k: int) -> list[int]:
         """The `k` smallest worlds (as integers) of `u`, a set of worlds, ascending."""
         found: list[int] = []
