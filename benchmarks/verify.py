@@ -58,10 +58,14 @@ class Row:
 
     @property
     def rate(self) -> float:
+        if not self.configurations:
+            return 0.0
         return self.configurations / self.seconds if self.seconds > 0 else float("inf")
 
     @property
     def cpu_rate(self) -> float:
+        if not self.configurations:
+            return 0.0
         return self.configurations / self.cpu_seconds if self.cpu_seconds > 0 else float("inf")
 
 
