@@ -61,8 +61,8 @@ from btsynth.verify.verifier import (
 )
 
 _LASSO_LIMIT = 200
-_FEW_WORLDS = 4096  # worlds asked about from the initial state, decided one by one,
-_SEARCH_BUDGET = 100_000  # each search within this many world states
+_FEW_WORLDS = 4096  # up to this many worlds asked about from the initial state are
+_SEARCH_BUDGET = 100_000  # decided one by one, each search within this many world states
 
 
 def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
