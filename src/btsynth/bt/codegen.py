@@ -23,13 +23,33 @@ Only reading a slot and resetting it to 0 differ between the two (`Generator.get
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+import gc
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
 DENSE_LIMIT = 64  # measured: below this many slots, a dense tuple is copied faster
 
 Memory = tuple  # dense: one int per slot; sparse: sorted (slot, value) pairs, value != 0
+
+
+@contextmanager
+def collector_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while a tree is read or compiled, or a
+    search builds its graph.
+
+    These allocate millions of small objects and free none of them until they end, so the
+    collector's passes find nothing to collect and only cost time (10-15% of a
+    verification on blocksworld with 7 blocks; more than half of compiling a tree of
+    100,000 nodes). The collector is switched back on (if it was on) however they end."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def _freeze_sparse(m: dict[int, int]) -> Memory:

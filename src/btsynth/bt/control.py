@@ -41,7 +41,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
+from btsynth.bt.codegen import Generator, MemoryLayout, collector_paused, is_dense
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.errors import InputError, LimitReached
 
@@ -668,7 +668,8 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
         kids = tuple(build(c) for c in node.children)
         return _STATEFUL[node.kind](node, kids, slot, gen)
 
-    root = build(tree)
+    with collector_paused():  # closures and source lines by the hundred thousand
+        root = build(tree)
     layout = MemoryLayout(allocate.count, gen.dense)
     return Program(root, allocate.count, layout, gen.entry(root), gen.entry(root, _STATUSES),
                    gen.source)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from lxml import etree
 
+from btsynth.bt.codegen import collector_paused
 from btsynth.bt.control import MAX_DEPTH
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.errors import InputError
@@ -102,10 +103,15 @@ _Plan = tuple[Callable[[tuple[Node, ...]], Node], list[_Visit]]
 
 class _Reader:
     """Reads elements into Nodes with an explicit stack (a tree 400 levels deep, through
-    SubTree references, does not exhaust Python's recursion limit)."""
+    SubTree references, does not exhaust Python's recursion limit).
+
+    Each BehaviorTree definition is read once: every SubTree reference to it gets the same
+    (immutable) Node, so reading takes time and memory proportional to the file, however
+    often a definition is referred to (the expanded tree is a DAG of shared Nodes)."""
 
     def __init__(self, document: _Document):
         self.doc = document
+        self.definitions: dict[str, Node] = {}  # BehaviorTree ID -> its root Node, once read
 
     def error(self, element, message: str) -> InputError:
         return _error(self.doc.filename, element, message)
@@ -224,13 +230,21 @@ class _Reader:
         if not tree_id:
             raise self.error(element, "SubTree needs an ID attribute")
         _, meta, name = _split_attributes(element, ("ID",))
-        root = self.root_of(tree_id, element, active, level + 1)
+        known = self.definitions.get(tree_id)
+        # A definition read before has no cycle under it (reading it would have failed),
+        # and _check_expansion has bounded the expanded depth: share its Node.
+        root = [] if known is not None else [self.root_of(tree_id, element, active,
+                                                          level + 1)]
 
         def make(children: tuple[Node, ...]) -> Node:
-            return Node("SubTree", Category.SUBTREE, children, (("ID", tree_id),), name, meta,
+            if known is None:
+                self.definitions[tree_id] = children[0]
+                return Node("SubTree", Category.SUBTREE, children, (("ID", tree_id),), name,
+                            meta, element.sourceline)
+            return Node("SubTree", Category.SUBTREE, (known,), (("ID", tree_id),), name, meta,
                         element.sourceline)
 
-        return make, [root]
+        return make, root
 
 
 def _parse(text: str | bytes, filename: str):
@@ -277,7 +291,8 @@ def read_xml_text(text: str | bytes, filename: str = "<string>") -> Node:
         main = next(iter(trees))
     document = _Document(filename, trees, _read_models(filename, root))
     _check_expansion(document, main, root)
-    return _Reader(document).tree(main, root, ())
+    with collector_paused():  # a Node per element, none of them garbage
+        return _Reader(document).tree(main, root, ())
 
 
 @dataclass(frozen=True)

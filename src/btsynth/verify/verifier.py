@@ -24,13 +24,12 @@ Memory: 160-225 bytes per configuration kept, 325-390 at the peak (`explore.py`)
 
 from __future__ import annotations
 
-import gc
 import time
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from itertools import pairwise
 from typing import Any
 
+from btsynth.bt.codegen import collector_paused
 from btsynth.bt.nodes import Node, Status
 from btsynth.common import EVENTS, Verdict
 from btsynth.limits import MAX_CONFIGURATIONS
@@ -216,7 +215,7 @@ def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
             progress: Progress | None) -> tuple[Verification, ClosedLoop]:
     began = time.perf_counter() if began is None else began
     deadline = None if timeout is None else time.monotonic() + timeout
-    with _collector_paused():
+    with collector_paused():
         if regime.start == "all":
             space = regime_space(task, regime, max_configurations, deadline)
             starts = space.states
@@ -233,21 +232,6 @@ def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
     return Verification(seconds=seconds, **result), ClosedLoop(exe, graph, analysis)
 
 
-@contextmanager
-def _collector_paused():
-    """Pause Python's cyclic garbage collector while the search builds its graph.
-
-    The search allocates millions of small objects and frees none of them until it ends,
-    so the collector's passes find nothing to collect and only cost time (10-15% of a
-    verification on blocksworld with 7 blocks). The graph holds no reference cycles; the
-    collector is switched back on (if it was on) however the search ends."""
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was_enabled:
-            gc.enable()
 
 
 # ---------------------------------------------------------------- verdict and figures
