@@ -118,3 +118,56 @@ def test_deepest_trees_tick_and_halt(kind, ports):
         assert status is Status.RUNNING and memory != exe.initial_memory
         log: list = []
         assert exe.halt(memory, log) == exe.initial_memory and log == [("halt", 0)]
+
+
+NEVER_LAZY = 10**9  # no subtree is that large: everything compiled at once
+
+
+@pytest.mark.parametrize("block", range(2))
+def test_subtrees_compiled_when_first_ticked_match_behaviortree_cpp(block):
+    """Every subtree with an action (from two nodes up) compiled on its first tick or halt:
+    the same runs as BehaviorTree.CPP's, in both layouts."""
+    for seed in range(block * 60, (block + 1) * 60):
+        rng = random.Random(5000 + seed)
+        tree = random_tree(rng, 3 + seed % 40)
+        leaves = compile_scripted(tree).leaves
+        script_seed = rng.random()
+        theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
+        for dense in (True, False):
+            ours, _ = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS, dense,
+                              lazy_nodes=2)
+            assert ours == theirs, f"seed {seed}, dense {dense}"
+
+
+def test_world_trees_compiled_when_first_ticked_run_as_compiled_at_once():
+    for seed in range(30):
+        rng = random.Random(seed)
+        task = random_task(rng)
+        tree = world_leaves(random_tree(rng, 10 + 3 * seed), rng)
+        runs = []
+        for lazy_nodes in (2, NEVER_LAZY):
+            exe = compile_tree(tree, task, "any", lazy_nodes=lazy_nodes)
+            draw = random.Random(seed)
+            world, memory, trace = task.initial, exe.initial_memory, []
+            for _ in range(15):
+                log: list = []
+                status, world, memory = exe.tick(world, memory,
+                                                 lambda i, n, draw=draw: draw.randrange(n), log)
+                trace.append((status, world, exe.running_actions(memory), tuple(log)))
+                if status is not Status.RUNNING:
+                    world = task.initial
+            runs.append((trace, exe.actions, exe.slots))
+        assert runs[0] == runs[1], f"seed {seed}"
+
+
+def test_a_halt_before_the_first_tick_compiles_and_halts_the_subtree():
+    """A memory from another compilation of the same tree halts a subtree this one has not
+    compiled yet."""
+    tree = _chain("Sequence", 80)
+    running = compile_scripted(tree, lazy_nodes=2)
+    memory = running.initial_memory
+    for _ in range(2):
+        _, memory = running.tick(memory, lambda i: Status.RUNNING)
+    fresh = compile_scripted(tree, lazy_nodes=2)
+    log: list = []
+    assert fresh.halt(memory, log) == fresh.initial_memory and log == [("halt", 0)]

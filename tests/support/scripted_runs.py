@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import random
 
+from btsynth.bt.control import LAZY_NODES
 from btsynth.bt.nodes import Category, Status
 from btsynth.bt.scripted import compile_scripted
 from btsynth.sim.reference import ReferenceTree
@@ -56,10 +57,12 @@ def reference_run(tree, scripts: Scripts, ticks: int):
     return trace
 
 
-def our_run(tree, scripts: Scripts, ticks: int, dense: bool | None = None):
+def our_run(tree, scripts: Scripts, ticks: int, dense: bool | None = None,
+            lazy_nodes: int = LAZY_NODES):
     """(trace of our engine, whether halting reset the memory or only a
-    SequenceWithMemory could keep it); `dense`: the memory layout, default by tree size."""
-    exe = compile_scripted(tree, dense=dense)
+    SequenceWithMemory could keep it); `dense`: the memory layout, default by tree size;
+    `lazy_nodes`: the size from which subtrees are compiled when first ticked."""
+    exe = compile_scripted(tree, dense=dense, lazy_nodes=lazy_nodes)
     memory = exe.initial_memory
     trace = []
     for _ in range(ticks):

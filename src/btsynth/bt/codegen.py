@@ -96,7 +96,9 @@ class Generator:
         self.dense = dense
         self.lazy = lazy  # compile each function on its first call (see `define`)
         self.namespace: dict[str, object] = dict(constants)
-        self.names: dict[int, str] = {}  # id(value) -> its name in the namespace
+        # id(value) -> (its name in the namespace, the value: held, so that its id is not
+        # reused by another object while the tree is compiled)
+        self.names: dict[int, tuple[str, object]] = {}
         self.sources: list[str] = []
 
     def get(self, slot: int) -> str:
@@ -114,10 +116,12 @@ class Generator:
     def name(self, value: object, prefix: str) -> str:
         """The name of `value` in the namespace (bound once per value)."""
         key = id(value)
-        name = self.names.get(key)
-        if name is None:
-            name = self.names[key] = f"{prefix}{len(self.namespace)}"
-            self.namespace[name] = value
+        known = self.names.get(key)
+        if known is not None:
+            return known[0]
+        name = f"{prefix}{len(self.namespace)}"
+        self.names[key] = (name, value)
+        self.namespace[name] = value
         return name
 
     def call(self, kid) -> str:
@@ -162,8 +166,35 @@ class Generator:
         if eager or not self.lazy:
             exec(compile(source, f"<tree {name}>", "exec"), namespace)
         function: Callable = namespace[name]  # type: ignore[assignment]  # exec defined it
-        self.names[id(function)] = name
+        self.names[id(function)] = (name, function)
         return function, f"{name}({params})"
+
+    def deferred(self, prefix: str, make_body: Callable[[], list[str]]
+                 ) -> tuple[Callable, str, Callable[[], Callable]]:
+        """Define `def NAME(m, c):` whose body `make_body()` is only made when NAME is
+        first called (or `force`d): a large subtree is compiled when it is first ticked, so
+        a search that ticks a small part of a large tree compiles only that part. Returns
+        the stand-in function, the expression that calls it, and `force()`, which makes
+        and compiles the body without calling it (and returns the compiled function)."""
+        name = f"{prefix}{len(self.namespace)}"
+        namespace = self.namespace
+
+        def force() -> Callable:
+            function: Any = namespace[name]
+            if function is make_on_first_call:
+                lines = [f"def {name}(m, c):"] + ["    " + line for line in make_body()]
+                source = "\n".join(lines) + "\n"
+                self.sources.append(source)
+                exec(compile(source, f"<tree {name}>", "exec"), namespace)
+                function = namespace[name]
+            return function
+
+        def make_on_first_call(m, c):
+            return force()(m, c)
+
+        namespace[name] = make_on_first_call
+        self.names[id(make_on_first_call)] = (name, make_on_first_call)
+        return make_on_first_call, f"{name}(m, c)", force
 
     def entry(self, root, statuses: tuple | None = None) -> Callable:
         """`entry(memory, c) -> (status, memory')`: thaw, tick the compiled `root`, freeze;

@@ -39,6 +39,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from typing import Any, Protocol
 
 from btsynth.bt.codegen import Generator, MemoryLayout, collector_paused, is_dense
@@ -171,10 +172,15 @@ def _group_tests(kids: tuple[Compiled, ...], conjunctive: bool) -> tuple[Compile
 
 
 class LeafBinding(Protocol):
-    def leaf(self, node: Node, allocate: Callable[[], int], gen: Generator) -> Compiled:
-        """Compile a domain Condition or Action leaf; `gen.dense` is the memory layout
-        (an action reads its slot with `m[slot]` or `m.get(slot, 0)`, resets it with
-        `m[slot] = 0` or `m.pop(slot, None)`)."""
+    def register(self, node: Node, slot: int | None) -> Any:
+        """Check a domain Condition or Action leaf against the binding, before anything is
+        compiled: every leaf of the tree, in pre-order (InputError for a bad one). `slot` is
+        an action's memory slot (None for a condition). Returns what `leaf` needs."""
+
+    def leaf(self, node: Node, registered: Any, gen: Generator) -> Compiled:
+        """Compile a leaf from what `register` returned for it; `gen.dense` is the memory
+        layout (an action reads its slot with `m[slot]` or `m.get(slot, 0)`, resets it
+        with `m[slot] = 0` or `m.pop(slot, None)`)."""
 
 
 def leaf_halt(slot: int, index: int, dense: bool) -> HaltFn:
@@ -476,6 +482,9 @@ def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: st
     return Compiled(tick, _halt_all((kid,), slot, gen), slot, expr=expr)
 
 
+_LOOP_PORTS = {"RetryUntilSuccessful": "num_attempts", "Repeat": "num_cycles"}
+
+
 def _retry(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
     return _loop_decorator(node, kids[0], slot, SUCCESS, "num_attempts", gen)
 
@@ -596,15 +605,6 @@ class Program:
         return self.layout.initial
 
 
-class _SlotCounter:
-    def __init__(self) -> None:
-        self.count = 0
-
-    def __call__(self) -> int:
-        self.count += 1
-        return self.count - 1
-
-
 def _check_shape(node: Node) -> None:
     category = BUILTINS[node.kind][0]
     n = len(node.children)
@@ -618,58 +618,159 @@ def _check_shape(node: Node) -> None:
         raise InputError(f"{node.kind} is a leaf, found {n} children")
 
 
-def _expected_slots(tree: Node) -> int:
-    """The slots compiling `tree` allocates: one per stateful control node and one per
-    domain action leaf (what both bindings allocate)."""
-    return sum(1 for n in tree.walk() if n.kind in _STATEFUL or
-               (n.kind not in BUILTINS and n.category is Category.ACTION))
-
-
 MAX_DEPTH = 400  # ticking recurses once per level; Python's default limit is 1000 frames
 LAZY_DEPTH = 200  # deeper trees are compiled at once: a first call takes two frames a level
 
 
-def _deeper_than(tree: Node, limit: int) -> bool:
-    """Iterative (a recursive depth would itself overflow on the trees it must refuse)."""
-    stack = [(tree, 1)]
+LAZY_NODES = 64  # a subtree this large, with an action in it, is compiled when first ticked
+
+
+@dataclass(frozen=True)
+class _Size:
+    """What compiling a subtree allocates, and how big and deep it is."""
+
+    nodes: int
+    slots: int  # one per stateful control node and per domain action leaf
+    leaves: int  # domain leaves (conditions and actions)
+    actions: int  # domain action leaves
+    depth: int
+
+
+def _check_node(node: Node) -> None:
+    """The checks compiling `node` would make, made before anything is compiled."""
+    if node.kind not in BUILTINS:
+        if node.children or node.category not in (Category.CONDITION, Category.ACTION):
+            raise InputError(f"unknown node kind {node.kind}")
+        return
+    _check_shape(node)
+    if node.kind == "Parallel":
+        for key in ("success_count", "failure_count"):
+            _threshold(node, key, len(node.children))
+    elif node.kind in _LOOP_PORTS:
+        _int_port(node, _LOOP_PORTS[node.kind])
+
+
+def _sizes(tree: Node) -> dict[int, _Size]:
+    """The `_Size` of every subtree, by node identity: each node once, however often it is
+    shared (a SubTree definition is one Node, referred to many times), without recursion."""
+    sizes: dict[int, _Size] = {}
+    stack: list[tuple[Node, bool]] = [(tree, False)]
     while stack:
-        node, level = stack.pop()
-        if level > limit:
-            return True
-        stack.extend((c, level + 1) for c in node.children)
-    return False
+        node, children_done = stack.pop()
+        if id(node) in sizes:
+            continue
+        if not children_done:
+            _check_node(node)
+            stack.append((node, True))
+            stack.extend((c, False) for c in node.children if id(c) not in sizes)
+            continue
+        domain = node.kind not in BUILTINS
+        action = domain and node.category is Category.ACTION
+        nodes, slots = 1, int(action or node.kind in _STATEFUL)
+        leaves, actions, depth = int(domain), int(action), 0
+        for child in node.children:
+            size = sizes[id(child)]
+            nodes += size.nodes
+            slots += size.slots
+            leaves += size.leaves
+            actions += size.actions
+            depth = max(depth, size.depth)
+        sizes[id(node)] = _Size(nodes, slots, leaves, actions, depth + 1)
+    return sizes
+
+
+def _register_leaves(tree: Node, binding: LeafBinding) -> list:
+    """`binding.register` for every domain leaf of `tree`, in pre-order, with the memory
+    slots compiling would allocate (pre-order: a node's before its children's)."""
+    registered = []
+    slot = 0
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        if node.kind not in BUILTINS:
+            if node.category is Category.ACTION:
+                registered.append(binding.register(node, slot))
+                slot += 1
+            else:
+                registered.append(binding.register(node, None))
+            continue
+        if node.kind in _STATEFUL:
+            slot += 1
+        stack.extend(reversed(node.children))
+    return registered
 
 
 def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
-                    deadline: float | None = None) -> Program:
+                    deadline: float | None = None, lazy_nodes: int = LAZY_NODES) -> Program:
     """Compile `tree`'s control structure, with leaves from `binding`. `dense` chooses the
     memory layout (default: dense for small trees, see `codegen`); both behave the same.
+
+    Every node is checked and every leaf registered with the binding first (bad input is
+    refused before anything runs), in time proportional to the tree. A subtree of at least
+    `lazy_nodes` nodes with an action in it is compiled when it is first ticked (or
+    halted): a search that ticks a small part of a large tree compiles only that part.
     LimitReached at `deadline` (time.monotonic()): a large tree takes seconds to compile."""
-    if _deeper_than(tree, MAX_DEPTH):
-        raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
-    allocate = _SlotCounter()
-    dense = is_dense(_expected_slots(tree)) if dense is None else dense
-    gen = Generator(dense, _STATUS_MAPS, lazy=not _deeper_than(tree, LAZY_DEPTH))
-    built = [0]
-
-    def build(node: Node) -> Compiled:
-        built[0] += 1
-        if deadline is not None and not built[0] & 0x3FF and time.monotonic() > deadline:
-            raise LimitReached(f"limit reached: `timeout` ran out while compiling the tree "
-                               f"(after {built[0]:,} of its nodes)", "timeout")
-        if node.kind not in BUILTINS:
-            if node.children or node.category not in (Category.CONDITION, Category.ACTION):
-                raise InputError(f"unknown node kind {node.kind}")
-            return binding.leaf(node, allocate, gen)
-        _check_shape(node)
-        if node.kind in _STATELESS:
-            return _STATELESS[node.kind](node, tuple(build(c) for c in node.children), gen)
-        slot = allocate()  # pre-order slot numbering: deterministic
-        kids = tuple(build(c) for c in node.children)
-        return _STATEFUL[node.kind](node, kids, slot, gen)
-
     with collector_paused():  # closures and source lines by the hundred thousand
-        root = build(tree)
-    layout = MemoryLayout(allocate.count, gen.dense)
-    return Program(root, allocate.count, layout, gen.entry(root), gen.entry(root, _STATUSES),
+        sizes = _sizes(tree)
+        total = sizes[id(tree)]
+        if total.depth > MAX_DEPTH:
+            raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
+        registered = _register_leaves(tree, binding)
+        dense = is_dense(total.slots) if dense is None else dense
+        gen = Generator(dense, _STATUS_MAPS, lazy=total.depth <= LAZY_DEPTH)
+        built = [0]
+
+        def build(node: Node, at: list[int]) -> Compiled:
+            """Compile `node`; `at` is [its first leaf's number, its first slot]."""
+            built[0] += 1
+            if deadline is not None and not built[0] & 0x3FF and time.monotonic() > deadline:
+                raise LimitReached(f"limit reached: `timeout` ran out while compiling the "
+                                   f"tree (after {built[0]:,} of its nodes)", "timeout")
+            if node.kind not in BUILTINS:
+                at[0] += 1
+                if node.category is Category.ACTION:
+                    at[1] += 1
+                return binding.leaf(node, registered[at[0] - 1], gen)
+            stateful = node.kind in _STATEFUL
+            slot = at[1]  # pre-order slot numbering: deterministic
+            at[1] += stateful
+            kids = []
+            for kid in node.children:  # a loop, not a generator: one frame less a level
+                size = sizes[id(kid)]
+                if not gen.lazy or size.nodes < lazy_nodes or not size.actions:
+                    kids.append(build(kid, at))
+                    continue
+                first = list(at)
+                at[0] += size.leaves
+                at[1] += size.slots
+                kids.append(_deferred(partial(build, kid, first), first[1], gen))
+            if stateful:
+                return _STATEFUL[node.kind](node, tuple(kids), slot, gen)
+            return _STATELESS[node.kind](node, tuple(kids), gen)
+
+        root = build(tree, [0, 0])
+    layout = MemoryLayout(total.slots, gen.dense)
+    return Program(root, total.slots, layout, gen.entry(root), gen.entry(root, _STATUSES),
                    gen.source)
+
+
+def _deferred(make: Callable[[], Compiled], slot: int, gen: Generator) -> Compiled:
+    """A subtree compiled (by `make`) when it is first ticked or halted. It has an action,
+    so it is no world test, and its RUNNING bit is in its first slot in pre-order (its
+    root's, or that of the node a decorator chain ends in), as when compiled at once."""
+    made: list[Compiled] = []
+
+    def compiled() -> Compiled:
+        if not made:
+            with collector_paused():
+                made.append(make())
+        return made[0]
+
+    tick, expr, force = gen.deferred("_sub", lambda: gen.tick_lines(compiled()) + ["return s"])
+
+    def halt(m, c) -> None:
+        force()
+        inner = made[0].halt
+        if inner is not None:
+            inner(m, c)
+    return Compiled(tick, halt, slot, expr=expr)

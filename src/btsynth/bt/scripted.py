@@ -12,8 +12,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
-from btsynth.bt.control import RUNNING, Compiled, compile_program, leaf_halt
-from btsynth.bt.nodes import Category, Node, Status
+from btsynth.bt.control import LAZY_NODES, RUNNING, Compiled, compile_program, leaf_halt
+from btsynth.bt.nodes import Node, Status
 
 Script = Callable[[int], int]  # leaf index -> RUNNING / SUCCESS / FAILURE (Status or int)
 
@@ -31,12 +31,16 @@ class _ScriptedBinding:
     def __init__(self) -> None:
         self.leaves: list[Node] = []
 
-    def leaf(self, node: Node, allocate, gen: Generator) -> Compiled:
-        index = len(self.leaves)
+    def register(self, node: Node, slot: int | None) -> tuple[int, int | None]:
         self.leaves.append(node)
-        if node.category is Category.CONDITION:
+        return len(self.leaves) - 1, slot
+
+    def leaf(self, node: Node, registered: tuple[int, int | None], gen: Generator
+             ) -> Compiled:
+        index, slot = registered
+        if slot is None:
             return _condition(index)
-        return _action(index, allocate(), gen)
+        return _action(index, slot, gen)
 
 
 def _condition(index: int) -> Compiled:
@@ -103,9 +107,11 @@ def _no_script(index: int) -> int:
     raise AssertionError("halting ticks no leaf")
 
 
-def compile_scripted(tree: Node, dense: bool | None = None) -> ScriptedExecutable:
-    """`dense` chooses the memory layout (default: by tree size; see `codegen`)."""
+def compile_scripted(tree: Node, dense: bool | None = None,
+                     lazy_nodes: int = LAZY_NODES) -> ScriptedExecutable:
+    """`dense` chooses the memory layout (default: by tree size; see `codegen`);
+    subtrees of `lazy_nodes` nodes or more are compiled when first ticked."""
     binding = _ScriptedBinding()
-    program = compile_program(tree, binding, dense)
+    program = compile_program(tree, binding, dense, lazy_nodes=lazy_nodes)
     return ScriptedExecutable(tree, tuple(binding.leaves), program.initial_memory,
                               program.root, program.layout, program.status_entry)

@@ -16,10 +16,12 @@ from dataclasses import dataclass
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
 from btsynth.bt.control import (
     FAILURE,
+    LAZY_NODES,
     NEVER_TEST,
     RUNNING,
     SUCCESS,
     Compiled,
+    Test,
     compile_program,
     leaf_halt,
     test_node,
@@ -35,6 +37,8 @@ NO_EFFECT_OUTCOME = "failed_no_effect"
 STATUS = (Status.IDLE, Status.RUNNING, Status.SUCCESS, Status.FAILURE)
 
 Choose = Callable[[int, int], int]
+# what registering an action gives its compilation: (index, slot, ground skill, outcomes)
+_Registered = tuple[int, int, "GroundSkill | None", tuple]
 
 
 @dataclass(frozen=True)
@@ -88,6 +92,10 @@ class _WorldBinding:
         self.skills = {s.node_id: s for s in spec.skills}
         self.objects = {o.name for o in spec.objects}
         self.actions: list[ActionInfo] = []
+        # (kind, ports) -> what checking it against the domain gave
+        self.checked_conditions: dict[tuple, Test] = {}
+        self.checked_actions: dict[tuple, tuple[GroundSkill | None, tuple]] = {}
+        self.tests: dict[Test, Compiled] = {}
 
     def _check_objects(self, node: Node, args: tuple[str, ...]) -> None:
         for value in args:
@@ -96,12 +104,37 @@ class _WorldBinding:
                                  f"object of domain {self.task.spec.domain}", self.source,
                                  node.line)
 
-    def leaf(self, node: Node, allocate, gen: Generator) -> Compiled:
-        if node.category is Category.CONDITION:
-            return self.condition(node)
-        return self.action(node, allocate(), gen)
+    def register(self, node: Node, slot: int | None) -> Test | _Registered:
+        """A condition's world test; for an action, its ActionInfo is recorded and its
+        (index, slot, ground skill, outcome effects) returned. Each distinct (kind, ports)
+        is checked against the domain once."""
+        key = (node.kind, node.ports)
+        if slot is None:
+            test = self.checked_conditions.get(key)
+            if test is None:
+                test = self.checked_conditions[key] = self.condition(node)
+            return test
+        known = self.checked_actions.get(key)
+        if known is None:
+            known = self.checked_actions[key] = self.action(node)
+        ground, outcomes = known
+        index = len(self.actions)
+        names = tuple(o[0] for o in outcomes) if ground is not None else (SUCCESS_OUTCOME,)
+        self.actions.append(ActionInfo(index, node, ground, names, slot))
+        return index, slot, ground, outcomes
 
-    def condition(self, node: Node) -> Compiled:
+    def leaf(self, node: Node, registered, gen: Generator) -> Compiled:
+        if node.category is Category.CONDITION:
+            test = self.tests.get(registered)
+            if test is None:  # conditions hold no state: one compiled test per test
+                test = self.tests[registered] = test_node(registered)
+            return test
+        index, slot, ground, outcomes = registered
+        if ground is None:
+            return _never_starts(index, slot)
+        return _ground_action(index, slot, ground, outcomes, gen)
+
+    def condition(self, node: Node) -> Test:
         predicate = self.predicates.get(node.kind)
         if predicate is None:
             raise InputError(f"condition {node.kind} is not a predicate node of domain "
@@ -110,10 +143,10 @@ class _WorldBinding:
         self._check_objects(node, args)
         bit = self.task.bit(Atom(predicate.name, args))
         if bit is True or bit is False:
-            return test_node((0, 0) if bit else NEVER_TEST)
-        return test_node((bit, 0))
+            return (0, 0) if bit else NEVER_TEST
+        return (bit, 0)
 
-    def action(self, node: Node, slot: int, gen: Generator) -> Compiled:
+    def action(self, node: Node) -> tuple[GroundSkill | None, tuple]:
         skill = self.skills.get(node.kind)
         if skill is None:
             raise InputError(f"action {node.kind} is not a skill node of domain "
@@ -121,13 +154,9 @@ class _WorldBinding:
         args = _args(node, skill.parameters, f"skill {skill.name}", self.source)
         self._check_objects(node, args)
         ground = self.task.skill(skill.name, args)
-        index = len(self.actions)
         if ground is None:
-            self.actions.append(ActionInfo(index, node, None, (SUCCESS_OUTCOME,), slot))
-            return _never_starts(index, slot)
-        outcomes = _outcome_effects(ground, self.failures)
-        self.actions.append(ActionInfo(index, node, ground, tuple(o[0] for o in outcomes), slot))
-        return _ground_action(index, slot, ground, outcomes, gen)
+            return None, ()
+        return ground, _outcome_effects(ground, self.failures)
 
 
 def _never_starts(index: int, slot: int) -> Compiled:
@@ -266,19 +295,21 @@ def _no_choice(index: int, n: int) -> int:
 
 def compile_tree(tree: Node, task: GroundTask, failures: str = "declared",
                  source: str | None = None, *, dense: bool | None = None,
-                 deadline: float | None = None) -> Executable:
+                 deadline: float | None = None, lazy_nodes: int = LAZY_NODES) -> Executable:
     """Compile `tree` for ticking in `task`'s world (docs/design.md §5).
 
     InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
     or a port value is not an object; `source` names the tree file in such messages.
     `dense` chooses the memory layout (default: by tree size; both behave the same).
+    Every leaf is checked at once; subtrees of `lazy_nodes` nodes or more are compiled
+    when first ticked (`control.compile_program`).
     """
     if failures not in FAILURES:
         raise InputError(f"failures must be one of {', '.join(FAILURES)}, "
                          f"found {failures!r}")
     binding = _WorldBinding(task, failures, source)
     try:
-        program = compile_program(tree, binding, dense, deadline)
+        program = compile_program(tree, binding, dense, deadline, lazy_nodes)
     except InputError as error:
         if error.file is None and source is not None:
             raise InputError(error.message, source) from None
