@@ -3,11 +3,14 @@ proportional to the file, not to the expanded tree); a deep tree reads without r
 
 from __future__ import annotations
 
+import tracemalloc
+
 import pytest
 
 from btsynth.bt import xml_read
-from btsynth.bt.control import MAX_DEPTH
-from btsynth.bt.nodes import depth, size
+from btsynth.bt.control import MAX_DEPTH, compile_program
+from btsynth.bt.nodes import Status, depth, size
+from btsynth.bt.scripted import _ScriptedBinding, compile_scripted
 from btsynth.bt.xml import read_xml_text
 from btsynth.errors import InputError
 
@@ -75,3 +78,31 @@ def test_cycles_and_missing_references_are_still_named():
         read_xml_text(text, "cycle.xml")
     with pytest.raises(InputError, match="no BehaviorTree with ID 'T9'"):
         read_xml_text(chain(3).replace('ID="T2"/>', 'ID="T9"/>'), "missing.xml")
+
+
+def test_a_definition_referred_to_twice_is_read_once_and_shared():
+    tree = read_xml_text(diamond(8), "dag.xml")
+    first, second = tree.children  # T0's Sequence: two SubTree references to T1
+    assert first.children[0] is second.children[0]
+
+
+def test_a_large_shared_tree_is_compiled_only_as_far_as_it_is_ticked():
+    """2^14 actions through 15 definitions: reading and checking it take time and memory
+    in proportion to the file and its leaves; compiling generates a handful of functions,
+    and a tick compiles the path it takes."""
+    text = diamond(15).replace("<AlwaysSuccess/>", "<A/>").replace(
+        "</root>", '<TreeNodesModel><Action ID="A"/></TreeNodesModel></root>')
+    tracemalloc.start()
+    try:
+        tree = read_xml_text(text, "dag.xml")
+        program = compile_program(tree, _ScriptedBinding())
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert program.slots == 2 ** 14 + 2 ** 14 - 1  # every action and every Sequence
+    assert program.source.count("def ") < 10, program.source
+    assert peak < 12_000_000, peak  # compiled at once, it took over 60 MB
+    exe = compile_scripted(tree)
+    log: list = []
+    status, _ = exe.tick(exe.initial_memory, lambda i: Status.RUNNING, log)
+    assert status is Status.RUNNING and log == [("start", 0)]

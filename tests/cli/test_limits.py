@@ -9,6 +9,7 @@ exists in the library (`synthesize(max_nodes=...)`) and is tested there."""
 from __future__ import annotations
 
 import re
+import time
 import tracemalloc
 
 import pytest
@@ -194,3 +195,28 @@ def test_verify_refuses_a_timeout_that_is_not_positive(capsys, value):
     code, err = run_cli(capsys, "verify", HOSPITAL, REPO / "generated" / "hospital.backchain.xml",
                         "--timeout", value)
     assert code == 2 and "--timeout" in err, err
+
+
+def _many_references(tree: str, copies: int) -> str:
+    """A tree file whose main tree is a ReactiveFallback of `copies` SubTree references to
+    the main tree of `tree` (a generated file): about `copies` times its size, expanded."""
+    head, rest = tree.split('<BehaviorTree ID="MainTree">', 1)
+    body, tail = rest.split("</BehaviorTree>", 1)
+    main_tree = ('<BehaviorTree ID="MainTree"><ReactiveFallback>'
+                 + '<SubTree ID="Body"/>' * copies + "</ReactiveFallback></BehaviorTree>")
+    return f'{head}{main_tree}<BehaviorTree ID="Body">{body}</BehaviorTree>{tail}'
+
+
+@pytest.mark.slow
+def test_verify_of_a_million_node_tree_spends_its_time_on_what_it_ticks(tmp_path, capsys):
+    """Nearly a million nodes once expanded (the reading limit), of which the search ticks
+    the first copy: read, checked and verified in seconds (it took over two minutes and
+    1.9 GB when every copy was read and compiled)."""
+    source = (REPO / "generated" / "pick_place.backchain.xml").read_text(encoding="utf-8")
+    tree = tmp_path / "many.xml"
+    tree.write_text(_many_references(source, 10_900), encoding="utf-8")
+    started = time.monotonic()
+    code, err = run_cli(capsys, "verify", DOMAINS_DIR / "pick_place.yaml", tree,
+                        "--max-configurations", "1000")
+    assert code == 0, err
+    assert time.monotonic() - started < 40
