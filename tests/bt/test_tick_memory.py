@@ -13,7 +13,7 @@ import random
 import pytest
 
 from btsynth.bt.codegen import DENSE_LIMIT
-from btsynth.bt.control import MAX_DEPTH
+from btsynth.bt.control import DEFERRED_DEPTH, MAX_DEPTH
 from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.randtree import name_leaves, random_tree
 from btsynth.bt.scripted import compile_scripted
@@ -109,9 +109,10 @@ def _chain(kind: str, depth: int, **ports) -> Node:
     ("Parallel", {}), ("RetryUntilSuccessful", {"num_attempts": "2"}),
     ("KeepRunningUntilFailure", {}), ("Inverter", {}), ("ForceSuccess", {})])
 def test_deepest_trees_tick_and_halt(kind, ports):
-    """A chain as deep as the reader allows ticks (first calls included) and halts."""
-    for dense in (True, False):
-        exe = compile_scripted(_chain(kind, MAX_DEPTH, **ports), dense=dense)
+    """A chain as deep as the reader allows ticks (first calls included) and halts, and so
+    does the deepest chain whose subtrees are compiled when first ticked."""
+    for dense, depth in ((True, MAX_DEPTH), (False, MAX_DEPTH), (False, DEFERRED_DEPTH)):
+        exe = compile_scripted(_chain(kind, depth, **ports), dense=dense, lazy_nodes=2)
         memory = exe.initial_memory
         for _ in range(3):
             status, memory = exe.tick(memory, lambda i: Status.RUNNING)

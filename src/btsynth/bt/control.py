@@ -620,6 +620,7 @@ def _check_shape(node: Node) -> None:
 
 MAX_DEPTH = 400  # ticking recurses once per level; Python's default limit is 1000 frames
 LAZY_DEPTH = 200  # deeper trees are compiled at once: a first call takes two frames a level
+DEFERRED_DEPTH = 100  # deeper trees compile no subtree on first tick: that costs 2 more frames
 
 
 LAZY_NODES = 64  # a subtree this large, with an action in it, is compiled when first ticked
@@ -718,6 +719,7 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
         registered = _register_leaves(tree, binding)
         dense = is_dense(total.slots) if dense is None else dense
         gen = Generator(dense, _STATUS_MAPS, lazy=total.depth <= LAZY_DEPTH)
+        defer = total.depth <= DEFERRED_DEPTH
         built = [0]
 
         def build(node: Node, at: list[int]) -> Compiled:
@@ -737,7 +739,7 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
             kids = []
             for kid in node.children:  # a loop, not a generator: one frame less a level
                 size = sizes[id(kid)]
-                if not gen.lazy or size.nodes < lazy_nodes or not size.actions:
+                if not defer or size.nodes < lazy_nodes or not size.actions:
                     kids.append(build(kid, at))
                     continue
                 first = list(at)
