@@ -4,7 +4,11 @@ from __future__ import annotations
 
 import argparse
 import re
+import sys
+from typing import TextIO
 
+from btsynth.errors import InputError
+from btsynth.io import STDIO
 from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
 
 # The library names settings and limits in its own words, in backticks (`max_rounds`); these
@@ -24,6 +28,18 @@ OPTIONS = {
 def with_options(message: str) -> str:
     """A library message with each `setting` it names written as the option that sets it."""
     return re.sub(r"`([a-z_]+)`", lambda m: OPTIONS.get(m[1], m[0]), message)
+
+
+def text_stream(**outputs: str | None) -> TextIO:
+    """Where a command prints its human-readable text: standard error when one of its
+    outputs (option name -> path) is `-`, standard output, so that standard output holds
+    that output alone (`verify --json - | jq`); standard output otherwise. Two outputs to
+    `-` would mix on it: an InputError."""
+    to_stdout = [name for name, path in outputs.items() if path == STDIO]
+    if len(to_stdout) > 1:
+        raise InputError(f"{' and '.join(to_stdout)} both write to standard output (-); "
+                         f"send all but one to a file")
+    return sys.stderr if to_stdout else sys.stdout
 
 
 def positive_float(text: str) -> float:

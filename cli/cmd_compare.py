@@ -6,7 +6,7 @@ import json
 import sys
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth_cli.arguments import GLOSSARY, add_task_argument, with_task
+from btsynth_cli.arguments import GLOSSARY, add_task_argument, text_stream, with_task
 from btsynth_cli.progress import progress_display
 
 WIDTH = 100  # columns of the table unless --wide
@@ -32,9 +32,12 @@ def register(sub) -> None:
     p.add_argument("domain", nargs="+", metavar="DOMAIN",
                    help="a YAML spec, or a PDDL domain file followed by a problem file")
     add_task_argument(p)
-    p.add_argument("--json", metavar="FILE", help="also write the report as JSON (default: none)")
+    p.add_argument("--json", metavar="FILE",
+                   help="also write the report as JSON; `-`: to standard output, and the "
+                        "text report to standard error (default: none)")
     p.add_argument("--markdown", metavar="FILE",
-                   help="also write the report as Markdown (default: none)")
+                   help="also write the report as Markdown; `-`: to standard output, and "
+                        "the text report to standard error (default: none)")
     p.add_argument("--plot", metavar="FILE.png",
                    help="also write a bar chart (PNG) (default: none)")
     p.add_argument("--runs", type=int, default=200, help="Monte-Carlo runs (default 200)")
@@ -64,6 +67,7 @@ def _check_outputs(args) -> None:
     for path in (args.json, args.markdown, args.plot):
         if path:
             check_output(path, tuple(args.domain))
+    text_stream(**{"--json": args.json, "--markdown": args.markdown})
 
 
 def run(args) -> int:
@@ -86,7 +90,8 @@ def run(args) -> int:
     rendered = [(path, make()) for path, make in outputs if path]
     for path, data in rendered:
         write_atomic(path, data, inputs=tuple(args.domain))
-    sys.stdout.write(comparison.as_text(report, width=None if args.wide else WIDTH))
+    out = text_stream(**{"--json": args.json, "--markdown": args.markdown})
+    out.write(comparison.as_text(report, width=None if args.wide else WIDTH))
     if not any(method.available for method in report.methods):
         print("no method produced a tree", file=sys.stderr)
         return EXIT_NEGATIVE

@@ -13,6 +13,7 @@ from btsynth_cli.arguments import (
     add_task_argument,
     positive_float,
     positive_int,
+    text_stream,
     with_task,
 )
 
@@ -101,7 +102,7 @@ def _seconds_left(timeout: float | None, started: float) -> float | None:
 def run(args) -> int:
     from btsynth.bt.xml import write_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import STDIO, check_output, write_atomic
+    from btsynth.io import check_output, write_atomic
     from btsynth.synth.generate import Request, generate, notes, summary
     from btsynth.task.ground import ground
 
@@ -120,7 +121,7 @@ def run(args) -> int:
     for line in result.report:
         print(line, file=sys.stderr)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
-    print(summary(result), file=sys.stderr if args.output == STDIO else sys.stdout)
+    print(summary(result), file=text_stream(**{"-o": args.output}))
     for note in notes(task):
         print(f"btsynth: note: {note}", file=sys.stderr)
     return EXIT_OK

@@ -12,6 +12,7 @@ from btsynth_cli.arguments import (
     add_regime_options,
     add_task_argument,
     positive_float,
+    text_stream,
     with_task,
 )
 from btsynth_cli.progress import progress_display
@@ -35,7 +36,8 @@ def register(sub) -> None:
     p.add_argument("--json", metavar="FILE", default=None,
                    help="also write the result as JSON (worst_case_ticks: ticks to goal after "
                         "the last failure or disturbance; a livelock's loop_starts_at: the "
-                        "step where the repeating ticks begin) (default: none)")
+                        "step where the repeating ticks begin); `-`: to standard output, "
+                        "and the text report to standard error (default: none)")
     p.add_argument("--replay", choices=("btcpp",), default=None,
                    help="re-enact every counterexample in BehaviorTree.CPP and check, tick "
                         "by tick, that root statuses and world states match; a difference "
@@ -138,6 +140,7 @@ def run(args) -> int:
     for output in (args.btlog, args.json, args.graph):
         if output:
             check_output(output, inputs)
+    out = text_stream(**{"--json": args.json, "--graph": args.graph, "--btlog": args.btlog})
     spec = with_task(load_domain(domain), args.task)
     task = ground(spec)
     tree = read_xml(tree_path)
@@ -159,14 +162,15 @@ def run(args) -> int:
         write_atomic(args.json, json.dumps(ran.to_json(), indent=2) + "\n", inputs=inputs)
     if graphml is not None:
         write_atomic(args.graph, graphml, inputs=inputs)
-    print(format_verification(result, ran.engine))
+    print(format_verification(result, ran.engine), file=out)
     if args.replay:
         from btsynth.verify.replay import describe_replay, replay_counterexamples
 
         print(describe_replay(replay_counterexamples(task, tree, result, args.replay),
-                              args.replay), flush=True)
+                              args.replay), file=out, flush=True)
     if args.btlog:
-        print(_record_counterexample(result, tree, task, regime, args.btlog, inputs))
+        print(_record_counterexample(result, tree, task, regime, args.btlog, inputs),
+              file=out)
     return EXIT_OK if result.converges else EXIT_NEGATIVE
 
 
