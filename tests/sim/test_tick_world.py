@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import time
+
 import pytest
 
 from btsynth.bt.nodes import Category, Node, Status, control
-from btsynth.errors import InputError
+from btsynth.errors import InputError, LimitReached
 from btsynth.sim.tick import compile_tree
 from btsynth.synth import idioms as build
 from tests.support.pick_place import lit, pick_place_spec, pick_place_task, state
@@ -179,3 +181,17 @@ def test_absurdly_deep_tree_is_an_input_error():
         node = control("ForceSuccess", node)
     with pytest.raises(InputError, match="nested deeper"):
         compile_tree(node, TASK)
+
+
+def test_functions_compiled_on_the_first_tick_draw_on_the_deadline():
+    """A tree compiled within its deadline, first ticked after it: the functions that tick
+    compiles stop at the deadline (LimitReached), not after compiling all of them."""
+    tree = control("AlwaysSuccess")
+    for _ in range(8):  # 2^8 constants under Sequences: each Sequence a function
+        tree = control("Sequence", tree, control("Sequence", tree))
+    deadline = time.monotonic() + 60
+    exe = compile_tree(tree, TASK, deadline=deadline)
+    assert exe.tick(TASK.initial, exe.initial_memory, never)[0] is Status.SUCCESS
+    late = compile_tree(tree, TASK, deadline=time.monotonic() - 1)  # nothing left
+    with pytest.raises(LimitReached, match="`timeout` ran out while compiling the tree"):
+        late.tick(TASK.initial, late.initial_memory, never)

@@ -24,10 +24,13 @@ Only reading a slot and resetting it to 0 differ between the two (`Generator.get
 from __future__ import annotations
 
 import gc
+import time
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
+
+from btsynth.errors import LimitReached
 
 DENSE_LIMIT = 64  # measured: below this many slots, a dense tuple is copied faster
 
@@ -92,14 +95,24 @@ def is_dense(slots: int) -> bool:
 class Generator:
     """The namespace of one tree's generated functions."""
 
-    def __init__(self, dense: bool, constants: Mapping[str, object], lazy: bool = True) -> None:
+    def __init__(self, dense: bool, constants: Mapping[str, object], lazy: bool = True,
+                 deadline: float | None = None) -> None:
         self.dense = dense
         self.lazy = lazy  # compile each function on its first call (see `define`)
+        self.deadline = deadline  # time.monotonic() after which no function is compiled
         self.namespace: dict[str, object] = dict(constants)
         # id(value) -> (its name in the namespace, the value: held, so that its id is not
         # reused by another object while the tree is compiled)
         self.names: dict[int, tuple[str, object]] = {}
         self.sources: list[str] = []
+
+    def check_deadline(self) -> None:
+        """LimitReached once the deadline has passed: compiling a function on its first call
+        draws on the budget of the command that ticks it (a first tick of a large tree
+        compiles thousands of them)."""
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise LimitReached("limit reached: `timeout` ran out while compiling the tree "
+                               "(in its first ticks)", "timeout")
 
     def get(self, slot: int) -> str:
         """Source that reads memory slot `slot` of the mutable memory `m`."""
@@ -158,6 +171,7 @@ class Generator:
         def compile_on_first_call(*args):
             function: Any = namespace[name]
             if function is compile_on_first_call:
+                self.check_deadline()
                 exec(compile(source, f"<tree {name}>", "exec"), namespace)
                 function = namespace[name]
             return function(*args)
@@ -182,6 +196,7 @@ class Generator:
         def force() -> Callable:
             function: Any = namespace[name]
             if function is make_on_first_call:
+                self.check_deadline()
                 lines = [f"def {name}(m, c):"] + ["    " + line for line in make_body()]
                 source = "\n".join(lines) + "\n"
                 self.sources.append(source)

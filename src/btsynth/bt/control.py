@@ -718,7 +718,7 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
             raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
         registered = _register_leaves(tree, binding)
         dense = is_dense(total.slots) if dense is None else dense
-        gen = Generator(dense, _STATUS_MAPS, lazy=total.depth <= LAZY_DEPTH)
+        gen = Generator(dense, _STATUS_MAPS, lazy=total.depth <= LAZY_DEPTH, deadline=deadline)
         defer = total.depth <= DEFERRED_DEPTH
         built = [0]
 
