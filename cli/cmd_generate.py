@@ -110,7 +110,7 @@ def run(args) -> int:
     _check_robust_flags(args)
     check_output(args.output, tuple(args.domain))
     spec = with_task(load_domain(args.domain), args.task)
-    task = ground(spec)
+    task = ground(spec, None if args.timeout is None else started + args.timeout)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
                       timeout=_seconds_left(args.timeout, started), complete=args.complete,
                       robust=args.robust, start=args.start, failures=args.failures,

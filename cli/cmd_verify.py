@@ -142,7 +142,7 @@ def run(args) -> int:
             check_output(output, inputs)
     out = text_stream(**{"--json": args.json, "--graph": args.graph, "--btlog": args.btlog})
     spec = with_task(load_domain(domain), args.task)
-    task = ground(spec)
+    task = ground(spec, None if args.timeout is None else started + args.timeout)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     left = None if args.timeout is None else args.timeout - (time.monotonic() - started)

@@ -4,12 +4,13 @@ masks, determinism."""
 from __future__ import annotations
 
 import dataclasses
+import time
 
 import pytest
 
 from btsynth.domain.load import load_domain
 from btsynth.domain.model import Atom, Literal, Where
-from btsynth.errors import InputError
+from btsynth.errors import InputError, LimitReached
 from btsynth.task.ground import ground
 from tests.support.catalogue import ALL_DOMAINS, domain_id, load_task, world_states
 from tests.support.spec_examples import DESIGN_EXAMPLE, PICK_AND_PLACE, SMALL, blocksworld_yaml
@@ -205,3 +206,12 @@ def test_every_fluent_is_changed_and_masks_stay_in_range(paths):
 def test_where_is_kept_for_errors(tmp_path):
     spec = spec_of(tmp_path, SMALL)
     assert spec.skill("Go").where == Where(spec.source, 10, 3)
+
+
+def test_grounding_draws_on_the_deadline(tmp_path):
+    """40 blocks: 1,600 bindings of stack(x, y). With no time left, grounding stops
+    (LimitReached, naming `timeout`) instead of instantiating them all."""
+    spec = spec_of(tmp_path, blocksworld_yaml(40))
+    with pytest.raises(LimitReached, match="`timeout` ran out while grounding skill") as caught:
+        ground(spec, deadline=time.monotonic() - 1)
+    assert caught.value.limit == "timeout"

@@ -10,6 +10,7 @@ as soon as their arguments are bound, so impossible instances are never built.
 from __future__ import annotations
 
 import itertools
+import time
 from dataclasses import dataclass
 
 from btsynth.domain.model import ANY, EQUALITY, Atom, Literal, Parameter, Spec
@@ -45,7 +46,8 @@ def static_predicates(spec: Spec) -> frozenset[str]:
     return frozenset(p.name for p in spec.predicates) - changed
 
 
-def instantiate_skills(spec: Spec) -> tuple[Instance, ...]:
+def instantiate_skills(spec: Spec, deadline: float | None = None) -> tuple[Instance, ...]:
+    """Every ground instance of every skill; LimitReached at `deadline` (time.monotonic())."""
     statics, initial = static_predicates(spec), frozenset(spec.initial)
     vocabulary = _vocabulary(spec)
     return tuple(
@@ -53,17 +55,18 @@ def instantiate_skills(spec: Spec) -> tuple[Instance, ...]:
         for order, skill in enumerate(spec.skills)
         for instance in _instances(order, skill.name, skill.parameters, skill.preconditions,
                                    skill.effects, tuple(f.effects for f in skill.failures),
-                                   vocabulary, statics, initial))
+                                   vocabulary, statics, initial, deadline))
 
 
-def instantiate_disturbances(spec: Spec) -> tuple[Instance, ...]:
+def instantiate_disturbances(spec: Spec, deadline: float | None = None
+                             ) -> tuple[Instance, ...]:
     statics, initial = static_predicates(spec), frozenset(spec.initial)
     vocabulary = _vocabulary(spec)
     return tuple(
         instance
         for order, d in enumerate(spec.disturbances)
         for instance in _instances(order, d.name, d.parameters, d.preconditions, d.effects, (),
-                                   vocabulary, statics, initial))
+                                   vocabulary, statics, initial, deadline))
 
 
 def _vocabulary(spec: Spec) -> Vocabulary:
@@ -71,7 +74,8 @@ def _vocabulary(spec: Spec) -> Vocabulary:
 
 
 def _instances(order, name, parameters: tuple[Parameter, ...], preconditions, effects,
-               failure_effects, vocabulary: Vocabulary, statics, initial):
+               failure_effects, vocabulary: Vocabulary, statics, initial,
+               deadline: float | None = None):
     """Every binding whose static and equality preconditions hold, sorted by arguments."""
     names = [p.name for p in parameters]
     decided, fluent_pre = [], []
@@ -87,9 +91,12 @@ def _instances(order, name, parameters: tuple[Parameter, ...], preconditions, ef
         checks[bound_at].append(literal)
     domains = [vocabulary.objects_of(p.type) for p in parameters]
     found: list[Instance] = []
-    for binding in _bindings(names, domains, checks, initial):
+    for count, binding in enumerate(_bindings(names, domains, checks, initial), 1):
         if len(found) == MAX_INSTANCES:
             raise _too_many(name, parameters, domains)
+        if deadline is not None and not count & 0x3FF and time.monotonic() > deadline:
+            raise LimitReached(f"limit reached: `timeout` ran out while grounding skill "
+                               f"'{name}' (after {len(found):,} of its instances)", "timeout")
         pre = [(_ground(lit.atom, binding), lit.positive) for lit in fluent_pre]
         pos = tuple(sorted({a for a, positive in pre if positive}))
         neg = tuple(sorted({a for a, positive in pre if not positive}))

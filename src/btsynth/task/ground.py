@@ -165,7 +165,7 @@ class GroundTask:
         return None
 
 
-def ground(spec: Spec) -> GroundTask:
+def ground(spec: Spec, deadline: float | None = None) -> GroundTask:
     """Ground a spec: numbered fluent atoms, masks, static folding, relaxed reachability.
 
     1. instantiate every skill and disturbance over the typed objects, deciding equality
@@ -176,9 +176,12 @@ def ground(spec: Spec) -> GroundTask:
     3. atoms that can be both true and false are the fluents (sorted, one bit each); the
        others are static (true forever: `static_true`; else false forever) and are folded
        out of every mask; instances that can never apply are dropped.
+
+    LimitReached at `deadline` (time.monotonic()) while instantiating.
     """
     _check_lifted_effects(spec)
-    skills, disturbances = instantiate_skills(spec), instantiate_disturbances(spec)
+    skills = instantiate_skills(spec, deadline)
+    disturbances = instantiate_disturbances(spec, deadline)
     table = _AtomTable(spec, skills + disturbances)
     reached = _relaxed_reachability(table, skills + disturbances)
     may_be_true, may_be_false = reached.may_be_true, reached.may_be_false
