@@ -7,7 +7,9 @@ import pytest
 
 from btsynth.app.compare import compare
 from btsynth.domain.load import load_domain
+from btsynth.errors import LimitReached
 from btsynth.synth.generate import Request, generate, notes
+from btsynth.synth.planner import method
 from btsynth.task.ground import ground
 from btsynth.verify.verifier import verify
 from btsynth_cli.main import main
@@ -62,3 +64,31 @@ def test_the_planner_method_accepts_a_skill_without_effects(tmp_path):
     result = generate(task, Request(method="planner"))
     assert verify(task, result.tree).converges
     assert "Wait" not in {node.kind for node in result.tree.walk()}
+
+
+SWITCHES = """\
+domain: switches
+types: [switch]
+objects: {{switch: [{switches}]}}
+predicates: {{lit: {{s: switch}}}}
+skills:
+  TurnOn: {{parameters: {{s: switch}}, preconditions: [not lit(s)], effects: [lit(s)]}}
+  TurnOff: {{parameters: {{s: switch}}, preconditions: [lit(s)], effects: [not lit(s)]}}
+initial: []
+goal: [lit(s1)]
+"""
+
+
+def test_covering_every_state_stops_early_and_names_only_settable_options(tmp_path,
+                                                                         monkeypatch):
+    """2^14 world states, a covering limit of 1,000: the enumeration stops when it passes
+    the limit, and the message names options that `generate` has."""
+    path = tmp_path / "switches.yaml"
+    path.write_text(SWITCHES.format(switches=", ".join(f"s{i}" for i in range(1, 15))))
+    task = ground(load_domain([str(path)]))
+    monkeypatch.setattr(method, "MAX_COVERED_STATES", 1000)
+    with pytest.raises(LimitReached) as caught:
+        method.covered_states(task)
+    message = str(caught.value)
+    assert "more than 1,000 reachable world states" in message
+    assert "max_configurations" not in message and "`complete`" in message

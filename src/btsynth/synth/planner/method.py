@@ -34,7 +34,7 @@ from btsynth.synth.planner import up_planner as planners
 from btsynth.synth.request import Request
 from btsynth.synth.result import Synthesis
 from btsynth.task.ground import GroundTask
-from btsynth.task.statespace import reachable_states, recoverable
+from btsynth.task.statespace import recoverable, state_space
 
 
 @dataclass(frozen=True)
@@ -89,14 +89,19 @@ Recoveries = dict[str, tuple[Covering, tuple[int, ...]]]  # contingency -> plans
 
 # -- reachable states --------------------------------------------------------------------------
 
-def covered_states(task: GroundTask) -> tuple[int, ...]:
-    """World states reachable with skills, declared failures and disturbances, sorted."""
-    states = reachable_states(task, "declared", True)
-    if len(states) > MAX_COVERED_STATES:
-        raise LimitReached(f"{len(states)} reachable world states (more than "
-                           f"{MAX_COVERED_STATES}); covering every one with a plan is not "
-                           "attempted")
-    return states
+def covered_states(task: GroundTask, deadline: Deadline = Deadline(None)) -> tuple[int, ...]:
+    """World states reachable with skills, declared failures and disturbances, sorted.
+    The enumeration stops as soon as it finds more than MAX_COVERED_STATES of them (not
+    after enumerating them all), and at the deadline (LimitReached either way)."""
+    try:
+        return state_space(task, "declared", True, None, MAX_COVERED_STATES,
+                           deadline.end).states
+    except LimitReached as error:
+        if error.limit == "timeout":
+            raise
+        raise LimitReached(f"limit reached: more than {MAX_COVERED_STATES:,} reachable world "
+                           f"states; covering every one with a plan is not attempted (leave "
+                           f"out `complete`, or use `method` backchain)") from None
 
 
 def neighbourhood(task: GroundTask, steps) -> tuple[int, ...]:
@@ -201,7 +206,8 @@ def first_round(task: GroundTask, request: Request, deadline: Deadline) -> Plann
     first = plan_within(task, engine, deadline)
     plans: tuple[tuple, ...] = (first.steps,)
     calls, unrecoverable = 1, 0
-    states = covered_states(task) if request.complete else neighbourhood(task, first.steps)
+    states = covered_states(task, deadline) if request.complete \
+        else neighbourhood(task, first.steps)
     if request.complete:
         mission = cover(task, task.spec.goal, states, plans, engine, deadline)
         plans, calls = mission.plans, calls + mission.planner_calls
