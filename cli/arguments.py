@@ -19,7 +19,7 @@ OPTIONS = {
     "complete": "--complete", "robust": "--robust", "from": "--from", "engine": "--engine",
     "timeout": "--timeout", "max_nodes": "--max-nodes", "max_search_nodes": "--max-search-nodes",
     "max_rounds": "--max-rounds", "max_configurations": "--max-configurations",
-    "max_ticks": "--max-ticks", "runs": "--runs",
+    "max_ticks": "--max-ticks", "runs": "--runs", "max_states": "--max-states",
     "failure_probability": "--failure-probability",
     "disturbance_probability": "--disturbance-probability",
 }

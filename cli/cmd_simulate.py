@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
-from btsynth.limits import MAX_TICKS
+from btsynth.limits import MAX_START_STATES, MAX_TICKS
 from btsynth_cli.arguments import GLOSSARY, add_regime_options
 from btsynth_cli.cmd_verify import split_paths
 from btsynth_cli.progress import progress_display
@@ -44,6 +44,9 @@ def register(sub) -> None:
                         f"(default {DEFAULT_DISTURBANCE_PROBABILITY:g})")
     add_regime_options(p, "start every run from the initial state (init) or from a random "
                           "world state reachable in the domain (all)")
+    p.add_argument("--max-states", type=int, default=MAX_START_STATES, metavar="N",
+                   help="with --from all: stop (exit 1) when more than N world states are "
+                        f"reachable to draw start states from (default {MAX_START_STATES:,})")
     p.add_argument("--btlog", metavar="FILE", default=None,
                    help="re-enact the first failed run (else the first run) in "
                         "BehaviorTree.CPP and save it as a Groot2 replay file (default: none)")
@@ -97,7 +100,8 @@ def run(args) -> int:
         report = simulate(engine, task, regime, runs=args.runs, seed=args.seed,
                           probabilities=probabilities, max_ticks=args.max_ticks,
                           trace=args.trace or bool(args.btlog),
-                          progress=lambda done: progress(Step(done, args.runs, "runs")))
+                          progress=lambda done: progress(Step(done, args.runs, "runs")),
+                          max_states=args.max_states)
     if args.trace:
         for result in report.runs:
             print(format_run(result))

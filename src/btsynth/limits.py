@@ -14,6 +14,7 @@ MAX_ROUNDS = 20  # rounds of robust synthesis after the method's own tree
 MAX_TICKS = 1000  # ticks of one simulated run
 MAX_COVERED_STATES = 100_000  # reachable world states the planner method covers with plans
 MAX_INSTANCES = 100_000  # ground instances of one lifted skill or disturbance
+MAX_START_STATES = 1_000_000  # reachable world states `simulate --from all` draws starts from
 
 # Reading limits: an input beyond them is refused as bad input (file:line, exit 2) when it is
 # read, before the stages after it spend minutes and gigabytes on it.

@@ -220,3 +220,12 @@ def test_verify_of_a_million_node_tree_spends_its_time_on_what_it_ticks(tmp_path
                         "--max-configurations", "1000")
     assert code == 0, err
     assert time.monotonic() - started < 40
+
+
+def test_simulate_from_all_is_bounded_by_its_state_limit(many_states, capsys):
+    spec, tree = many_states
+    code, err = run_cli(capsys, "simulate", spec, tree, "--from", "all", "--runs", "3",
+                        "--max-states", "1000")
+    assert code == EXIT_NEGATIVE, err
+    assert "limit reached: more than 1,000 reachable world states to draw start states " \
+           "from (raise --max-states, or start --from init)" in err, err

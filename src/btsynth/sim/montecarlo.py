@@ -20,8 +20,8 @@ from typing import Protocol
 from btsynth import registry
 from btsynth.bt.nodes import Node, Status
 from btsynth.common import RunOutcome
-from btsynth.errors import InputError
-from btsynth.limits import MAX_TICKS
+from btsynth.errors import InputError, LimitReached
+from btsynth.limits import MAX_START_STATES, MAX_TICKS
 from btsynth.sim.outcomes import (
     EVENT_WORDS,
     Draw,
@@ -32,7 +32,7 @@ from btsynth.sim.outcomes import (
 from btsynth.sim.tick import compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.task.statespace import reachable_states
+from btsynth.task.statespace import state_space
 
 SUCCESS, FAILED, FALSE_SUCCESS, TIMEOUT = (RunOutcome.SUCCESS, RunOutcome.FAILED,
                                           RunOutcome.FALSE_SUCCESS, RunOutcome.TIMEOUT)
@@ -180,18 +180,33 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
                      tuple(records), start, world)
 
 
+def _start_states(task: GroundTask, regime: Regime, max_states: int) -> tuple[int, ...]:
+    try:
+        return state_space(task, regime.failures, regime.with_disturbances, None,
+                           max_states).states
+    except LimitReached:
+        raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
+                           f"to draw start states from (raise `max_states`, or start `from` "
+                           f"init)", "max_states") from None
+
+
 def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: int = 100,
              seed: int = 0, probabilities: Probabilities = Probabilities(),
              max_ticks: int = MAX_TICKS, trace: bool = False,
-             progress: Callable[[int], None] | None = None) -> SimulationReport:
-    """`runs` seeded runs of the engine's tree; the same seed gives the same runs."""
+             progress: Callable[[int], None] | None = None,
+             max_states: int = MAX_START_STATES) -> SimulationReport:
+    """`runs` seeded runs of the engine's tree; the same seed gives the same runs.
+    From all, the starts are drawn from the reachable world states: LimitReached when there
+    are more than `max_states` of them (found before enumerating them all)."""
     if runs < 1:
         raise InputError(f"`runs` must be at least 1; found {runs}")
     if max_ticks < 1:
         raise InputError(f"`max_ticks` must be at least 1; found {max_ticks}")
+    if max_states < 1:
+        raise InputError(f"`max_states` must be at least 1; found {max_states}")
     rng = random.Random(seed)
-    starts = reachable_states(task, regime.failures, regime.with_disturbances) \
-        if regime.start == "all" else (task.initial,)
+    starts = _start_states(task, regime, max_states) if regime.start == "all" \
+        else (task.initial,)
     results = []
     for i in range(runs):
         start = starts[rng.randrange(len(starts))] if len(starts) > 1 else starts[0]
