@@ -69,10 +69,11 @@ def read_input(path: PathLike, limit: int = MAX_INPUT_BYTES) -> bytes:
         raise InputError("no such file", name) from None
     except OSError as error:
         raise InputError(f"cannot read the file: {error.strerror or error}", name) from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):  # before fdopen, which refuses a directory with an OSError
+        os.close(fd)
+        raise InputError(f"expected a regular file, found {_kind_of(mode)}", name)
     with os.fdopen(fd, "rb") as handle:
-        mode = os.fstat(fd).st_mode
-        if not stat.S_ISREG(mode):
-            raise InputError(f"expected a regular file, found {_kind_of(mode)}", name)
         try:
             return _bounded(handle, name, limit)
         except OSError as error:

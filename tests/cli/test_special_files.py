@@ -144,6 +144,22 @@ def test_a_character_device_as_spec_is_refused(capsys):
     assert code == 2 and "/dev/zero: expected a regular file, found a character device" in err
 
 
+@pytest.mark.parametrize("command", ["validate", "show"])
+def test_a_directory_as_input_is_refused(tmp_path, capsys, command):
+    code, _, err = run_cli(capsys, command, tmp_path)
+    assert code == 2 and f"{tmp_path}: expected a regular file, found a directory" in err, err
+
+
+def test_a_manifest_that_is_a_fifo_or_a_directory_is_refused(tmp_path, capsys):
+    os.mkfifo(tmp_path / "manifest.yaml")
+    code, _, err = run_cli(capsys, "check", tmp_path)
+    assert code == 2 and "manifest.yaml: expected a regular file, found a FIFO" in err, err
+    (tmp_path / "manifest.yaml").unlink()
+    (tmp_path / "manifest.yaml").mkdir()
+    code, _, err = run_cli(capsys, "check", tmp_path)
+    assert code == 2 and "manifest.yaml: expected a regular file, found a directory" in err
+
+
 def test_a_fifo_as_input_is_refused_without_waiting_for_a_writer(tmp_path):
     fifo = tmp_path / "spec.yaml"
     os.mkfifo(fifo)

@@ -193,12 +193,13 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
     if not directory.is_dir():
         raise InputError("expected a directory of checked-in trees, found no directory",
                          str(directory))
-    if not file.is_file():
+    if not file.exists():
         raise InputError(f"expected a manifest {MANIFEST_NAME} listing the trees to check "
                          f"(the help of `btsynth check` shows its format), found none", str(file))
     reader = _Reader(str(file))
+    text = read_text(str(file))  # a FIFO, a device or a directory is refused here
     try:  # the domain readers' parser: positions kept, duplicate keys, aliases and
-        root = parse_yaml(read_text(str(file)), str(file))  # nesting bounded
+        root = parse_yaml(text, str(file))  # nesting bounded
     except InputError as error:
         raise InputError(f"not valid YAML: {error.message}", error.file, error.line,
                          error.column) from None
