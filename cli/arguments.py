@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import re
 import sys
+from collections.abc import Collection
 from typing import TextIO
 
 from btsynth.errors import InputError
@@ -25,9 +26,21 @@ OPTIONS = {
 }
 
 
-def with_options(message: str) -> str:
-    """A library message with each `setting` it names written as the option that sets it."""
-    return re.sub(r"`([a-z_]+)`", lambda m: OPTIONS.get(m[1], m[0]), message)
+def with_options(message: str, command: str | None = None,
+                 options: Collection[str] | None = None) -> str:
+    """A library message with each `setting` it names written as the option that sets it.
+
+    With the `options` of the `command` that met the message, a setting that command has
+    no option for is named as a limit it cannot set (a library limit met inside `compare`
+    or `check`), never as an option it lacks."""
+    def option(match: re.Match) -> str:
+        flag = OPTIONS.get(match[1])
+        if flag is None:
+            return match[0]
+        if options is not None and flag not in options:
+            return f"the {match[1].replace('_', ' ')} limit (not an option of `{command}`)"
+        return flag
+    return re.sub(r"`([a-z_]+)`", option, message)
 
 
 def text_stream(**outputs: str | None) -> TextIO:

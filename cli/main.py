@@ -52,9 +52,18 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _options_of(parser: argparse.ArgumentParser, command: str) -> frozenset[str]:
+    """The option strings of one command (`--timeout`, ...)."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return frozenset(action.choices[command]._option_string_actions)
+    return frozenset()
+
+
 def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
     try:
-        args = build_parser().parse_args(argv)
+        args = parser.parse_args(argv)
     except SystemExit as stop:  # --help (0) or a usage error (2): already printed
         return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     try:
@@ -62,7 +71,8 @@ def main(argv: list[str] | None = None) -> int:
     except BtsynthError as error:
         # bad input reads `file:line: message`; everything else is prefixed with the program
         text = str(error) if isinstance(error, InputError) else f"btsynth: {error}"
-        print(with_options(text), file=sys.stderr)
+        print(with_options(text, f"btsynth {args.command}",
+                           _options_of(parser, args.command)), file=sys.stderr)
         return error.exit_code
     except MemoryError:
         print("btsynth: limit reached: out of memory; lower the problem size or set a limit "

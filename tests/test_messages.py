@@ -35,3 +35,26 @@ def test_the_command_line_writes_settings_as_its_options():
         "--robust with --method planner needs --shape rldc"
     assert with_options("see `btsynth check`") == "see `btsynth check`"  # not a setting
     assert all(flag == "--" + name.replace("_", "-") for name, flag in OPTIONS.items())
+
+
+def test_a_setting_the_command_has_no_option_for_is_not_named_as_an_option():
+    assert with_options("raise `max_configurations`, or start `from` init", "btsynth compare",
+                        {"--from", "--runs"}) == (
+        "raise the max configurations limit (not an option of `btsynth compare`), or start "
+        "--from init")
+
+
+def test_a_limit_met_inside_compare_names_no_option_compare_lacks(monkeypatch, capsys):
+    from btsynth.app import compare
+    from btsynth.errors import LimitReached
+    from btsynth_cli.main import main
+    from tests.support.catalogue import spec_path
+
+    def hits_the_limit(*args, **kwargs):
+        raise LimitReached("limit reached: more than 5 reachable world states (raise "
+                           "`max_configurations`, or start `from` init)", "max_configurations")
+    monkeypatch.setattr(compare, "compare", hits_the_limit)
+    assert main(["compare", str(spec_path("two_rooms"))]) == 1
+    err = capsys.readouterr().err
+    assert "--max-configurations" not in err and "start --from init" in err, err
+    assert "max configurations limit (not an option of `btsynth compare`)" in err, err
