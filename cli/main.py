@@ -75,8 +75,10 @@ def main(argv: list[str] | None = None) -> int:
                            _options_of(parser, args.command)), file=sys.stderr)
         return error.exit_code
     except MemoryError:
-        print("btsynth: limit reached: out of memory; lower the problem size or set a limit "
-              "(--max-configurations, --timeout)", file=sys.stderr)
+        limits = sorted({"--max-configurations", "--max-states", "--timeout"}
+                        & _options_of(parser, args.command))
+        print("btsynth: limit reached: out of memory; lower the problem size" +
+              (f" or set a limit ({', '.join(limits)})" if limits else ""), file=sys.stderr)
         return EXIT_NEGATIVE
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

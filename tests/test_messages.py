@@ -58,3 +58,16 @@ def test_a_limit_met_inside_compare_names_no_option_compare_lacks(monkeypatch, c
     err = capsys.readouterr().err
     assert "--max-configurations" not in err and "start --from init" in err, err
     assert "max configurations limit (not an option of `btsynth compare`)" in err, err
+
+
+def test_out_of_memory_names_the_limits_of_the_command_only(monkeypatch, capsys):
+    from btsynth.app import compare
+    from btsynth_cli.main import main
+    from tests.support.catalogue import spec_path
+
+    def runs_out(*args, **kwargs):
+        raise MemoryError
+    monkeypatch.setattr(compare, "compare", runs_out)
+    assert main(["compare", str(spec_path("two_rooms"))]) == 1
+    assert capsys.readouterr().err == ("btsynth: limit reached: out of memory; lower the "
+                                       "problem size\n")
