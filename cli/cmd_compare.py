@@ -5,7 +5,9 @@ from __future__ import annotations
 import json
 import sys
 
+from btsynth.common import Start
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth.task.regime import STARTS
 from btsynth_cli.arguments import GLOSSARY, add_task_argument, text_stream, with_task
 from btsynth_cli.progress import progress_display
 
@@ -42,7 +44,7 @@ def register(sub) -> None:
                    help="also write a bar chart (PNG) (default: none)")
     p.add_argument("--runs", type=int, default=200, help="Monte-Carlo runs (default 200)")
     p.add_argument("--seed", type=int, default=1, help="Monte-Carlo seed (default 1)")
-    p.add_argument("--from", dest="start", choices=("init", "all"), default="all",
+    p.add_argument("--from", dest="start", choices=STARTS, default=Start.ALL.value,
                    help="start states of the region of attraction (default all: every "
                         "reachable world state); verdicts, worst-case ticks and Monte-Carlo "
                         "runs start where the domain's verify: block says (default init)")
@@ -80,8 +82,8 @@ def run(args) -> int:
     task = ground(with_task(load_domain(args.domain), args.task))
 
     with progress_display("compare", quiet=args.quiet) as progress:
-        report = comparison.compare(task, runs=args.runs, seed=args.seed, start=args.start,
-                                    progress=progress)
+        options = comparison.CompareOptions(args.runs, args.seed, args.start)
+        report = comparison.compare(task, options, progress=progress)
     outputs = (
         (args.json, lambda: json.dumps(comparison.as_json(report), indent=2) + "\n"),
         (args.markdown, lambda: comparison.as_markdown(report)),

@@ -113,7 +113,7 @@ def test_markdown_and_plot_are_written(two_rooms_json):
 
 @pytest.fixture(scope="module")
 def two_rooms_report(two_rooms_task):
-    return comparison.compare(two_rooms_task, runs=5, seed=1)
+    return comparison.compare(two_rooms_task, comparison.CompareOptions(runs=5, seed=1))
 
 
 def test_text_fits_100_columns_and_ends_with_a_recommendation(two_rooms_report):
@@ -147,7 +147,8 @@ def test_recommendation_is_the_smallest_converging_tree_then_fewest_ticks():
     def method(key, nodes, verdict, ticks):
         results = tuple(comparison.RegimeResult(r.name, verdict, ticks, 1, 1, verdict)
                         for r in comparison.REGIMES)
-        return comparison.MethodReport(key, key, "", 0.1, comparison.TreeFigures(nodes, 2, 1, 1),
+        return comparison.MethodReport(comparison.CompareMethod(key, key, Request()), "", 0.1,
+                                       comparison.TreeFigures(nodes, 2, 1, 1),
                                        results, 1.0, 3.0)
 
     def report(*methods):
@@ -165,9 +166,9 @@ def test_recommendation_is_the_smallest_converging_tree_then_fewest_ticks():
 
 
 def test_recommendation_follows_the_declared_regime():
-    settings = comparison.Settings(declared_failures="none", declared_disturbances="none")
+    settings = comparison.Settings(Regime(failures="none", disturbances="none"))
     assert comparison.declared_regime(settings).name == "nominal"
-    settings = comparison.Settings(declared_failures="any", declared_disturbances="declared")
+    settings = comparison.Settings(Regime(failures="any", disturbances="declared"))
     assert comparison.declared_regime(settings).name == "both"
 
 
@@ -181,16 +182,16 @@ def test_totals_note_says_why_regimes_count_different_states(two_rooms_report):
 
 
 def test_compare_is_deterministic_apart_from_timings(two_rooms_task):
-    first = comparison.compare(two_rooms_task, runs=10, seed=3)
-    second = comparison.compare(two_rooms_task, runs=10, seed=3)
+    first = comparison.compare(two_rooms_task, comparison.CompareOptions(runs=10, seed=3))
+    second = comparison.compare(two_rooms_task, comparison.CompareOptions(runs=10, seed=3))
     assert comparison.table_rows(first, timings=False) == \
         comparison.table_rows(second, timings=False)
 
 
 def test_a_method_without_a_tree_is_reported_not_raised(two_rooms_task):
     missing = comparison.CompareMethod(
-        "planner", "planner RLDC", comparison.Recipe("planner", planner="no-such-planner"))
-    settings = comparison.Settings(runs=5)
+        "planner", "planner RLDC", Request("planner", engine="no-such-planner"))
+    settings = comparison.Settings(options=comparison.CompareOptions(runs=5))
     report = comparison.method_report(two_rooms_task, missing, settings, lambda m: None)
     assert not report.available
     assert "no-such-planner" in report.reason
@@ -229,7 +230,8 @@ def test_recommendation_names_a_tree_with_a_wider_region():
     def method(key, nodes, region):
         results = tuple(comparison.RegimeResult(r.name, "converges", 3, region, 10, "x")
                         for r in comparison.REGIMES)
-        return comparison.MethodReport(key, key, "", 0.1, comparison.TreeFigures(nodes, 2, 1, 1),
+        return comparison.MethodReport(comparison.CompareMethod(key, key, Request()), "", 0.1,
+                                       comparison.TreeFigures(nodes, 2, 1, 1),
                                        results, 1.0, 3.0)
 
     report = comparison.CompareReport("d", "d.yaml", comparison.Settings(),

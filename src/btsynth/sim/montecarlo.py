@@ -19,7 +19,7 @@ from typing import Protocol
 
 from btsynth import registry
 from btsynth.bt.nodes import Node, Status
-from btsynth.common import RunOutcome
+from btsynth.common import Event, RunOutcome, Start, StepKind
 from btsynth.errors import InputError, LimitReached
 from btsynth.limits import MAX_START_STATES, MAX_TICKS
 from btsynth.sim.outcomes import (
@@ -205,7 +205,7 @@ def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: 
     if max_states < 1:
         raise InputError(f"`max_states` must be at least 1; found {max_states}")
     rng = random.Random(seed)
-    starts = _start_states(task, regime, max_states) if regime.start == "all" \
+    starts = _start_states(task, regime, max_states) if regime.start == Start.ALL \
         else (task.initial,)
     results = []
     for i in range(runs):
@@ -261,7 +261,7 @@ class _OurSession:
 
         status, after, self.memory = engine.exe.tick(world, self.memory, choose, log)
         events = tuple(_event_text(engine.names, engine.exe.actions, e) for e in log
-                       if e[0] != "running")
+                       if e[0] != Event.RUNNING)
         running = tuple(sorted(engine.names[i] for i in engine.exe.running_actions(self.memory)))
         return Status(status), after, events, running
 
@@ -271,7 +271,7 @@ class _OurSession:
 
 def _event_text(names, actions, event) -> str:
     kind, index = event[0], event[1]
-    if kind == "complete":
+    if kind == Event.COMPLETE:
         return f"{names[index]}: {actions[index].outcomes[event[2]]}"
     return f"{names[index]}: {EVENT_WORDS.get(kind, kind)}"
 
@@ -306,9 +306,9 @@ def recorded_steps(run: RunResult) -> tuple[RecordedStep, ...]:
     """The events of a traced run, for `replay`: each tick, then the disturbance it fired."""
     steps: list[RecordedStep] = []
     for record in run.trace:
-        steps.append(RecordedStep("tick", record.status, record.choices))
+        steps.append(RecordedStep(StepKind.TICK, record.status, record.choices))
         if record.disturbance_index is not None:
-            steps.append(RecordedStep("disturbance", "", (), record.disturbance_index))
+            steps.append(RecordedStep(StepKind.DISTURBANCE, "", (), record.disturbance_index))
     return tuple(steps)
 
 
@@ -337,7 +337,7 @@ def replay_in_session(session: Session, task: GroundTask, start: int, steps
     """`replay` in a session the caller made (to attach a logger to it first)."""
     world, replayed = start, []
     for step in steps:
-        if step.event == "disturbance":
+        if step.event == StepKind.DISTURBANCE:
             after = task.disturbances[step.disturbance].apply(world)
             replayed.append(ReplayedStep(world, "", after))
         else:

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 from btsynth import registry
 from btsynth.bt.nodes import Node
+from btsynth.common import Failures
 from btsynth.domain.model import Literal
 from btsynth.errors import InputError, LimitReached, NoTreeError, ToolError
 from btsynth.limits import MAX_COVERED_STATES
@@ -94,7 +95,7 @@ def covered_states(task: GroundTask, deadline: Deadline = Deadline(None)) -> tup
     The enumeration stops as soon as it finds more than MAX_COVERED_STATES of them (not
     after enumerating them all), and at the deadline (LimitReached either way)."""
     try:
-        return state_space(task, "declared", True, None, MAX_COVERED_STATES,
+        return state_space(task, Failures.DECLARED, True, None, MAX_COVERED_STATES,
                            deadline.end).states
     except LimitReached as error:
         if error.limit == "timeout":
