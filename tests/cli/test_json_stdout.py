@@ -50,6 +50,7 @@ def test_verify_refuses_two_outputs_to_stdout_before_any_work(tree, capsys):
     assert "--json and --graph both write to standard output" in err, err
 
 
+@pytest.mark.slow  # compare builds five trees, the planner's among them: over a second
 def test_compare_json_to_stdout_is_one_json_document(capsys):
     code, out, err = run_cli(capsys, "compare", TWO_ROOMS, "--runs", "2", "--json", "-")
     assert code == 0, err
