@@ -68,3 +68,20 @@ def test_robust_rounds_draw_on_the_one_budget(two_rooms):
         synthesize_robust(two_rooms, request)
     done = synthesize_robust(two_rooms, gen.Request(robust=True, start="all", timeout=3600))
     assert done.verification.converges
+
+
+def test_a_symbolic_tick_of_a_large_tree_stops_at_the_deadline(two_rooms):
+    """One symbolic tick of a tree tests every one of its conditions: thousands of splits,
+    which stop at the deadline (it took a minute on a tree of 90,000 nodes)."""
+    from btsynth.verify.symbolic.engine import variable_order
+    from btsynth.verify.symbolic.tick import SymbolicTree
+    from btsynth.verify.symbolic.worlds import WorldVars
+
+    exe = compile_tree(big_tree(), two_rooms)
+    worlds = WorldVars(len(two_rooms.atoms), variable_order(two_rooms))
+    late = SymbolicTree(exe, worlds, deadline=time.monotonic() + PASSED)
+    with pytest.raises(LimitReached, match="`timeout` ran out while ticking the tree "
+                                           "symbolically"):
+        late.branches(late.fresh)
+    in_time = SymbolicTree(exe, worlds, deadline=time.monotonic() + 3600)
+    assert in_time.branches(in_time.fresh)

@@ -67,7 +67,7 @@ def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
     began = time.perf_counter()
     regime = Regime() if regime is None else regime
     deadline = None if timeout is None else time.monotonic() + timeout
-    exe = compile_tree(tree, task, regime.failures, source)
+    exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
     result = _Verification(exe, task, regime, deadline).run()
     return Verification(seconds=time.perf_counter() - began, **result)
 
@@ -85,7 +85,7 @@ class _Verification:
                  deadline: float | None) -> None:
         self.exe, self.task, self.regime, self.deadline = exe, task, regime, deadline
         self.worlds = w = WorldVars(len(task.atoms), variable_order(task))
-        self.tree = SymbolicTree(exe, w)
+        self.tree = SymbolicTree(exe, w, deadline)
         self.table = memory_table(self.tree, deadline)
         w.add_memory(memory_bits(len(self.table.memories)))
         self.model = Model(w, self.table)

@@ -68,8 +68,8 @@ def memory_table(tree: SymbolicTree, deadline: float | None = None) -> MemoryTab
 
 def check_deadline(deadline: float | None, doing: str) -> None:
     if deadline is not None and time.monotonic() > deadline:
-        raise LimitReached(f"limit reached: the time limit ran out while {doing}, "
-                           "without a verdict")
+        raise LimitReached(f"limit reached: `timeout` ran out while {doing}, "
+                           "without a verdict", "timeout")
 
 
 def memory_bits(count: int) -> int:

@@ -18,6 +18,7 @@ renaming of memory values, not a change of behaviour).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -25,6 +26,7 @@ from btsynth.bt.control import FAILURE, RUNNING, SUCCESS
 from btsynth.bt.nodes import BUILTINS, Category, Node
 from btsynth.common import Failures
 from btsynth.domain.model import Atom
+from btsynth.errors import LimitReached
 from btsynth.sim.tick import Executable
 from btsynth.task.ground import GroundSkill
 from btsynth.verify.symbolic.worlds import Function, WorldVars
@@ -81,11 +83,18 @@ def _with_memory(key: Key, memory: Memory) -> Key:
 
 
 class _Context:
-    def __init__(self, worlds: WorldVars) -> None:
+    def __init__(self, worlds: WorldVars, deadline: float | None = None) -> None:
         self.worlds = worlds
+        self.deadline = deadline  # time.monotonic(): a tick of a large tree takes seconds
+        self.splits = 0
 
     def split(self, states: States, test: tuple[int, int]) -> tuple[States, States]:
         """(states where the test holds on the current world, states where it does not)."""
+        self.splits += 1
+        if self.deadline is not None and not self.splits & 0xFF and \
+                time.monotonic() > self.deadline:
+            raise LimitReached("limit reached: `timeout` ran out while ticking the tree "
+                               "symbolically, without a verdict", "timeout")
         yes: States = {}
         no: States = {}
         pos, neg = test
@@ -529,9 +538,10 @@ class SymbolicTree:
     """A tree compiled for symbolic ticking, from an already compiled explicit `exe` (which
     has checked the tree against the domain and resolved its actions)."""
 
-    def __init__(self, exe: Executable, worlds: WorldVars) -> None:
+    def __init__(self, exe: Executable, worlds: WorldVars,
+                 deadline: float | None = None) -> None:
         self.exe = exe
-        self.ctx = _Context(worlds)
+        self.ctx = _Context(worlds, deadline)
         self.slots = 0
         self._actions = list(exe.actions)
         self._next_action = 0
