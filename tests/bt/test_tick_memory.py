@@ -12,11 +12,13 @@ import random
 
 import pytest
 
+from btsynth.bt import codegen
+from btsynth.bt import control as control_module
 from btsynth.bt.codegen import DENSE_LIMIT
-from btsynth.bt.control import DEFERRED_DEPTH, MAX_DEPTH
+from btsynth.bt.control import DEFERRED_DEPTH, MAX_DEPTH, compile_program
 from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.randtree import name_leaves, random_tree
-from btsynth.bt.scripted import compile_scripted
+from btsynth.bt.scripted import _ScriptedBinding, compile_scripted
 from btsynth.sim.tick import compile_tree
 from tests.support.random_tasks import random_task, world_leaves
 from tests.support.scripted_runs import Scripts, our_run, reference_run
@@ -172,3 +174,33 @@ def test_a_halt_before_the_first_tick_compiles_and_halts_the_subtree():
     fresh = compile_scripted(tree, lazy_nodes=2)
     log: list = []
     assert fresh.halt(memory, log) == fresh.initial_memory and log == [("halt", 0)]
+
+
+@pytest.mark.parametrize("block", range(2))
+def test_children_ticked_through_block_functions_match_behaviortree_cpp(block, monkeypatch):
+    """Every node of more than two children ticks them through block functions of two (and
+    blocks of blocks): the same runs as BehaviorTree.CPP's."""
+    monkeypatch.setattr(codegen, "BLOCK_CHILDREN", 2)
+    monkeypatch.setattr(control_module, "BLOCK_CHILDREN", 2)
+    for seed in range(block * 40, (block + 1) * 40):
+        rng = random.Random(9000 + seed)
+        tree = random_tree(rng, 3 + seed % 40)
+        leaves = compile_scripted(tree).leaves
+        script_seed = rng.random()
+        theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
+        for dense, lazy_nodes in ((True, NEVER_LAZY), (False, 2)):
+            ours, _ = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS, dense,
+                              lazy_nodes=lazy_nodes)
+            assert ours == theirs, f"seed {seed}, dense {dense}"
+
+
+def test_a_wide_node_compiles_to_functions_of_bounded_size():
+    tree = control("ReactiveFallback", *(control("Sequence", Node("C", Category.CONDITION),
+                                                 Node("A", Category.ACTION))
+                                         for _ in range(600)))
+    program = compile_program(name_leaves(tree), _ScriptedBinding())
+    exe = compile_scripted(name_leaves(tree))
+    status, _ = exe.tick(exe.initial_memory, lambda i: Status.FAILURE)
+    assert status is Status.FAILURE
+    longest = max(len(source.splitlines()) for source in program.source.split("\ndef "))
+    assert longest < 20 * codegen.BLOCK_CHILDREN, longest

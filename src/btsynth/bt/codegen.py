@@ -33,6 +33,7 @@ from typing import Any
 from btsynth.errors import LimitReached
 
 DENSE_LIMIT = 64  # measured: below this many slots, a dense tuple is copied faster
+BLOCK_CHILDREN = 256  # a wider node ticks its children through block functions of this many
 
 Memory = tuple  # dense: one int per slot; sparse: sorted (slot, value) pairs, value != 0
 
@@ -96,9 +97,10 @@ class Generator:
     """The namespace of one tree's generated functions."""
 
     def __init__(self, dense: bool, constants: Mapping[str, object], lazy: bool = True,
-                 deadline: float | None = None) -> None:
+                 deadline: float | None = None, blocks: bool = True) -> None:
         self.dense = dense
         self.lazy = lazy  # compile each function on its first call (see `define`)
+        self.blocks = blocks  # split wide nodes into block functions (`define_children`)
         self.deadline = deadline  # time.monotonic() after which no function is compiled
         self.namespace: dict[str, object] = dict(constants)
         # id(value) -> (its name in the namespace, the value: held, so that its id is not
@@ -182,6 +184,28 @@ class Generator:
         function: Callable = namespace[name]  # type: ignore[assignment]  # exec defined it
         self.names[id(function)] = (name, function)
         return function, f"{name}({params})"
+
+    def define_children(self, prefix: str, prelude: list[str], groups: list[list[str]],
+                        epilogue: list[str]) -> tuple[Callable, str]:
+        """Define a node's tick `def NAME(m, c):` from `prelude`, one group of statements
+        per child (each returns a status or falls through to the next) and `epilogue`.
+
+        Python compiles one huge function in time and memory that grow faster than its
+        size (a ReactiveFallback of 20,000 children: seconds and 500 MB, in one call no
+        deadline can interrupt). So with `blocks`, the groups of a node with more than
+        BLOCK_CHILDREN children go into block functions of BLOCK_CHILDREN groups, each
+        starting with `prelude` (which only reads memory) and returning None to go on,
+        and blocks of blocks above them; each block is one more stack frame."""
+        while self.blocks and len(groups) > BLOCK_CHILDREN:
+            calls = []
+            for start in range(0, len(groups), BLOCK_CHILDREN):
+                block = [line for group in groups[start:start + BLOCK_CHILDREN]
+                         for line in group]
+                _, call = self.define(prefix + "_block", prelude + block + ["return None"])
+                calls.append([f"s = {call}", "if s is not None:", "    return s"])
+            groups, prelude = calls, []
+        return self.define(prefix, prelude + [line for group in groups for line in group]
+                           + epilogue)
 
     def deferred(self, prefix: str, make_body: Callable[[], list[str]]
                  ) -> tuple[Callable, str, Callable[[], Callable]]:

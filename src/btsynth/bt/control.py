@@ -42,7 +42,13 @@ from dataclasses import dataclass
 from functools import partial
 from typing import Any, Protocol
 
-from btsynth.bt.codegen import Generator, MemoryLayout, collector_paused, is_dense
+from btsynth.bt.codegen import (
+    BLOCK_CHILDREN,
+    Generator,
+    MemoryLayout,
+    collector_paused,
+    is_dense,
+)
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.common import Event
 from btsynth.errors import InputError, LimitReached
@@ -288,28 +294,31 @@ def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator) ->
         return kids[0]  # only tests: the node is a test itself (its slot stays 0)
     stop = FAILURE if go_on == SUCCESS else SUCCESS  # the status that ends the node early
     last = max((k for k, kid in enumerate(kids) if kid.slot is not None), default=0)
-    body = [f"i = {gen.get(slot)} >> 1"] if last > 0 else []
+    prelude = [f"i = {gen.get(slot)} >> 1"] if last > 0 else []
+    groups = []
     for k, kid in enumerate(kids):
         pad = ""
+        group = []
         if k < last:
-            body.append(f"if i <= {k}:")
+            group.append(f"if i <= {k}:")
             pad = "    "
         if kid.any_of is not None:
             holds = _condition_source(kid.any_of)
-            body += [pad + line for line in _read_source(kid.any_of)]
-            body += [pad + (f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"),
-                     pad + f"    {gen.clear(slot)}",
-                     pad + f"    return {stop}"]
-            continue
-        body += gen.tick_lines(kid, pad)
-        body += [pad + f"if s != {go_on}:",
-                 pad + f"    if s == {RUNNING}:",
-                 pad + f"        m[{slot}] = {(k << 1) | 1}",
-                 pad + f"        return {RUNNING}",
-                 pad + f"    {gen.clear(slot)}",
-                 pad + "    return s"]
-    body += [gen.clear(slot), f"return {go_on}"]
-    tick, expr = gen.define("_seq" if go_on == SUCCESS else "_fb", body)
+            group += [pad + line for line in _read_source(kid.any_of)]
+            group += [pad + (f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"),
+                      pad + f"    {gen.clear(slot)}",
+                      pad + f"    return {stop}"]
+        else:
+            group += gen.tick_lines(kid, pad)
+            group += [pad + f"if s != {go_on}:",
+                      pad + f"    if s == {RUNNING}:",
+                      pad + f"        m[{slot}] = {(k << 1) | 1}",
+                      pad + f"        return {RUNNING}",
+                      pad + f"    {gen.clear(slot)}",
+                      pad + "    return s"]
+        groups.append(group)
+    tick, expr = gen.define_children("_seq" if go_on == SUCCESS else "_fb", prelude, groups,
+                                     [gen.clear(slot), f"return {go_on}"])
     return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
 
@@ -327,24 +336,25 @@ def _sequence_with_memory(node: Node, kids: tuple[Compiled, ...], slot: int,
     FAILURE (it resumes there); it may be any child, so every child but the last is
     guarded by `if i <= k`."""
     n = len(kids)
-    body = [f"i = {gen.get(slot)} >> 1"] if n > 1 else []
+    prelude = [f"i = {gen.get(slot)} >> 1"] if n > 1 else []
+    groups = []
     for k, kid in enumerate(kids):
         pad = "    " if k < n - 1 else ""
-        if pad:
-            body.append(f"if i <= {k}:")
-        body += [pad + f"r = {_was_running(kid, gen)}"] + gen.tick_lines(kid, pad)
-        body += [pad + f"if s == {RUNNING}:",
-                 pad + f"    m[{slot}] = {(k << 1) | 1}",
-                 pad + f"    return {RUNNING}",
-                 pad + f"if s == {FAILURE}:",
-                 pad + f"    {gen.put(slot, k << 1)}  # keeps its place: resumes here",
-                 pad + f"    return {FAILURE}"]
+        group = [f"if i <= {k}:"] if pad else []
+        group += [pad + f"r = {_was_running(kid, gen)}"] + gen.tick_lines(kid, pad)
+        group += [pad + f"if s == {RUNNING}:",
+                  pad + f"    m[{slot}] = {(k << 1) | 1}",
+                  pad + f"    return {RUNNING}",
+                  pad + f"if s == {FAILURE}:",
+                  pad + f"    {gen.put(slot, k << 1)}  # keeps its place: resumes here",
+                  pad + f"    return {FAILURE}"]
         if k < n - 1:
-            body += [pad + "if not r:",
-                     pad + f"    m[{slot}] = {((k + 1) << 1) | 1}  # BT.CPP's wake-up yield",
-                     pad + f"    return {RUNNING}"]
-    body += [gen.clear(slot), f"return {SUCCESS}"]
-    tick, expr = gen.define("_swm", body)
+            group += [pad + "if not r:",
+                      pad + f"    m[{slot}] = {((k + 1) << 1) | 1}  # BT.CPP's wake-up yield",
+                      pad + f"    return {RUNNING}"]
+        groups.append(group)
+    tick, expr = gen.define_children("_swm", prelude, groups,
+                                     [gen.clear(slot), f"return {SUCCESS}"])
     # halting keeps the current child (BT.CPP does not reset it)
     return Compiled(tick, _halt_indexed(kids, slot, gen, keep_place=True), slot, expr=expr)
 
@@ -364,7 +374,7 @@ def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator)
         return kids[0]  # only tests: the node is a test itself (its slot stays 0)
     halts = gen.name(tuple(k.halt for k in kids), "_hs")
     last = max((k for k, kid in enumerate(kids) if kid.slot is not None), default=-1)
-    body = []
+    groups = []
     for k, kid in enumerate(kids):
         halt_right = [f"    r = {gen.get(slot)} >> 1",  # 0 also when nothing is RUNNING
                       f"    if r > {k}:",
@@ -372,15 +382,16 @@ def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator)
         if kid.any_of is not None:
             holds = _condition_source(kid.any_of)
             stop = SUCCESS if go_on == FAILURE else FAILURE  # the status of a stopping test
-            body += _read_source(kid.any_of)
-            body += [f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"]
-            body += halt_right + [f"    {gen.clear(slot)}", f"    return {stop}"]
-            continue
-        body += gen.tick_lines(kid) + [f"if s != {go_on}:"] + halt_right
-        body += [f"    if s == {RUNNING}:", f"        m[{slot}] = {(k << 1) | 1}",
-                 "    else:", f"        {gen.clear(slot)}", "    return s"]
-    body += [gen.clear(slot), f"return {go_on}"]
-    tick, expr = gen.define("_rseq" if go_on == SUCCESS else "_rfb", body)
+            group = _read_source(kid.any_of)
+            group += [f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"]
+            group += halt_right + [f"    {gen.clear(slot)}", f"    return {stop}"]
+        else:
+            group = gen.tick_lines(kid) + [f"if s != {go_on}:"] + halt_right
+            group += [f"    if s == {RUNNING}:", f"        m[{slot}] = {(k << 1) | 1}",
+                      "    else:", f"        {gen.clear(slot)}", "    return s"]
+        groups.append(group)
+    tick, expr = gen.define_children("_rseq" if go_on == SUCCESS else "_rfb", [], groups,
+                                     [gen.clear(slot), f"return {go_on}"])
     return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
 
@@ -637,6 +648,17 @@ class _Size:
     leaves: int  # domain leaves (conditions and actions)
     actions: int  # domain action leaves
     depth: int
+    frames: int  # stack frames a tick takes down its deepest path: a level and its blocks
+
+
+def _block_levels(children: int) -> int:
+    """How many levels of block functions a node of `children` children is ticked through
+    (`codegen.Generator.define_children`)."""
+    levels = 0
+    while children > BLOCK_CHILDREN:
+        children = -(-children // BLOCK_CHILDREN)
+        levels += 1
+    return levels
 
 
 def _check_node(node: Node) -> None:
@@ -670,7 +692,7 @@ def _sizes(tree: Node) -> dict[int, _Size]:
         domain = node.kind not in BUILTINS
         action = domain and node.category is Category.ACTION
         nodes, slots = 1, int(action or node.kind in _STATEFUL)
-        leaves, actions, depth = int(domain), int(action), 0
+        leaves, actions, depth, frames = int(domain), int(action), 0, 0
         for child in node.children:
             size = sizes[id(child)]
             nodes += size.nodes
@@ -678,7 +700,9 @@ def _sizes(tree: Node) -> dict[int, _Size]:
             leaves += size.leaves
             actions += size.actions
             depth = max(depth, size.depth)
-        sizes[id(node)] = _Size(nodes, slots, leaves, actions, depth + 1)
+            frames = max(frames, size.frames)
+        sizes[id(node)] = _Size(nodes, slots, leaves, actions, depth + 1,
+                                frames + 1 + _block_levels(len(node.children)))
     return sizes
 
 
@@ -720,8 +744,14 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
             raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
         registered = _register_leaves(tree, binding)
         dense = is_dense(total.slots) if dense is None else dense
-        gen = Generator(dense, _STATUS_MAPS, lazy=total.depth <= LAZY_DEPTH, deadline=deadline)
-        defer = total.depth <= DEFERRED_DEPTH
+        # Block functions cost frames: they are used where the deepest path, blocks
+        # counted, stays within MAX_DEPTH frames; the frames of first calls (lazy
+        # functions, deferred subtrees) are spent where it stays within fewer.
+        blocks = total.frames <= MAX_DEPTH
+        frames = total.frames if blocks else total.depth
+        gen = Generator(dense, _STATUS_MAPS, lazy=frames <= LAZY_DEPTH, deadline=deadline,
+                        blocks=blocks)
+        defer = frames <= DEFERRED_DEPTH
         built = [0]
 
         def build(node: Node, at: list[int]) -> Compiled:
