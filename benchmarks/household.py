@@ -5,9 +5,12 @@ planner.
                                    [--planner fast-downward-opt] [--planner-timeout S]
                                    [--no-planner] [--json FILE]
 
-The domain is loaded and grounded once; what backward chaining learns about its world (h2
-mutexes, relaxed costs from the initial state) is computed once too and reported as
-"preparation". Per task: in-process synthesis time (the goal's share only), tree nodes, the
+The domain is loaded and grounded once; what backward chaining learns about its world
+whatever the goal (relaxed costs and relaxed plans from the initial state) is computed once
+too and reported as "preparation". The world's h2 mutexes are computed only if some task
+needs them (each goal's chain search prunes with the h2 pairs of its own relevant skills,
+inside its synthesis time); the summary says whether any did, and what they cost when
+computed afterwards for reference. Per task: in-process synthesis time, tree nodes, the
 nominal cost (the skills the tree runs from the initial state when every skill succeeds,
 ticked by our engine), and the cost of an optimal plan from a unified-planning engine with an
 admissible heuristic (Fast Downward, A* with LM-cut: `fast-downward-opt`), with the skills'
@@ -46,6 +49,7 @@ class Row:
     name: str
     goal: str
     ms: float | None
+    cpu_ms: float | None
     nodes: int | None
     nominal_cost: float | None
     optimal_cost: float | None
@@ -86,13 +90,13 @@ def main(argv: list[str] | None = None) -> int:
     loaded = time.perf_counter() - began
     began = time.perf_counter()
     analysis = WorldAnalysis(world)
-    analysis.mutexes, analysis.costs_from(world.initial)  # noqa: B018 (computed once, here)
+    analysis.relaxed_plan_estimate(world.initial)  # relaxed costs and plans, once, here
     prepared = time.perf_counter() - began
     print(f"{spec.domain}: {len(spec.objects)} objects, {len(spec.skills)} lifted skills, "
           f"{len(world.skills)} ground skills, {len(world.atoms)} fluent atoms, "
           f"{len(spec.tasks)} tasks")
-    print(f"load and ground {loaded * 1000:.0f} ms; preparation (h2 mutexes, relaxed costs) "
-          f"{prepared * 1000:.0f} ms, once for every task")
+    print(f"load and ground {loaded * 1000:.0f} ms; preparation (relaxed costs and plans "
+          f"from the initial state) {prepared * 1000:.0f} ms, once for every task")
     print(f"{'task':>4} {'ms':>9} {'nodes':>6} {'nominal':>8} {'optimal':>8}  goal")
     rows = []
     for number in _task_range(args.tasks, len(spec.tasks)):
@@ -101,19 +105,26 @@ def main(argv: list[str] | None = None) -> int:
         goal = ", ".join(str(literal) for literal in task_spec.goal)
         name = spec.tasks[number - 1].name
         try:
-            began = time.perf_counter()
+            began, began_cpu = time.perf_counter(), time.process_time()
             result = synthesize(task, analysis=analysis, timeout=args.timeout)
             ms = (time.perf_counter() - began) * 1000
+            cpu_ms: float | None = (time.process_time() - began_cpu) * 1000
             nominal = nominal_cost(result.tree, task)
             nodes, note = int(dict(result.details)["nodes"]), ""
         except BtsynthError as error:
-            ms, nominal, nodes, note = None, None, None, f"{type(error).__name__}: {error}"[:80]
+            ms, cpu_ms, nominal, nodes = None, None, None, None
+            note = f"{type(error).__name__}: {error}"[:80]
         optimal = None if args.no_planner else \
             optimal_cost(task_spec, args.planner, args.planner_timeout)
-        row = Row(number, name, goal, ms, nodes, nominal, optimal, note)
+        row = Row(number, name, goal, ms, cpu_ms, nodes, nominal, optimal, note)
         rows.append(row)
         print(_line(row), flush=True)
     _summary(rows, args.no_planner)
+    needed = "some task needed them" if analysis.knows_mutexes else "no task needed them"
+    began = time.perf_counter()
+    WorldAnalysis(world).mutexes  # noqa: B018 (timed for reference)
+    print(f"world h2 mutexes: {needed}; computing them takes "
+          f"{(time.perf_counter() - began) * 1000:.0f} ms")
     if args.json is not None:
         args.json.write_text(json.dumps([asdict(r) for r in rows], indent=2) + "\n",
                              encoding="utf-8")
@@ -132,12 +143,13 @@ def _line(row: Row) -> str:
 
 def _summary(rows: list[Row], no_planner: bool) -> None:
     solved = [r for r in rows if r.nominal_cost is not None]
-    times = [r.ms for r in rows if r.ms is not None]
     print(f"\nsolved {len(solved)}/{len(rows)} (the tree reaches the goal from the initial "
           "state)")
-    if times:
-        print(f"synthesis: median {statistics.median(times):.1f} ms, p95 "
-              f"{_percentile(times, 0.95):.1f} ms, max {max(times):.1f} ms")
+    for what, times in (("synthesis", [r.ms for r in rows if r.ms is not None]),
+                        ("synthesis CPU time", [r.cpu_ms for r in rows if r.cpu_ms is not None])):
+        if times:
+            print(f"{what}: median {statistics.median(times):.1f} ms, p95 "
+                  f"{_percentile(times, 0.95):.1f} ms, max {max(times):.1f} ms")
     nodes = [r.nodes for r in rows if r.nodes is not None]
     if nodes:
         print(f"tree nodes: median {statistics.median(nodes):.0f}, max {max(nodes)}")

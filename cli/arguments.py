@@ -5,12 +5,14 @@ from __future__ import annotations
 import argparse
 import re
 import sys
-from collections.abc import Collection
-from typing import TextIO
 
 from btsynth.errors import InputError
-from btsynth.io import STDIO
 from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
+
+TYPE_CHECKING = False  # `typing` is not imported for annotations: --help is faster
+if TYPE_CHECKING:
+    from collections.abc import Collection
+    from typing import TextIO
 
 # The library names settings and limits in its own words, in backticks (`max_rounds`); these
 # are the options that set them. Every limit a message can name is settable on the command
@@ -48,6 +50,8 @@ def text_stream(**outputs: str | None) -> TextIO:
     outputs (option name -> path) is `-`, standard output, so that standard output holds
     that output alone (`verify --json - | jq`); standard output otherwise. Two outputs to
     `-` would mix on it: an InputError."""
+    from btsynth.io import STDIO
+
     to_stdout = [name for name, path in outputs.items() if path == STDIO]
     if len(to_stdout) > 1:
         raise InputError(f"{' and '.join(to_stdout)} both write to standard output (-); "

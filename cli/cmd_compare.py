@@ -9,6 +9,7 @@ from btsynth.common import Start
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.task.regime import STARTS
 from btsynth_cli.arguments import GLOSSARY, add_task_argument, text_stream, with_task
+from btsynth_cli.commands import SUMMARY
 from btsynth_cli.progress import progress_display
 
 WIDTH = 100  # columns of the table unless --wide
@@ -17,7 +18,7 @@ WIDTH = 100  # columns of the table unless --wide
 def register(sub) -> None:
     p = sub.add_parser(
         "compare",
-        help="which tree should I ship? five trees side by side, and a recommendation",
+        help=SUMMARY["compare"],
         description="Synthesize five trees for one domain: backward chaining, the planner's "
                     "RLDC, the planner's RLDC made robust, backward chaining made robust from "
                     "every state, and the good-weather sequence. Verify each under four "

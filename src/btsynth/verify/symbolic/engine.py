@@ -6,7 +6,9 @@ configuration with a flag (0: the next event is a tick; 1: reached by a tick, so
 disturbance may fire before the next tick), as in the explicit search (`explore.py`).
 
 1. R, breadth first by forward images, layer by layer (the layers give shortest runs);
-2. recoverable worlds: the least fixpoint of skill-success pre-images from the goal;
+2. recoverable worlds: the least fixpoint of skill-success pre-images from the goal (or,
+   when every skill move in the world space is undone by another skill move, all of the
+   space or none of it: skills then connect its worlds both ways);
 3. the tick's terminal outcomes: dead ends (root FAILURE in a recoverable world), false
    successes (root SUCCESS, goal false), goal-SUCCESS by the nominal tick;
 4. nominal convergence: the least fixpoint of nominal pre-images (every action that
@@ -28,10 +30,11 @@ from dataclasses import dataclass
 from btsynth.bt.control import FAILURE, SUCCESS
 from btsynth.bt.nodes import Node, Status
 from btsynth.common import Start, StepKind
+from btsynth.errors import LimitReached
 from btsynth.sim.tick import Executable, compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.task.statespace import other_moves, skill_moves
+from btsynth.task.statespace import Recoverability, other_moves, skill_moves
 from btsynth.verify.symbolic.model import (
     Group,
     Model,
@@ -40,6 +43,7 @@ from btsynth.verify.symbolic.model import (
     memory_table,
     move_image,
     move_preimage,
+    undone_by,
     world_moves,
 )
 from btsynth.verify.symbolic.tick import Branch, SymbolicTree
@@ -57,6 +61,8 @@ from btsynth.verify.verifier import (
 )
 
 _LASSO_LIMIT = 200
+_FEW_WORLDS = 4096  # up to this many worlds asked about from the initial state are
+_SEARCH_BUDGET = 100_000  # decided one by one, each search within this many world states
 
 
 def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
@@ -103,21 +109,20 @@ class _Verification:
     def _closure(self, seeds: Function, groups: tuple[Group, ...], backward: bool,
                  doing: str, within: Function | None = None) -> Function:
         """Everything `groups` lead to from `seeds` (forward), or that leads to them
-        (backward), within `within`. Chained: each group is applied to the set found so
-        far, so that few passes are needed (no layers are kept: none are asked for)."""
+        (backward), within `within`: breadth first, each layer from the states the layer
+        before found (no layers are kept: none are asked for)."""
         w = self.worlds
-        found = seeds
         step = move_preimage if backward else move_image
-        while True:
-            before = found
+        found = frontier = seeds
+        while frontier != w.false:
+            new = w.false
             for g in groups:
                 self._check(doing)
-                new = step(w, found, (g,))
-                if within is not None:
-                    new &= within
-                found |= new
-            if found == before:
-                return found
+                moved = step(w, frontier, (g,))
+                new |= moved if within is None else moved & within
+            frontier = new & ~found
+            found |= frontier
+        return found
 
     def starts(self) -> Function:
         w, task = self.worlds, self.task
@@ -137,11 +142,42 @@ class _Verification:
             self.task, self.regime.failures, self.regime.with_disturbances))
         return self._closure(starts, moves, False, "enumerating the world states")
 
+    def recoverable_among(self, asked: Function, starts: Function) -> Function:
+        """A set of worlds that agrees with recoverability on `asked`. From the initial
+        state, when few worlds are asked about, each is decided by the explicit engine's
+        search (`Recoverability`, within a budget): the world space need not be enumerated
+        then."""
+        w = self.worlds
+        if asked == w.false:
+            return w.false
+        if self.regime.start == Start.INIT and w.count(asked, memory=False) <= _FEW_WORLDS:
+            decide = Recoverability(self.task, None, _SEARCH_BUDGET, self.deadline)
+            try:
+                good = [world for world in w.members(asked) if decide.recoverable(world)]
+            except LimitReached:
+                pass  # a search too large: the fixpoint below decides instead
+            else:
+                out = w.false
+                for world in good:
+                    out |= w.world(world)
+                return out
+        return self.recoverable(self.space(starts))
+
     def recoverable(self, space: Function) -> Function:
         """The worlds of `space` from which skill successes reach the goal (exact there:
         `space` is closed under them)."""
-        return self._closure(self.goal & space, world_moves(self.worlds, skill_moves(self.task)),
-                             True, "deciding recoverability", space)
+        w, task = self.worlds, self.task
+        skills = skill_moves(task)
+        goal = self.goal & space
+        changes = {m for m in other_moves(task, self.regime.failures,
+                                          self.regime.with_disturbances) if m[2] | m[3]}
+        if changes <= set(skills) and undone_by(w, space, skills, skills):
+            # space is what skills reach from the initial world, and each skill move in it
+            # is undone by another: skills connect its worlds both ways, so the goal is
+            # reachable from all of them or from none
+            return space if goal != w.false else w.false
+        return self._closure(goal, world_moves(w, skills), True, "deciding recoverability",
+                             space)
 
     # ------------------------------------------------------------------ R
 
@@ -198,11 +234,15 @@ class _Verification:
         w, model, task = self.worlds, self.model, self.task
         starts = self.starts()
         reached = self.reach(starts)
-        recoverable = self.recoverable(self.space(starts))
-        dead = model.terminal_sources((FAILURE,), recoverable)
-        false_success = model.terminal_sources((SUCCESS,), ~self.goal)
         goal_ticks = _union(w, model.terminal_sources((SUCCESS,), self.goal, nominal_only=True))
         good, worst = self.nominal_good(goal_ticks, reached)
+        worlds_in_r = w.bdd.exist(set(w.m), reached)
+        met = worlds_in_r | self.failure_worlds(reached)  # where recoverability is asked
+        # a nominal run to the goal moves by skill successes only: its worlds are recoverable
+        known = w.bdd.exist(set(w.m), reached & good)
+        recoverable = self.recoverable_among(met & ~known, starts) | known
+        dead = model.terminal_sources((FAILURE,), recoverable)
+        false_success = model.terminal_sources((SUCCESS,), ~self.goal)
         dead_sources, false_sources = _union(w, dead), _union(w, false_success)
         livelocked = reached & recoverable & ~good
         violations = []
@@ -219,8 +259,7 @@ class _Verification:
         if bad != w.false:
             region &= ~self.reaches_bad(bad, reached)
         region = w.bdd.exist(set(w.m), region)
-        worlds_in_r = w.bdd.exist(set(w.m), reached)
-        unrecoverable = (worlds_in_r | self.failure_worlds(reached)) & ~recoverable
+        unrecoverable = met & ~recoverable
         converges = not violations
         return dict(
             verdict=CONVERGES if converges else DOES_NOT_CONVERGE, regime=self.regime,
