@@ -4,8 +4,15 @@ from __future__ import annotations
 
 import argparse
 import re
+import sys
 
+from btsynth.errors import InputError
 from btsynth.task.regime import DISTURBANCES, FAILURES, STARTS
+
+TYPE_CHECKING = False  # `typing` is not imported for annotations: --help is faster
+if TYPE_CHECKING:
+    from collections.abc import Collection
+    from typing import TextIO
 
 # The library names settings and limits in its own words, in backticks (`max_rounds`); these
 # are the options that set them. Every limit a message can name is settable on the command
@@ -15,15 +22,41 @@ OPTIONS = {
     "complete": "--complete", "robust": "--robust", "from": "--from", "engine": "--engine",
     "timeout": "--timeout", "max_nodes": "--max-nodes", "max_search_nodes": "--max-search-nodes",
     "max_rounds": "--max-rounds", "max_configurations": "--max-configurations",
-    "max_ticks": "--max-ticks", "runs": "--runs",
+    "max_ticks": "--max-ticks", "runs": "--runs", "max_states": "--max-states",
     "failure_probability": "--failure-probability",
     "disturbance_probability": "--disturbance-probability",
 }
 
 
-def with_options(message: str) -> str:
-    """A library message with each `setting` it names written as the option that sets it."""
-    return re.sub(r"`([a-z_]+)`", lambda m: OPTIONS.get(m[1], m[0]), message)
+def with_options(message: str, command: str | None = None,
+                 options: Collection[str] | None = None) -> str:
+    """A library message with each `setting` it names written as the option that sets it.
+
+    With the `options` of the `command` that met the message, a setting that command has
+    no option for is named as a limit it cannot set (a library limit met inside `compare`
+    or `check`), never as an option it lacks."""
+    def option(match: re.Match) -> str:
+        flag = OPTIONS.get(match[1])
+        if flag is None:
+            return match[0]
+        if options is not None and flag not in options:
+            return f"the {match[1].replace('_', ' ')} limit (not an option of `{command}`)"
+        return flag
+    return re.sub(r"`([a-z_]+)`", option, message)
+
+
+def text_stream(**outputs: str | None) -> TextIO:
+    """Where a command prints its human-readable text: standard error when one of its
+    outputs (option name -> path) is `-`, standard output, so that standard output holds
+    that output alone (`verify --json - | jq`); standard output otherwise. Two outputs to
+    `-` would mix on it: an InputError."""
+    from btsynth.io import STDIO
+
+    to_stdout = [name for name, path in outputs.items() if path == STDIO]
+    if len(to_stdout) > 1:
+        raise InputError(f"{' and '.join(to_stdout)} both write to standard output (-); "
+                         f"send all but one to a file")
+    return sys.stderr if to_stdout else sys.stdout
 
 
 def positive_float(text: str) -> float:

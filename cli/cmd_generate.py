@@ -13,6 +13,7 @@ from btsynth_cli.arguments import (
     add_task_argument,
     positive_float,
     positive_int,
+    text_stream,
     with_task,
 )
 from btsynth_cli.commands import SUMMARY
@@ -102,7 +103,7 @@ def _seconds_left(timeout: float | None, started: float) -> float | None:
 def run(args) -> int:
     from btsynth.bt.xml_write import write_xml
     from btsynth.domain.load import load_domain
-    from btsynth.io import STDIO, check_output, write_atomic
+    from btsynth.io import check_output, write_atomic
     from btsynth.synth.generate import Request, generate, notes, summary
     from btsynth.task.ground import ground
 
@@ -110,7 +111,7 @@ def run(args) -> int:
     _check_robust_flags(args)
     check_output(args.output, tuple(args.domain))
     spec = with_task(load_domain(args.domain), args.task)
-    task = ground(spec)
+    task = ground(spec, None if args.timeout is None else started + args.timeout)
     request = Request(method=args.method, engine=args.planner, shape=args.shape,
                       timeout=_seconds_left(args.timeout, started), complete=args.complete,
                       robust=args.robust, start=args.start, failures=args.failures,
@@ -121,7 +122,7 @@ def run(args) -> int:
     for line in result.report:
         print(line, file=sys.stderr)
     write_atomic(args.output, write_xml(result.tree), inputs=tuple(args.domain))
-    print(summary(result), file=sys.stderr if args.output == STDIO else sys.stdout)
+    print(summary(result), file=text_stream(**{"-o": args.output}))
     for note in notes(task):
         print(f"btsynth: note: {note}", file=sys.stderr)
     return EXIT_OK

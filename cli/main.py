@@ -54,6 +54,14 @@ def _command_of(argv: list[str]) -> str:
     return next((word for word in argv if not word.startswith("-")), "")
 
 
+def _options_of(parser: argparse.ArgumentParser, command: str) -> frozenset[str]:
+    """The option strings of one command (`--timeout`, ...)."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return frozenset(action.choices[command]._option_string_actions)
+    return frozenset()
+
+
 def main(argv: list[str] | None = None) -> int:
     words = sys.argv[1:] if argv is None else argv
     command = _command_of(words)
@@ -61,7 +69,8 @@ def main(argv: list[str] | None = None) -> int:
     # command prints the list of the others, and building it costs start-up time
     alone = command in SUMMARY and words[0] == command
     try:
-        args = build_parser(command, others=not alone).parse_args(words)
+        parser = build_parser(command, others=not alone)
+        args = parser.parse_args(words)
     except SystemExit as stop:  # --help (0) or a usage error (2): already printed
         return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     try:
@@ -71,11 +80,14 @@ def main(argv: list[str] | None = None) -> int:
 
         # bad input reads `file:line: message`; everything else is prefixed with the program
         text = str(error) if isinstance(error, InputError) else f"btsynth: {error}"
-        print(with_options(text), file=sys.stderr)
+        print(with_options(text, f"btsynth {args.command}",
+                           _options_of(parser, args.command)), file=sys.stderr)
         return error.exit_code
     except MemoryError:
-        print("btsynth: limit reached: out of memory; lower the problem size or set a limit "
-              "(--max-configurations, --timeout)", file=sys.stderr)
+        limits = sorted({"--max-configurations", "--max-states", "--timeout"}
+                        & _options_of(parser, args.command))
+        print("btsynth: limit reached: out of memory; lower the problem size" +
+              (f" or set a limit ({', '.join(limits)})" if limits else ""), file=sys.stderr)
         return EXIT_NEGATIVE
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -12,11 +12,13 @@ import random
 
 import pytest
 
+from btsynth.bt import codegen
+from btsynth.bt import control as control_module
 from btsynth.bt.codegen import DENSE_LIMIT
-from btsynth.bt.control import MAX_DEPTH
+from btsynth.bt.control import DEFERRED_DEPTH, MAX_DEPTH, compile_program
 from btsynth.bt.nodes import Category, Node, Status, control
 from btsynth.bt.randtree import name_leaves, random_tree
-from btsynth.bt.scripted import compile_scripted
+from btsynth.bt.scripted import _ScriptedBinding, compile_scripted
 from btsynth.sim.tick import compile_tree
 from tests.support.random_tasks import random_task, world_leaves
 from tests.support.scripted_runs import Scripts, our_run, reference_run
@@ -109,12 +111,96 @@ def _chain(kind: str, depth: int, **ports) -> Node:
     ("Parallel", {}), ("RetryUntilSuccessful", {"num_attempts": "2"}),
     ("KeepRunningUntilFailure", {}), ("Inverter", {}), ("ForceSuccess", {})])
 def test_deepest_trees_tick_and_halt(kind, ports):
-    """A chain as deep as the reader allows ticks (first calls included) and halts."""
-    for dense in (True, False):
-        exe = compile_scripted(_chain(kind, MAX_DEPTH, **ports), dense=dense)
+    """A chain as deep as the reader allows ticks (first calls included) and halts, and so
+    does the deepest chain whose subtrees are compiled when first ticked."""
+    for dense, depth in ((True, MAX_DEPTH), (False, MAX_DEPTH), (False, DEFERRED_DEPTH)):
+        exe = compile_scripted(_chain(kind, depth, **ports), dense=dense, lazy_nodes=2)
         memory = exe.initial_memory
         for _ in range(3):
             status, memory = exe.tick(memory, lambda i: Status.RUNNING)
         assert status is Status.RUNNING and memory != exe.initial_memory
         log: list = []
         assert exe.halt(memory, log) == exe.initial_memory and log == [("halt", 0)]
+
+
+NEVER_LAZY = 10**9  # no subtree is that large: everything compiled at once
+
+
+@pytest.mark.parametrize("block", range(2))
+def test_subtrees_compiled_when_first_ticked_match_behaviortree_cpp(block):
+    """Every subtree with an action (from two nodes up) compiled on its first tick or halt:
+    the same runs as BehaviorTree.CPP's, in both layouts."""
+    for seed in range(block * 60, (block + 1) * 60):
+        rng = random.Random(5000 + seed)
+        tree = random_tree(rng, 3 + seed % 40)
+        leaves = compile_scripted(tree).leaves
+        script_seed = rng.random()
+        theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
+        for dense in (True, False):
+            ours, _ = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS, dense,
+                              lazy_nodes=2)
+            assert ours == theirs, f"seed {seed}, dense {dense}"
+
+
+def test_world_trees_compiled_when_first_ticked_run_as_compiled_at_once():
+    for seed in range(30):
+        rng = random.Random(seed)
+        task = random_task(rng)
+        tree = world_leaves(random_tree(rng, 10 + 3 * seed), rng)
+        runs = []
+        for lazy_nodes in (2, NEVER_LAZY):
+            exe = compile_tree(tree, task, "any", lazy_nodes=lazy_nodes)
+            draw = random.Random(seed)
+            world, memory, trace = task.initial, exe.initial_memory, []
+            for _ in range(15):
+                log: list = []
+                status, world, memory = exe.tick(world, memory,
+                                                 lambda i, n, draw=draw: draw.randrange(n), log)
+                trace.append((status, world, exe.running_actions(memory), tuple(log)))
+                if status is not Status.RUNNING:
+                    world = task.initial
+            runs.append((trace, exe.actions, exe.slots))
+        assert runs[0] == runs[1], f"seed {seed}"
+
+
+def test_a_halt_before_the_first_tick_compiles_and_halts_the_subtree():
+    """A memory from another compilation of the same tree halts a subtree this one has not
+    compiled yet."""
+    tree = _chain("Sequence", 80)
+    running = compile_scripted(tree, lazy_nodes=2)
+    memory = running.initial_memory
+    for _ in range(2):
+        _, memory = running.tick(memory, lambda i: Status.RUNNING)
+    fresh = compile_scripted(tree, lazy_nodes=2)
+    log: list = []
+    assert fresh.halt(memory, log) == fresh.initial_memory and log == [("halt", 0)]
+
+
+@pytest.mark.parametrize("block", range(2))
+def test_children_ticked_through_block_functions_match_behaviortree_cpp(block, monkeypatch):
+    """Every node of more than two children ticks them through block functions of two (and
+    blocks of blocks): the same runs as BehaviorTree.CPP's."""
+    monkeypatch.setattr(codegen, "BLOCK_CHILDREN", 2)
+    monkeypatch.setattr(control_module, "BLOCK_CHILDREN", 2)
+    for seed in range(block * 40, (block + 1) * 40):
+        rng = random.Random(9000 + seed)
+        tree = random_tree(rng, 3 + seed % 40)
+        leaves = compile_scripted(tree).leaves
+        script_seed = rng.random()
+        theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
+        for dense, lazy_nodes in ((True, NEVER_LAZY), (False, 2)):
+            ours, _ = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS, dense,
+                              lazy_nodes=lazy_nodes)
+            assert ours == theirs, f"seed {seed}, dense {dense}"
+
+
+def test_a_wide_node_compiles_to_functions_of_bounded_size():
+    tree = control("ReactiveFallback", *(control("Sequence", Node("C", Category.CONDITION),
+                                                 Node("A", Category.ACTION))
+                                         for _ in range(600)))
+    program = compile_program(name_leaves(tree), _ScriptedBinding())
+    exe = compile_scripted(name_leaves(tree))
+    status, _ = exe.tick(exe.initial_memory, lambda i: Status.FAILURE)
+    assert status is Status.FAILURE
+    longest = max(len(source.splitlines()) for source in program.source.split("\ndef "))
+    assert longest < 20 * codegen.BLOCK_CHILDREN, longest

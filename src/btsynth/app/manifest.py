@@ -160,11 +160,12 @@ def load_manifest(directory: str | Path, domains_root: str | Path | None = None)
     if not directory.is_dir():
         raise InputError("expected a directory of checked-in trees, found no directory",
                          str(directory))
-    if not file.is_file():
+    if not file.exists():
         raise InputError(f"expected a manifest {MANIFEST_NAME} listing the trees to check "
                          f"(the help of `btsynth check` shows its format), found none", str(file))
+    text = read_text(str(file))  # a FIFO, a device or a directory is refused here
     # the domain readers' parser: positions kept, duplicate keys, aliases and nesting bounded
-    root = parse_yaml(read_text(str(file)), str(file))
+    root = parse_yaml(text, str(file))
     if root is None:
         raise InputError("empty file: expected a mapping with a 'trees:' list", str(file), 1)
     _mapping(root, "the manifest (the top level of the file)", TOP_KEYS, ("trees",))

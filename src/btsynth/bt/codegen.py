@@ -23,13 +23,37 @@ Only reading a slot and resetting it to 0 differ between the two (`Generator.get
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+import gc
+import time
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
+from btsynth.errors import LimitReached
+
 DENSE_LIMIT = 64  # measured: below this many slots, a dense tuple is copied faster
+BLOCK_CHILDREN = 256  # a wider node ticks its children through block functions of this many
 
 Memory = tuple  # dense: one int per slot; sparse: sorted (slot, value) pairs, value != 0
+
+
+@contextmanager
+def collector_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while a tree is read or compiled, or a
+    search builds its graph.
+
+    These allocate millions of small objects and free none of them until they end, so the
+    collector's passes find nothing to collect and only cost time (10-15% of a
+    verification on blocksworld with 7 blocks; more than half of compiling a tree of
+    100,000 nodes). The collector is switched back on (if it was on) however they end."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def _freeze_sparse(m: dict[int, int]) -> Memory:
@@ -72,12 +96,25 @@ def is_dense(slots: int) -> bool:
 class Generator:
     """The namespace of one tree's generated functions."""
 
-    def __init__(self, dense: bool, constants: Mapping[str, object], lazy: bool = True) -> None:
+    def __init__(self, dense: bool, constants: Mapping[str, object], lazy: bool = True,
+                 deadline: float | None = None, blocks: bool = True) -> None:
         self.dense = dense
         self.lazy = lazy  # compile each function on its first call (see `define`)
+        self.blocks = blocks  # split wide nodes into block functions (`define_children`)
+        self.deadline = deadline  # time.monotonic() after which no function is compiled
         self.namespace: dict[str, object] = dict(constants)
-        self.names: dict[int, str] = {}  # id(value) -> its name in the namespace
+        # id(value) -> (its name in the namespace, the value: held, so that its id is not
+        # reused by another object while the tree is compiled)
+        self.names: dict[int, tuple[str, object]] = {}
         self.sources: list[str] = []
+
+    def check_deadline(self) -> None:
+        """LimitReached once the deadline has passed: compiling a function on its first call
+        draws on the budget of the command that ticks it (a first tick of a large tree
+        compiles thousands of them)."""
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise LimitReached("limit reached: `timeout` ran out while compiling the tree "
+                               "(in its first ticks)", "timeout")
 
     def get(self, slot: int) -> str:
         """Source that reads memory slot `slot` of the mutable memory `m`."""
@@ -94,10 +131,12 @@ class Generator:
     def name(self, value: object, prefix: str) -> str:
         """The name of `value` in the namespace (bound once per value)."""
         key = id(value)
-        name = self.names.get(key)
-        if name is None:
-            name = self.names[key] = f"{prefix}{len(self.namespace)}"
-            self.namespace[name] = value
+        known = self.names.get(key)
+        if known is not None:
+            return known[0]
+        name = f"{prefix}{len(self.namespace)}"
+        self.names[key] = (name, value)
+        self.namespace[name] = value
         return name
 
     def call(self, kid) -> str:
@@ -134,6 +173,7 @@ class Generator:
         def compile_on_first_call(*args):
             function: Any = namespace[name]
             if function is compile_on_first_call:
+                self.check_deadline()
                 exec(compile(source, f"<tree {name}>", "exec"), namespace)
                 function = namespace[name]
             return function(*args)
@@ -142,8 +182,58 @@ class Generator:
         if eager or not self.lazy:
             exec(compile(source, f"<tree {name}>", "exec"), namespace)
         function: Callable = namespace[name]  # type: ignore[assignment]  # exec defined it
-        self.names[id(function)] = name
+        self.names[id(function)] = (name, function)
         return function, f"{name}({params})"
+
+    def define_children(self, prefix: str, prelude: list[str], groups: list[list[str]],
+                        epilogue: list[str]) -> tuple[Callable, str]:
+        """Define a node's tick `def NAME(m, c):` from `prelude`, one group of statements
+        per child (each returns a status or falls through to the next) and `epilogue`.
+
+        Python compiles one huge function in time and memory that grow faster than its
+        size (a ReactiveFallback of 20,000 children: seconds and 500 MB, in one call no
+        deadline can interrupt). So with `blocks`, the groups of a node with more than
+        BLOCK_CHILDREN children go into block functions of BLOCK_CHILDREN groups, each
+        starting with `prelude` (which only reads memory) and returning None to go on,
+        and blocks of blocks above them; each block is one more stack frame."""
+        while self.blocks and len(groups) > BLOCK_CHILDREN:
+            calls = []
+            for start in range(0, len(groups), BLOCK_CHILDREN):
+                block = [line for group in groups[start:start + BLOCK_CHILDREN]
+                         for line in group]
+                _, call = self.define(prefix + "_block", prelude + block + ["return None"])
+                calls.append([f"s = {call}", "if s is not None:", "    return s"])
+            groups, prelude = calls, []
+        return self.define(prefix, prelude + [line for group in groups for line in group]
+                           + epilogue)
+
+    def deferred(self, prefix: str, make_body: Callable[[], list[str]]
+                 ) -> tuple[Callable, str, Callable[[], Callable]]:
+        """Define `def NAME(m, c):` whose body `make_body()` is only made when NAME is
+        first called (or `force`d): a large subtree is compiled when it is first ticked, so
+        a search that ticks a small part of a large tree compiles only that part. Returns
+        the stand-in function, the expression that calls it, and `force()`, which makes
+        and compiles the body without calling it (and returns the compiled function)."""
+        name = f"{prefix}{len(self.namespace)}"
+        namespace = self.namespace
+
+        def force() -> Callable:
+            function: Any = namespace[name]
+            if function is make_on_first_call:
+                self.check_deadline()
+                lines = [f"def {name}(m, c):"] + ["    " + line for line in make_body()]
+                source = "\n".join(lines) + "\n"
+                self.sources.append(source)
+                exec(compile(source, f"<tree {name}>", "exec"), namespace)
+                function = namespace[name]
+            return function
+
+        def make_on_first_call(m, c):
+            return force()(m, c)
+
+        namespace[name] = make_on_first_call
+        self.names[id(make_on_first_call)] = (name, make_on_first_call)
+        return make_on_first_call, f"{name}(m, c)", force
 
     def entry(self, root, statuses: tuple | None = None) -> Callable:
         """`entry(memory, c) -> (status, memory')`: thaw, tick the compiled `root`, freeze;

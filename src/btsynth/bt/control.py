@@ -39,9 +39,16 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from typing import Any, Protocol
 
-from btsynth.bt.codegen import Generator, MemoryLayout, is_dense
+from btsynth.bt.codegen import (
+    BLOCK_CHILDREN,
+    Generator,
+    MemoryLayout,
+    collector_paused,
+    is_dense,
+)
 from btsynth.bt.nodes import BUILTINS, Category, Node, Status
 from btsynth.common import Event
 from btsynth.errors import InputError, LimitReached
@@ -173,10 +180,15 @@ def _group_tests(kids: tuple[Compiled, ...], conjunctive: bool) -> tuple[Compile
 
 
 class LeafBinding(Protocol):
-    def leaf(self, node: Node, allocate: Callable[[], int], gen: Generator) -> Compiled:
-        """Compile a domain Condition or Action leaf; `gen.dense` is the memory layout
-        (an action reads its slot with `m[slot]` or `m.get(slot, 0)`, resets it with
-        `m[slot] = 0` or `m.pop(slot, None)`)."""
+    def register(self, node: Node, slot: int | None) -> Any:
+        """Check a domain Condition or Action leaf against the binding, before anything is
+        compiled: every leaf of the tree, in pre-order (InputError for a bad one). `slot` is
+        an action's memory slot (None for a condition). Returns what `leaf` needs."""
+
+    def leaf(self, node: Node, registered: Any, gen: Generator) -> Compiled:
+        """Compile a leaf from what `register` returned for it; `gen.dense` is the memory
+        layout (an action reads its slot with `m[slot]` or `m.get(slot, 0)`, resets it
+        with `m[slot] = 0` or `m.pop(slot, None)`)."""
 
 
 def leaf_halt(slot: int, index: int, dense: bool) -> HaltFn:
@@ -282,28 +294,31 @@ def _chain(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator) ->
         return kids[0]  # only tests: the node is a test itself (its slot stays 0)
     stop = FAILURE if go_on == SUCCESS else SUCCESS  # the status that ends the node early
     last = max((k for k, kid in enumerate(kids) if kid.slot is not None), default=0)
-    body = [f"i = {gen.get(slot)} >> 1"] if last > 0 else []
+    prelude = [f"i = {gen.get(slot)} >> 1"] if last > 0 else []
+    groups = []
     for k, kid in enumerate(kids):
         pad = ""
+        group = []
         if k < last:
-            body.append(f"if i <= {k}:")
+            group.append(f"if i <= {k}:")
             pad = "    "
         if kid.any_of is not None:
             holds = _condition_source(kid.any_of)
-            body += [pad + line for line in _read_source(kid.any_of)]
-            body += [pad + (f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"),
-                     pad + f"    {gen.clear(slot)}",
-                     pad + f"    return {stop}"]
-            continue
-        body += gen.tick_lines(kid, pad)
-        body += [pad + f"if s != {go_on}:",
-                 pad + f"    if s == {RUNNING}:",
-                 pad + f"        m[{slot}] = {(k << 1) | 1}",
-                 pad + f"        return {RUNNING}",
-                 pad + f"    {gen.clear(slot)}",
-                 pad + "    return s"]
-    body += [gen.clear(slot), f"return {go_on}"]
-    tick, expr = gen.define("_seq" if go_on == SUCCESS else "_fb", body)
+            group += [pad + line for line in _read_source(kid.any_of)]
+            group += [pad + (f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"),
+                      pad + f"    {gen.clear(slot)}",
+                      pad + f"    return {stop}"]
+        else:
+            group += gen.tick_lines(kid, pad)
+            group += [pad + f"if s != {go_on}:",
+                      pad + f"    if s == {RUNNING}:",
+                      pad + f"        m[{slot}] = {(k << 1) | 1}",
+                      pad + f"        return {RUNNING}",
+                      pad + f"    {gen.clear(slot)}",
+                      pad + "    return s"]
+        groups.append(group)
+    tick, expr = gen.define_children("_seq" if go_on == SUCCESS else "_fb", prelude, groups,
+                                     [gen.clear(slot), f"return {go_on}"])
     return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
 
@@ -321,24 +336,25 @@ def _sequence_with_memory(node: Node, kids: tuple[Compiled, ...], slot: int,
     FAILURE (it resumes there); it may be any child, so every child but the last is
     guarded by `if i <= k`."""
     n = len(kids)
-    body = [f"i = {gen.get(slot)} >> 1"] if n > 1 else []
+    prelude = [f"i = {gen.get(slot)} >> 1"] if n > 1 else []
+    groups = []
     for k, kid in enumerate(kids):
         pad = "    " if k < n - 1 else ""
-        if pad:
-            body.append(f"if i <= {k}:")
-        body += [pad + f"r = {_was_running(kid, gen)}"] + gen.tick_lines(kid, pad)
-        body += [pad + f"if s == {RUNNING}:",
-                 pad + f"    m[{slot}] = {(k << 1) | 1}",
-                 pad + f"    return {RUNNING}",
-                 pad + f"if s == {FAILURE}:",
-                 pad + f"    {gen.put(slot, k << 1)}  # keeps its place: resumes here",
-                 pad + f"    return {FAILURE}"]
+        group = [f"if i <= {k}:"] if pad else []
+        group += [pad + f"r = {_was_running(kid, gen)}"] + gen.tick_lines(kid, pad)
+        group += [pad + f"if s == {RUNNING}:",
+                  pad + f"    m[{slot}] = {(k << 1) | 1}",
+                  pad + f"    return {RUNNING}",
+                  pad + f"if s == {FAILURE}:",
+                  pad + f"    {gen.put(slot, k << 1)}  # keeps its place: resumes here",
+                  pad + f"    return {FAILURE}"]
         if k < n - 1:
-            body += [pad + "if not r:",
-                     pad + f"    m[{slot}] = {((k + 1) << 1) | 1}  # BT.CPP's wake-up yield",
-                     pad + f"    return {RUNNING}"]
-    body += [gen.clear(slot), f"return {SUCCESS}"]
-    tick, expr = gen.define("_swm", body)
+            group += [pad + "if not r:",
+                      pad + f"    m[{slot}] = {((k + 1) << 1) | 1}  # BT.CPP's wake-up yield",
+                      pad + f"    return {RUNNING}"]
+        groups.append(group)
+    tick, expr = gen.define_children("_swm", prelude, groups,
+                                     [gen.clear(slot), f"return {SUCCESS}"])
     # halting keeps the current child (BT.CPP does not reset it)
     return Compiled(tick, _halt_indexed(kids, slot, gen, keep_place=True), slot, expr=expr)
 
@@ -358,7 +374,7 @@ def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator)
         return kids[0]  # only tests: the node is a test itself (its slot stays 0)
     halts = gen.name(tuple(k.halt for k in kids), "_hs")
     last = max((k for k, kid in enumerate(kids) if kid.slot is not None), default=-1)
-    body = []
+    groups = []
     for k, kid in enumerate(kids):
         halt_right = [f"    r = {gen.get(slot)} >> 1",  # 0 also when nothing is RUNNING
                       f"    if r > {k}:",
@@ -366,15 +382,16 @@ def _reactive(kids: tuple[Compiled, ...], slot: int, go_on: int, gen: Generator)
         if kid.any_of is not None:
             holds = _condition_source(kid.any_of)
             stop = SUCCESS if go_on == FAILURE else FAILURE  # the status of a stopping test
-            body += _read_source(kid.any_of)
-            body += [f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"]
-            body += halt_right + [f"    {gen.clear(slot)}", f"    return {stop}"]
-            continue
-        body += gen.tick_lines(kid) + [f"if s != {go_on}:"] + halt_right
-        body += [f"    if s == {RUNNING}:", f"        m[{slot}] = {(k << 1) | 1}",
-                 "    else:", f"        {gen.clear(slot)}", "    return s"]
-    body += [gen.clear(slot), f"return {go_on}"]
-    tick, expr = gen.define("_rseq" if go_on == SUCCESS else "_rfb", body)
+            group = _read_source(kid.any_of)
+            group += [f"if {holds}:" if stop == SUCCESS else f"if not {holds}:"]
+            group += halt_right + [f"    {gen.clear(slot)}", f"    return {stop}"]
+        else:
+            group = gen.tick_lines(kid) + [f"if s != {go_on}:"] + halt_right
+            group += [f"    if s == {RUNNING}:", f"        m[{slot}] = {(k << 1) | 1}",
+                      "    else:", f"        {gen.clear(slot)}", "    return s"]
+        groups.append(group)
+    tick, expr = gen.define_children("_rseq" if go_on == SUCCESS else "_rfb", [], groups,
+                                     [gen.clear(slot), f"return {go_on}"])
     return Compiled(tick, _halt_indexed(kids, slot, gen), slot, expr=expr)
 
 
@@ -476,6 +493,9 @@ def _loop_decorator(node: Node, kid: Compiled, slot: int, stop_on: int, port: st
              f"return {exhausted}"]
     tick, expr = gen.define("_loop", body)
     return Compiled(tick, _halt_all((kid,), slot, gen), slot, expr=expr)
+
+
+_LOOP_PORTS = {"RetryUntilSuccessful": "num_attempts", "Repeat": "num_cycles"}
 
 
 def _retry(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
@@ -598,15 +618,6 @@ class Program:
         return self.layout.initial
 
 
-class _SlotCounter:
-    def __init__(self) -> None:
-        self.count = 0
-
-    def __call__(self) -> int:
-        self.count += 1
-        return self.count - 1
-
-
 def _check_shape(node: Node) -> None:
     category = BUILTINS[node.kind][0]
     n = len(node.children)
@@ -620,57 +631,180 @@ def _check_shape(node: Node) -> None:
         raise InputError(f"{node.kind} is a leaf, found {n} children")
 
 
-def _expected_slots(tree: Node) -> int:
-    """The slots compiling `tree` allocates: one per stateful control node and one per
-    domain action leaf (what both bindings allocate)."""
-    return sum(1 for n in tree.walk() if n.kind in _STATEFUL or
-               (n.kind not in BUILTINS and n.category is Category.ACTION))
-
-
 MAX_DEPTH = 400  # ticking recurses once per level; Python's default limit is 1000 frames
 LAZY_DEPTH = 200  # deeper trees are compiled at once: a first call takes two frames a level
+DEFERRED_DEPTH = 100  # deeper trees compile no subtree on first tick: that costs 2 more frames
 
 
-def _deeper_than(tree: Node, limit: int) -> bool:
-    """Iterative (a recursive depth would itself overflow on the trees it must refuse)."""
-    stack = [(tree, 1)]
+LAZY_NODES = 64  # a subtree this large, with an action in it, is compiled when first ticked
+
+
+@dataclass(frozen=True)
+class _Size:
+    """What compiling a subtree allocates, and how big and deep it is."""
+
+    nodes: int
+    slots: int  # one per stateful control node and per domain action leaf
+    leaves: int  # domain leaves (conditions and actions)
+    actions: int  # domain action leaves
+    depth: int
+    frames: int  # stack frames a tick takes down its deepest path: a level and its blocks
+
+
+def _block_levels(children: int) -> int:
+    """How many levels of block functions a node of `children` children is ticked through
+    (`codegen.Generator.define_children`)."""
+    levels = 0
+    while children > BLOCK_CHILDREN:
+        children = -(-children // BLOCK_CHILDREN)
+        levels += 1
+    return levels
+
+
+def _check_node(node: Node) -> None:
+    """The checks compiling `node` would make, made before anything is compiled."""
+    if node.kind not in BUILTINS:
+        if node.children or node.category not in (Category.CONDITION, Category.ACTION):
+            raise InputError(f"unknown node kind {node.kind}")
+        return
+    _check_shape(node)
+    if node.kind == "Parallel":
+        for key in ("success_count", "failure_count"):
+            _threshold(node, key, len(node.children))
+    elif node.kind in _LOOP_PORTS:
+        _int_port(node, _LOOP_PORTS[node.kind])
+
+
+def _sizes(tree: Node) -> dict[int, _Size]:
+    """The `_Size` of every subtree, by node identity: each node once, however often it is
+    shared (a SubTree definition is one Node, referred to many times), without recursion."""
+    sizes: dict[int, _Size] = {}
+    stack: list[tuple[Node, bool]] = [(tree, False)]
     while stack:
-        node, level = stack.pop()
-        if level > limit:
-            return True
-        stack.extend((c, level + 1) for c in node.children)
-    return False
+        node, children_done = stack.pop()
+        if id(node) in sizes:
+            continue
+        if not children_done:
+            _check_node(node)
+            stack.append((node, True))
+            stack.extend((c, False) for c in node.children if id(c) not in sizes)
+            continue
+        domain = node.kind not in BUILTINS
+        action = domain and node.category is Category.ACTION
+        nodes, slots = 1, int(action or node.kind in _STATEFUL)
+        leaves, actions, depth, frames = int(domain), int(action), 0, 0
+        for child in node.children:
+            size = sizes[id(child)]
+            nodes += size.nodes
+            slots += size.slots
+            leaves += size.leaves
+            actions += size.actions
+            depth = max(depth, size.depth)
+            frames = max(frames, size.frames)
+        sizes[id(node)] = _Size(nodes, slots, leaves, actions, depth + 1,
+                                frames + 1 + _block_levels(len(node.children)))
+    return sizes
+
+
+def _register_leaves(tree: Node, binding: LeafBinding) -> list:
+    """`binding.register` for every domain leaf of `tree`, in pre-order, with the memory
+    slots compiling would allocate (pre-order: a node's before its children's)."""
+    registered = []
+    slot = 0
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        if node.kind not in BUILTINS:
+            if node.category is Category.ACTION:
+                registered.append(binding.register(node, slot))
+                slot += 1
+            else:
+                registered.append(binding.register(node, None))
+            continue
+        if node.kind in _STATEFUL:
+            slot += 1
+        stack.extend(reversed(node.children))
+    return registered
 
 
 def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
-                    deadline: float | None = None) -> Program:
+                    deadline: float | None = None, lazy_nodes: int = LAZY_NODES) -> Program:
     """Compile `tree`'s control structure, with leaves from `binding`. `dense` chooses the
     memory layout (default: dense for small trees, see `codegen`); both behave the same.
+
+    Every node is checked and every leaf registered with the binding first (bad input is
+    refused before anything runs), in time proportional to the tree. A subtree of at least
+    `lazy_nodes` nodes with an action in it is compiled when it is first ticked (or
+    halted): a search that ticks a small part of a large tree compiles only that part.
     LimitReached at `deadline` (time.monotonic()): a large tree takes seconds to compile."""
-    if _deeper_than(tree, MAX_DEPTH):
-        raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
-    allocate = _SlotCounter()
-    dense = is_dense(_expected_slots(tree)) if dense is None else dense
-    gen = Generator(dense, _STATUS_MAPS, lazy=not _deeper_than(tree, LAZY_DEPTH))
-    built = [0]
+    with collector_paused():  # closures and source lines by the hundred thousand
+        sizes = _sizes(tree)
+        total = sizes[id(tree)]
+        if total.depth > MAX_DEPTH:
+            raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
+        registered = _register_leaves(tree, binding)
+        dense = is_dense(total.slots) if dense is None else dense
+        # Block functions cost frames: they are used where the deepest path, blocks
+        # counted, stays within MAX_DEPTH frames; the frames of first calls (lazy
+        # functions, deferred subtrees) are spent where it stays within fewer.
+        blocks = total.frames <= MAX_DEPTH
+        frames = total.frames if blocks else total.depth
+        gen = Generator(dense, _STATUS_MAPS, lazy=frames <= LAZY_DEPTH, deadline=deadline,
+                        blocks=blocks)
+        defer = frames <= DEFERRED_DEPTH
+        built = [0]
 
-    def build(node: Node) -> Compiled:
-        built[0] += 1
-        if deadline is not None and not built[0] & 0x3FF and time.monotonic() > deadline:
-            raise LimitReached(f"limit reached: `timeout` ran out while compiling the tree "
-                               f"(after {built[0]:,} of its nodes)", "timeout")
-        if node.kind not in BUILTINS:
-            if node.children or node.category not in (Category.CONDITION, Category.ACTION):
-                raise InputError(f"unknown node kind {node.kind}")
-            return binding.leaf(node, allocate, gen)
-        _check_shape(node)
-        if node.kind in _STATELESS:
-            return _STATELESS[node.kind](node, tuple(build(c) for c in node.children), gen)
-        slot = allocate()  # pre-order slot numbering: deterministic
-        kids = tuple(build(c) for c in node.children)
-        return _STATEFUL[node.kind](node, kids, slot, gen)
+        def build(node: Node, at: list[int]) -> Compiled:
+            """Compile `node`; `at` is [its first leaf's number, its first slot]."""
+            built[0] += 1
+            if deadline is not None and not built[0] & 0x3FF and time.monotonic() > deadline:
+                raise LimitReached(f"limit reached: `timeout` ran out while compiling the "
+                                   f"tree (after {built[0]:,} of its nodes)", "timeout")
+            if node.kind not in BUILTINS:
+                at[0] += 1
+                if node.category is Category.ACTION:
+                    at[1] += 1
+                return binding.leaf(node, registered[at[0] - 1], gen)
+            stateful = node.kind in _STATEFUL
+            slot = at[1]  # pre-order slot numbering: deterministic
+            at[1] += stateful
+            kids = []
+            for kid in node.children:  # a loop, not a generator: one frame less a level
+                size = sizes[id(kid)]
+                if not defer or size.nodes < lazy_nodes or not size.actions:
+                    kids.append(build(kid, at))
+                    continue
+                first = list(at)
+                at[0] += size.leaves
+                at[1] += size.slots
+                kids.append(_deferred(partial(build, kid, first), first[1], gen))
+            if stateful:
+                return _STATEFUL[node.kind](node, tuple(kids), slot, gen)
+            return _STATELESS[node.kind](node, tuple(kids), gen)
 
-    root = build(tree)
-    layout = MemoryLayout(allocate.count, gen.dense)
-    return Program(root, allocate.count, layout, gen.entry(root), gen.entry(root, _STATUSES),
+        root = build(tree, [0, 0])
+    layout = MemoryLayout(total.slots, gen.dense)
+    return Program(root, total.slots, layout, gen.entry(root), gen.entry(root, _STATUSES),
                    gen.source)
+
+
+def _deferred(make: Callable[[], Compiled], slot: int, gen: Generator) -> Compiled:
+    """A subtree compiled (by `make`) when it is first ticked or halted. It has an action,
+    so it is no world test, and its RUNNING bit is in its first slot in pre-order (its
+    root's, or that of the node a decorator chain ends in), as when compiled at once."""
+    made: list[Compiled] = []
+
+    def compiled() -> Compiled:
+        if not made:
+            with collector_paused():
+                made.append(make())
+        return made[0]
+
+    tick, expr, force = gen.deferred("_sub", lambda: gen.tick_lines(compiled()) + ["return s"])
+
+    def halt(m, c) -> None:
+        force()
+        inner = made[0].halt
+        if inner is not None:
+            inner(m, c)
+    return Compiled(tick, halt, slot, expr=expr)
