@@ -9,6 +9,8 @@ exists in the library (`synthesize(max_nodes=...)`) and is tested there."""
 from __future__ import annotations
 
 import re
+import subprocess
+import sys
 import time
 import tracemalloc
 
@@ -229,3 +231,19 @@ def test_simulate_from_all_is_bounded_by_its_state_limit(many_states, capsys):
     assert code == EXIT_NEGATIVE, err
     assert "limit reached: more than 1,000 reachable world states to draw start states " \
            "from (raise --max-states, or start --from init)" in err, err
+
+
+@pytest.mark.slow
+def test_generate_planner_stops_at_its_timeout_counted_from_the_command_start(tmp_path):
+    """In a process of its own: importing unified-planning and every planner call draw on the
+    one --timeout, and the engine is stopped when it ends (the warehouse takes seconds)."""
+    budget = 1.5
+    began = time.monotonic()
+    done = subprocess.run([sys.executable, "-m", "btsynth_cli", "generate", str(WAREHOUSE),
+                           "--method", "planner", "--timeout", str(budget),
+                           "-o", str(tmp_path / "tree.xml")],
+                          capture_output=True, text=True, timeout=120, check=False)
+    took = time.monotonic() - began
+    assert done.returncode == 3 and "--timeout budget" in done.stderr, done.stderr
+    assert took < budget + 1.5, took  # start-up and exit of the interpreter, on a busy machine
+    assert list(tmp_path.iterdir()) == []

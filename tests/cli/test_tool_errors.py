@@ -159,9 +159,13 @@ def test_generate_with_a_failing_planner_exits_3_and_writes_nothing(tmp_path, ca
 
 
 def test_generate_with_a_hanging_planner_and_timeout_exits_3(tmp_path, capsys):
+    """The engine is killed when the command's budget ends, not `GRACE_SECONDS` after it."""
     out = tmp_path / "tree.xml"
+    began = time.monotonic()
     code = main(["generate", str(spec_path("two_rooms")), "--method", "planner",
                  "--planner", "btsynth-fake-sleeping", "--timeout", "0.3", "-o", str(out)])
+    took = time.monotonic() - began
     err = capsys.readouterr().err
-    assert code == EXIT_TOOL_FAILED and "timed out" in err, err
+    assert code == EXIT_TOOL_FAILED and "the --timeout budget of the synthesis ran out" in err, err
+    assert took < 0.3 + planner.GRACE_SECONDS / 2, took
     assert not out.exists()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import pytest
@@ -149,3 +150,32 @@ def test_contingency_recovery_runs_first_and_the_mission_continues():
     assert started[0] == "Pick" and "Charge" in started
     charge = started.index("Charge")
     assert started[charge - 1] == "MoveTo" and started[-1] == "Place"
+
+
+def test_importing_the_method_draws_on_the_timeout(monkeypatch):
+    """`timeout` counts from the call of `generate`: the time its method takes to import
+    (unified-planning, for the planner method) is not given again to the method."""
+    from btsynth import registry
+    from btsynth.errors import NoTreeError
+    from btsynth.synth.request import SPENT_TIMEOUT
+
+    given = []
+
+    def method(task, request):
+        given.append(request.timeout)
+        raise NoTreeError("stop after the call")
+
+    def slow_load(table, name, option):
+        time.sleep(0.05)
+        return method
+
+    task = load_task((spec_path("two_rooms"),))
+    monkeypatch.setattr(registry, "load", slow_load)
+    for timeout in (10.0, 0.01):
+        with pytest.raises(NoTreeError):
+            generate(task, Request(timeout=timeout))
+    assert given[0] <= 10.0 - 0.05
+    assert given[1] == SPENT_TIMEOUT  # spent: still positive, the method's limit to report
+    with pytest.raises(NoTreeError):
+        generate(task, Request())
+    assert given[2] is None

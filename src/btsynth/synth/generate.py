@@ -8,6 +8,7 @@ imported. `request.robust` wraps the method in counterexample-guided robust synt
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 
 from btsynth import registry
@@ -25,7 +26,9 @@ def generate(task: GroundTask, request: Request = Request(),
     """Synthesize a tree for the task with the requested method.
 
     With `request.robust`, each round's line goes to `progress` as it happens, and the
-    closing lines (what was proven, unrecoverable states met) are the result's `report`."""
+    closing lines (what was proven, unrecoverable states met) are the result's `report`.
+    `request.timeout` counts from this call: importing the method draws on it."""
+    began = time.monotonic()
     method = registry.load(registry.METHODS, request.method, "method")
     if request.robust:  # imported here: a command that asks for no robust tree needs none of it
         from btsynth.synth.robust.loop import describe_result, describe_round, synthesize_robust
@@ -34,10 +37,10 @@ def generate(task: GroundTask, request: Request = Request(),
             if progress is not None:
                 progress(describe_round(task, r))
 
-        robust = synthesize_robust(task, request, on_round=on_round,
+        robust = synthesize_robust(task, request.drawn_since(began), on_round=on_round,
                                    max_configurations=request.max_configurations)
         return robust.synthesis.with_report(describe_result(task, robust))
-    result = method(task, request)
+    result = method(task, request.drawn_since(began))
     within_size(result.tree, request.max_nodes)
     return result
 

@@ -5,12 +5,15 @@ Each method reads the fields that apply to it; the command line fills them from 
 
 from __future__ import annotations
 
+import dataclasses
+import time
 from dataclasses import dataclass
 
 from btsynth.limits import MAX_CONFIGURATIONS, MAX_SEARCH_NODES, MAX_TREE_NODES
 
 DEFAULT_PLANNER = "fast-downward"  # the unified-planning OneshotPlanner engine used by default
 DEFAULT_SHAPE = "rldc"
+SPENT_TIMEOUT = 1e-9  # seconds: what a request's timeout becomes when its budget is spent
 
 
 @dataclass(frozen=True)
@@ -40,6 +43,16 @@ class Request:
                  f"failures {self.failures}" if self.failures else None,
                  f"disturbances {self.disturbances}" if self.disturbances else None)
         return "/".join(p for p in parts if p)
+
+    def drawn_since(self, began: float) -> Request:
+        """This request with the time since `began` (time.monotonic()) taken off its
+        timeout: the caller's work before the method starts (importing it, the planner's
+        libraries with it) draws on the same budget. A spent budget stays positive, so that
+        the method reports it as its own limit."""
+        if self.timeout is None:
+            return self
+        left = self.timeout - (time.monotonic() - began)
+        return dataclasses.replace(self, timeout=max(left, SPENT_TIMEOUT))
 
     @property
     def planner(self) -> str:

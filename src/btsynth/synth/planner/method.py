@@ -62,12 +62,14 @@ class Deadline:
 
 def plan_within(task: GroundTask, engine: str, deadline: Deadline, start: int | None = None,
                 goal: tuple[Literal, ...] | None = None) -> planners.Plan:
-    """One planner call in what is left of the deadline. When the call times out because
-    the deadline passed, the message says that the whole synthesis' budget ran out (not
-    only the planner's own time)."""
+    """One planner call in what is left of the deadline; the engine is stopped at the
+    deadline (no grace: the budget ends there). When the call times out because the
+    deadline passed, the message says that the whole synthesis' budget ran out (not only
+    the planner's own time)."""
     left = deadline.left(engine)
     try:
-        return planners.plan(task, engine=engine, start=start, goal=goal, timeout=left)
+        return planners.plan(task, engine=engine, start=start, goal=goal, timeout=left,
+                             grace=0.0)
     except ToolError as error:
         if left is not None and deadline.passed():
             raise ToolError(f"planner {engine} timed out: the `timeout` budget of the "

@@ -158,8 +158,11 @@ def _kill_group(process) -> None:
     process.join()
 
 
-def run_engine(problem, engine: str = DEFAULT_ENGINE, timeout: float | None = None) -> RawPlan:
-    """Solve a unified-planning Problem with the named engine, in a child process."""
+def run_engine(problem, engine: str = DEFAULT_ENGINE, timeout: float | None = None,
+               grace: float = GRACE_SECONDS) -> RawPlan:
+    """Solve a unified-planning Problem with the named engine, in a child process, which is
+    killed `grace` seconds after `timeout` if it has not answered by then (0: at `timeout`,
+    when it is what is left of a larger budget that ends there)."""
     if timeout is not None and timeout <= 0:
         raise InputError(f"`timeout` must be a positive number of seconds, got {timeout}")
     known = installed_planners(problem.environment)
@@ -173,7 +176,7 @@ def run_engine(problem, engine: str = DEFAULT_ENGINE, timeout: float | None = No
     process.start()
     send.close()
     try:
-        wait = None if timeout is None else timeout + GRACE_SECONDS
+        wait = None if timeout is None else timeout + grace
         if not receive.poll(wait):
             _kill_group(process)
             raise ToolError(f"planner {engine} timed out after {timeout:g} s")
@@ -298,9 +301,10 @@ def without_no_ops(spec: Spec) -> Spec:
 
 
 def plan(task: GroundTask, *, engine: str = DEFAULT_ENGINE, timeout: float | None = None,
-         start: int | None = None, goal: tuple[Literal, ...] | None = None) -> Plan:
+         start: int | None = None, goal: tuple[Literal, ...] | None = None,
+         grace: float = GRACE_SECONDS) -> Plan:
     """A validated plan from `start` (default: the initial state) to `goal` (default: the
-    spec's)."""
+    spec's); `grace` as in `run_engine`."""
     from btsynth.domain.up_bridge import to_problem
 
     start = task.initial if start is None else start
@@ -308,7 +312,7 @@ def plan(task: GroundTask, *, engine: str = DEFAULT_ENGINE, timeout: float | Non
     spec = task.spec if start == task.initial and goal == task.spec.goal \
         else spec_from(task, start, goal)
     problem = to_problem(without_no_ops(spec))
-    raw = run_engine(problem, engine, timeout)
+    raw = run_engine(problem, engine, timeout, grace)
     check_result(raw, timeout)  # the planner, not our grounding, decides unsolvability
     steps = ground_steps(task, raw, start, goal_masks(task, goal))
     return Plan(engine, start, steps, raw.status == "SOLVED_OPTIMALLY", raw.seconds)

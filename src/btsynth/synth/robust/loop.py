@@ -222,7 +222,9 @@ def synthesize_robust(task: GroundTask, request,
     or LimitReached (`request.max_rounds`, `request.timeout`, verifier configurations), both
     exit 1; the method's own errors (NoTreeError, ToolError, InputError) pass through.
     """
+    loaded = time.monotonic()
     method: RobustMethod = registry.load(registry.ROBUST_METHODS, request.method, "method")
+    request = request.drawn_since(loaded)  # importing the method draws on the budget
     max_rounds = MAX_ROUNDS if request.max_rounds is None else request.max_rounds
     if max_rounds < 0:
         raise InputError(f"`max_rounds` must be 0 or more; found {max_rounds}")
