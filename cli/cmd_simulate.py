@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import sys
+import time
 
 from btsynth.common import RunOutcome
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
 from btsynth.limits import MAX_START_STATES, MAX_TICKS
-from btsynth_cli.arguments import GLOSSARY, add_regime_options
+from btsynth_cli.arguments import GLOSSARY, add_regime_options, positive_float
 from btsynth_cli.cmd_verify import split_paths
 from btsynth_cli.commands import SUMMARY
 from btsynth_cli.progress import progress_display
@@ -52,6 +53,10 @@ def register(sub) -> None:
     p.add_argument("--btlog", metavar="FILE", default=None,
                    help="re-enact the first failed run (else the first run) in "
                         "BehaviorTree.CPP and save it as a Groot2 replay file (default: none)")
+    p.add_argument("--timeout", type=positive_float, metavar="S", default=None,
+                   help="stop (exit 1, no report) after S seconds for the whole command: "
+                        "reading, compiling the tree, drawing start states and every run "
+                        "(default: no time limit)")
     p.set_defaults(run=run)
 
 
@@ -80,22 +85,25 @@ def run(args) -> int:
     from btsynth.domain.load import load_domain
     from btsynth.io import check_output
     from btsynth.progress import Step
-    from btsynth.sim.montecarlo import make_engine, simulate
+    from btsynth.sim.montecarlo import make_engine, out_of_time, simulate
     from btsynth.sim.outcomes import Probabilities
     from btsynth.task.ground import ground
     from btsynth.task.regime import regime_for
 
+    started = time.monotonic()  # --timeout is the budget of the whole command
+    deadline = None if args.timeout is None else started + args.timeout
     domain, tree_path = split_paths(args.paths)
     if args.btlog:
         check_output(args.btlog, tuple(args.paths))
     if args.runs < 1:
         raise InputError(f"--runs must be at least 1; found {args.runs}")
     spec = load_domain(domain)
-    task = ground(spec)
+    task = ground(spec, deadline)
     tree = read_xml(tree_path)
     regime = regime_for(spec, args.start, args.failures, args.disturbances)
     probabilities = Probabilities(args.failure_probability, args.disturbance_probability)
-    engine = make_engine(args.engine, tree, task, regime, probabilities, source=tree_path)
+    engine = make_engine(args.engine, tree, task, regime, probabilities, source=tree_path,
+                         deadline=deadline)
     # a bar for long batches on a terminal only: a line per run would drown the report
     quiet = args.runs < BAR_FROM_RUNS or not sys.stderr.isatty()
     with progress_display("simulate", quiet=quiet) as progress:
@@ -103,7 +111,9 @@ def run(args) -> int:
                           probabilities=probabilities, max_ticks=args.max_ticks,
                           trace=args.trace or bool(args.btlog),
                           progress=lambda done: progress(Step(done, args.runs, "runs")),
-                          max_states=args.max_states)
+                          max_states=args.max_states, deadline=deadline)
+    if args.btlog:  # re-enacting a run is one more phase of the budget
+        out_of_time(deadline, len(report.runs), args.runs)
     if args.trace:
         for result in report.runs:
             print(format_run(result))

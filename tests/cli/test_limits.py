@@ -233,6 +233,36 @@ def test_simulate_from_all_is_bounded_by_its_state_limit(many_states, capsys):
            "from (raise --max-states, or start --from init)" in err, err
 
 
+def test_simulate_timeout_bounds_drawing_the_start_states(many_states, capsys):
+    """From all, 4 million reachable states: --timeout stops their enumeration, not the
+    state limit (1,000,000 by default) seconds later."""
+    spec, tree = many_states
+    began = time.monotonic()
+    code, err = run_cli(capsys, "simulate", spec, tree, "--from", "all", "--runs", "3",
+                        "--timeout", "0.2")
+    assert code == EXIT_NEGATIVE, err
+    assert re.search(r"limit reached: --timeout ran out after enumerating [\d,]+ world states",
+                     err), err
+    assert time.monotonic() - began < 0.2 + 1.0
+
+
+def test_simulate_timeout_bounds_the_runs_and_prints_no_report(capsys):
+    code = main(["simulate", str(HOSPITAL), str(REPO / "generated" / "hospital.backchain.xml"),
+                 "--runs", "10000000", "--timeout", "0.2"])
+    out, err = capsys.readouterr()
+    assert code == EXIT_NEGATIVE, err
+    assert re.search(r"limit reached: --timeout ran out after [\d,]+ run\(s\) of 10,000,000$",
+                     err.strip()), err
+    assert out == ""
+
+
+@pytest.mark.parametrize("value", ["0", "-3", "soon"])
+def test_simulate_refuses_a_timeout_that_is_not_positive(capsys, value):
+    code, err = run_cli(capsys, "simulate", HOSPITAL,
+                        REPO / "generated" / "hospital.backchain.xml", "--timeout", value)
+    assert code == 2 and "--timeout" in err, err
+
+
 @pytest.mark.slow
 def test_generate_planner_stops_at_its_timeout_counted_from_the_command_start(tmp_path):
     """In a process of its own: importing unified-planning and every planner call draw on the

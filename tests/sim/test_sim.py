@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import time
+
 import pytest
 
-from btsynth.bt.xml import read_xml
+from btsynth.bt.xml import read_xml, read_xml_text
 from btsynth.domain.load import load_domain
-from btsynth.errors import InputError
+from btsynth.errors import InputError, LimitReached
 from btsynth.sim.montecarlo import FAILED, SUCCESS, TIMEOUT, make_engine, simulate
 from btsynth.sim.outcomes import Probabilities, draw_index, outcome_names, outcome_weights
 from btsynth.task.ground import ground
@@ -117,3 +119,39 @@ def test_from_all_starts_from_reachable_states():
     assert len({r.start for r in report.runs}) > 1
 
 
+
+
+FOREVER = """<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <RetryUntilSuccessful num_attempts="-1"><OpenDoor/></RetryUntilSuccessful>
+  </BehaviorTree>
+  <TreeNodesModel><Action ID="OpenDoor"/></TreeNodesModel>
+</root>"""
+
+
+def test_a_deadline_stops_the_runs_between_and_within_them():
+    """Past the deadline, no run starts; a run that never ends (the door never opens) stops
+    at the deadline, not after its millions of ticks; a deadline not reached changes nothing."""
+    task = task_of("two_rooms")
+    regime = Regime("init", "declared", "none")
+    always_fails = Probabilities(1.0, 0.0)
+    engine = make_engine("ours", read_xml_text(FOREVER), task, regime, always_fails)
+    with pytest.raises(LimitReached, match="`timeout` ran out after 0 run\\(s\\) of 5$"):
+        simulate(engine, task, regime, runs=5, probabilities=always_fails,
+                 deadline=time.monotonic() - 1)
+    began = time.monotonic()
+    with pytest.raises(LimitReached, match="`timeout` ran out after 0 run\\(s\\)$") as caught:
+        simulate(engine, task, regime, runs=1, probabilities=always_fails,
+                 max_ticks=10**9, deadline=began + 0.2)
+    assert caught.value.limit == "timeout"
+    assert time.monotonic() - began < 0.2 + 0.5
+    in_time = run("two_rooms", "two_rooms_rldc", runs=20, seed=3, trace=True,
+                  deadline=time.monotonic() + 3600)
+    assert in_time.runs == run("two_rooms", "two_rooms_rldc", runs=20, seed=3, trace=True).runs
+
+
+def test_a_deadline_stops_drawing_start_states_from_all():
+    with pytest.raises(LimitReached, match="`timeout` ran out after enumerating") as caught:
+        run("conflict", "conflict_rldc", regime=Regime("all", "none", "none"), runs=3,
+            deadline=time.monotonic() - 1)
+    assert caught.value.limit == "timeout"

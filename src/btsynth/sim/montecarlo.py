@@ -13,6 +13,7 @@ draw the same numbers in the same order, so their traces are identical.
 from __future__ import annotations
 
 import random
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -142,9 +143,22 @@ def draw_disturbance(task: GroundTask, rng: random.Random, weights: Sequence[flo
     return applicable[pick] if pick < len(applicable) else None
 
 
+DEADLINE_EVERY = 256  # ticks of one run between two looks at the clock
+
+
+def out_of_time(deadline: float | None, runs_done: int, runs: int | None = None) -> None:
+    """LimitReached once `deadline` (time.monotonic()) has passed, with the runs done."""
+    if deadline is not None and time.monotonic() > deadline:
+        of = f" of {runs:,}" if runs is not None else ""
+        raise LimitReached(f"limit reached: `timeout` ran out after {runs_done:,} run(s)"
+                           f"{of}", "timeout")
+
+
 def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Random,
              probabilities: Probabilities, max_ticks: int, index: int, start: int,
-             trace: bool) -> RunResult:
+             trace: bool, deadline: float | None = None) -> RunResult:
+    """Run `index` (the runs before it are done), ticked until it ends or `max_ticks`;
+    LimitReached at `deadline` (time.monotonic())."""
     session = engine.session()
     drawn: list[int] = []
 
@@ -155,6 +169,8 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
     d_weights = disturbance_weights(task, probabilities)
     world, records = start, []
     for tick in range(1, max_ticks + 1):
+        if not tick % DEADLINE_EVERY:
+            out_of_time(deadline, index)
         drawn.clear()
         status, after, events, running = session.tick(world, draw)
         fired_index = draw_disturbance(task, rng, d_weights, after) \
@@ -180,11 +196,14 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
                      tuple(records), start, world)
 
 
-def _start_states(task: GroundTask, regime: Regime, max_states: int) -> tuple[int, ...]:
+def _start_states(task: GroundTask, regime: Regime, max_states: int,
+                  deadline: float | None) -> tuple[int, ...]:
     try:
         return state_space(task, regime.failures, regime.with_disturbances, None,
-                           max_states).states
-    except LimitReached:
+                           max_states, deadline).states
+    except LimitReached as error:
+        if error.limit == "timeout":
+            raise
         raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
                            f"to draw start states from (raise `max_states`, or start `from` "
                            f"init)", "max_states") from None
@@ -194,10 +213,12 @@ def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: 
              seed: int = 0, probabilities: Probabilities = Probabilities(),
              max_ticks: int = MAX_TICKS, trace: bool = False,
              progress: Callable[[int], None] | None = None,
-             max_states: int = MAX_START_STATES) -> SimulationReport:
+             max_states: int = MAX_START_STATES,
+             deadline: float | None = None) -> SimulationReport:
     """`runs` seeded runs of the engine's tree; the same seed gives the same runs.
     From all, the starts are drawn from the reachable world states: LimitReached when there
-    are more than `max_states` of them (found before enumerating them all)."""
+    are more than `max_states` of them (found before enumerating them all). LimitReached at
+    `deadline` (time.monotonic()), while enumerating the starts or ticking the runs."""
     if runs < 1:
         raise InputError(f"`runs` must be at least 1; found {runs}")
     if max_ticks < 1:
@@ -205,13 +226,14 @@ def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: 
     if max_states < 1:
         raise InputError(f"`max_states` must be at least 1; found {max_states}")
     rng = random.Random(seed)
-    starts = _start_states(task, regime, max_states) if regime.start == Start.ALL \
-        else (task.initial,)
+    starts = _start_states(task, regime, max_states, deadline) \
+        if regime.start == Start.ALL else (task.initial,)
     results = []
     for i in range(runs):
+        out_of_time(deadline, i, runs)
         start = starts[rng.randrange(len(starts))] if len(starts) > 1 else starts[0]
         results.append(run_once(engine, task, regime, rng, probabilities, max_ticks, i, start,
-                                trace))
+                                trace, deadline))
         if progress is not None:
             progress(i + 1)
     return SimulationReport(engine.name, seed, max_ticks, regime, tuple(results))
@@ -226,9 +248,10 @@ class OurEngine:
     name = "ours"
 
     def __init__(self, tree: Node, task: GroundTask, regime: Regime,
-                 probabilities: Probabilities = Probabilities(), source: str | None = None):
+                 probabilities: Probabilities = Probabilities(), source: str | None = None,
+                 deadline: float | None = None):
         self.task = task
-        self.exe = compile_tree(tree, task, regime.failures, source)
+        self.exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
         self.names = tuple(action_label(info) for info in self.exe.actions)
         self.weights = tuple(outcome_weights(info.skill, tuple(info.outcomes), probabilities)
                              for info in self.exe.actions)
@@ -277,11 +300,13 @@ def _event_text(names, actions, event) -> str:
 
 
 def make_engine(name: str, tree: Node, task: GroundTask, regime: Regime,
-                probabilities: Probabilities = Probabilities(), source: str | None = None):
-    """The simulation engine called `name` in `registry.ENGINES` ("ours" or "btcpp")."""
+                probabilities: Probabilities = Probabilities(), source: str | None = None,
+                deadline: float | None = None):
+    """The simulation engine called `name` in `registry.ENGINES` ("ours" or "btcpp").
+    LimitReached at `deadline` (time.monotonic()) while compiling the tree."""
     engine = registry.load(registry.ENGINES, name, "engine")
-    ours = OurEngine(tree, task, regime, probabilities, source)  # the same input checks and
-    return ours if engine is OurEngine else engine(tree, task, regime, probabilities)  # errors
+    ours = OurEngine(tree, task, regime, probabilities, source, deadline)  # the same input
+    return ours if engine is OurEngine else engine(tree, task, regime, probabilities)  # checks
 
 
 @dataclass(frozen=True)
