@@ -7,6 +7,7 @@ import sys
 
 from btsynth.common import Start
 from btsynth.errors import EXIT_NEGATIVE, EXIT_OK, InputError
+from btsynth.limits import COMPARE_RUNS, COMPARE_SEED
 from btsynth.task.regime import STARTS
 from btsynth_cli.arguments import GLOSSARY, add_task_argument, text_stream, with_task
 from btsynth_cli.commands import SUMMARY
@@ -43,8 +44,10 @@ def register(sub) -> None:
                         "the text report to standard error (default: none)")
     p.add_argument("--plot", metavar="FILE.png",
                    help="also write a bar chart (PNG) (default: none)")
-    p.add_argument("--runs", type=int, default=200, help="Monte-Carlo runs (default 200)")
-    p.add_argument("--seed", type=int, default=1, help="Monte-Carlo seed (default 1)")
+    p.add_argument("--runs", type=int, default=COMPARE_RUNS,
+                   help=f"Monte-Carlo runs (default {COMPARE_RUNS})")
+    p.add_argument("--seed", type=int, default=COMPARE_SEED,
+                   help=f"Monte-Carlo seed (default {COMPARE_SEED})")
     p.add_argument("--from", dest="start", choices=STARTS, default=Start.ALL.value,
                    help="start states of the region of attraction (default all: every "
                         "reachable world state); verdicts, worst-case ticks and Monte-Carlo "

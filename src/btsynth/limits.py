@@ -16,6 +16,10 @@ MAX_COVERED_STATES = 100_000  # reachable world states the planner method covers
 MAX_INSTANCES = 100_000  # ground instances of one lifted skill or disturbance
 MAX_START_STATES = 1_000_000  # reachable world states `simulate --from all` draws starts from
 
+# Default amounts of work (not limits): the command line states them in --help from here.
+COMPARE_RUNS = 200  # seeded Monte-Carlo runs per tree and regime of `compare`
+COMPARE_SEED = 1  # the seed of those runs
+
 # Reading limits: an input beyond them is refused as bad input (file:line, exit 2) when it is
 # read, before the stages after it spend minutes and gigabytes on it.
 MAX_INPUT_BYTES = 16 * 1024 * 1024  # bytes of one input file (spec, PDDL, tree, manifest)

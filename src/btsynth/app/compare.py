@@ -24,6 +24,7 @@ from typing import TypeVar
 from btsynth.bt.nodes import BUILTINS, Category, Node, depth, size
 from btsynth.common import LIMIT_REACHED, Disturbances, Failures, Start
 from btsynth.errors import BtsynthError, InputError, LimitReached, NoTreeError, ToolError
+from btsynth.limits import COMPARE_RUNS, COMPARE_SEED
 from btsynth.progress import Progress, Step, silent
 from btsynth.sim.montecarlo import OurEngine, simulate
 from btsynth.synth.generate import generate
@@ -146,8 +147,8 @@ class CompareOptions:
     of attraction starts (default all: every reachable world state, so that it says more
     than 0/1 or 1/1)."""
 
-    runs: int = 200
-    seed: int = 1
+    runs: int = COMPARE_RUNS
+    seed: int = COMPARE_SEED
     region_start: str = Start.ALL
 
     def __post_init__(self) -> None:
