@@ -204,3 +204,43 @@ def test_a_wide_node_compiles_to_functions_of_bounded_size():
     assert status is Status.FAILURE
     longest = max(len(source.splitlines()) for source in program.source.split("\ndef "))
     assert longest < 20 * codegen.BLOCK_CHILDREN, longest
+
+
+def wide_parallel(children: int, **thresholds: str) -> Node:
+    return control("Parallel", *(control("Sequence", Node("C", Category.CONDITION),
+                                         Node("A", Category.ACTION))
+                                 for _ in range(children)), **thresholds)
+
+
+@pytest.mark.parametrize("thresholds", [{}, {"success_count": "-3", "failure_count": "4"},
+                                        {"success_count": "0", "failure_count": "0"}])
+def test_a_wide_parallel_ticked_through_blocks_matches_behaviortree_cpp(thresholds):
+    """600 children: three blocks at the shipped BLOCK_CHILDREN, the finished children's
+    bits carried from block to block; the same runs as BehaviorTree.CPP's."""
+    tree = name_leaves(wide_parallel(600, **thresholds))
+    assert 600 > 2 * codegen.BLOCK_CHILDREN
+    leaves = compile_scripted(tree).leaves
+    theirs = reference_run(tree, Scripts(random.Random(5), leaves), TICKS)
+    ours, _ = our_run(tree, Scripts(random.Random(5), leaves), TICKS)
+    assert ours == theirs
+
+
+def test_a_wide_parallel_compiles_to_source_linear_in_its_children():
+    """No function beyond a block of children, and no bit set written out per child (a
+    literal per child grew the source with the square of the children)."""
+    lengths = []
+    for children in (1000, 2000):
+        program = compile_program(name_leaves(wide_parallel(children)), _ScriptedBinding())
+        functions = program.source.split("\ndef ")
+        assert max(len(f.splitlines()) for f in functions) < 20 * codegen.BLOCK_CHILDREN
+        lengths.append(len(program.source))
+    assert lengths[1] < 2.1 * lengths[0], lengths
+
+
+@pytest.mark.slow
+def test_a_parallel_of_20000_children_compiles_and_ticks():
+    """Its bit sets have more than 4,300 decimal digits (Python refuses to write such an
+    int in decimal: it was a ValueError)."""
+    exe = compile_scripted(name_leaves(wide_parallel(20_000, failure_count="1")))
+    status, _ = exe.tick(exe.initial_memory, lambda i: Status.FAILURE)
+    assert status is Status.FAILURE

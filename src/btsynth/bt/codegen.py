@@ -186,26 +186,32 @@ class Generator:
         return function, f"{name}({params})"
 
     def define_children(self, prefix: str, prelude: list[str], groups: list[list[str]],
-                        epilogue: list[str]) -> tuple[Callable, str]:
+                        epilogue: list[str], carry: list[str] | None = None
+                        ) -> tuple[Callable, str]:
         """Define a node's tick `def NAME(m, c):` from `prelude`, one group of statements
-        per child (each returns a status or falls through to the next) and `epilogue`.
+        per child (each returns a status or falls through to the next), `carry` and
+        `epilogue`.
 
         Python compiles one huge function in time and memory that grow faster than its
         size (a ReactiveFallback of 20,000 children: seconds and 500 MB, in one call no
         deadline can interrupt). So with `blocks`, the groups of a node with more than
         BLOCK_CHILDREN children go into block functions of BLOCK_CHILDREN groups, each
-        starting with `prelude` (which only reads memory) and returning None to go on,
-        and blocks of blocks above them; each block is one more stack frame."""
+        starting with `prelude` (which reads memory into locals), ending with `carry`
+        (which writes the locals the groups changed back to memory, for the next block's
+        `prelude` to read) and returning None to go on, and blocks of blocks above them;
+        each block is one more stack frame. `epilogue` reads no local of `prelude`."""
+        carry = carry or []
         while self.blocks and len(groups) > BLOCK_CHILDREN:
             calls = []
             for start in range(0, len(groups), BLOCK_CHILDREN):
                 block = [line for group in groups[start:start + BLOCK_CHILDREN]
                          for line in group]
-                _, call = self.define(prefix + "_block", prelude + block + ["return None"])
+                _, call = self.define(prefix + "_block",
+                                      prelude + block + carry + ["return None"])
                 calls.append([f"s = {call}", "if s is not None:", "    return s"])
-            groups, prelude = calls, []
+            groups, prelude, carry = calls, [], []
         return self.define(prefix, prelude + [line for group in groups for line in group]
-                           + epilogue)
+                           + carry + epilogue)
 
     def deferred(self, prefix: str, make_body: Callable[[], list[str]]
                  ) -> tuple[Callable, str, Callable[[], Callable]]:

@@ -414,6 +414,21 @@ def _threshold(node: Node, key: str, n: int) -> int:
     return threshold
 
 
+LITERAL_BITS = 64  # a wider bit set in generated code is a name or an expression
+
+
+def _mask(bits: int, gen: Generator) -> str:
+    """Source of a bit set: a literal when it is short, else a name bound to it (a literal
+    in every child's statements would make the source, and compiling it, grow with the
+    square of the children; a decimal literal is refused beyond 4,300 digits)."""
+    return hex(bits) if bits.bit_length() <= LITERAL_BITS else gen.name(bits, "_bits")
+
+
+def _bit(k: int) -> str:
+    """Source of the bit set of child `k` alone: computed when it is wide, not stored."""
+    return hex(1 << k) if k < LITERAL_BITS else f"(1 << {k})"
+
+
 def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
     """The slot holds 1 | succeeded << 1 | failed << (n + 1), bit sets of the children
     that finished (they are not ticked again until the node completes). The thresholds
@@ -426,7 +441,7 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
     degenerate = need_success == 0 or need_failure == 0  # completes after the first child
     unfinished_of = _halt_unfinished(kids, gen)
     unfinished = gen.name(unfinished_of, "_punf")
-    halt_unfinished = f"{unfinished}(m, c, {full} & ~(succeeded | failed))"
+    halt_unfinished = f"{unfinished}(m, c, {_mask(full, gen)} & ~(succeeded | failed))"
     succeed = [f"if ns >= {need_success}:",
                f"    {gen.clear(slot)}",
                f"    {halt_unfinished}",
@@ -435,25 +450,31 @@ def _parallel(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator)
             f"    {gen.clear(slot)}",
             f"    {halt_unfinished}",
             f"    return {FAILURE}"]
-    body = [f"v = {gen.get(slot)}", f"succeeded = (v >> 1) & {full}", f"failed = v >> {n + 1}",
-            "ns = succeeded.bit_count()", "nf = failed.bit_count()"]
+    prelude = [f"v = {gen.get(slot)}", f"succeeded = (v >> 1) & {_mask(full, gen)}",
+               f"failed = v >> {n + 1}", "ns = succeeded.bit_count()",
+               "nf = failed.bit_count()"]
+    groups = []
     for k, kid in enumerate(kids):
-        bit = 1 << k
-        body += [f"if not (succeeded | failed) & {bit}:"] + gen.tick_lines(kid, "    ")
-        body += [f"    if s == {SUCCESS}:",
-                 f"        succeeded |= {bit}",
-                 "        ns += 1"]
+        bit = _bit(k)
+        group = [f"if not (succeeded | failed) & {bit}:"] + gen.tick_lines(kid, "    ")
+        group += [f"    if s == {SUCCESS}:",
+                  f"        succeeded |= {bit}",
+                  "        ns += 1"]
         if not degenerate:  # only a success can meet the success threshold, and only a
-            body += ["        " + line for line in succeed]  # failure the failure one
-        body += [f"    elif s == {FAILURE}:",
-                 f"        failed |= {bit}",
-                 "        nf += 1"]
+            group += ["        " + line for line in succeed]  # failure the failure one
+        group += [f"    elif s == {FAILURE}:",
+                  f"        failed |= {bit}",
+                  "        nf += 1"]
         if degenerate:  # a threshold of 0 is met after any child, RUNNING or not
-            body += ["    " + line for line in succeed + fail]
+            group += ["    " + line for line in succeed + fail]
         else:
-            body += ["        " + line for line in fail]
-    body += [f"m[{slot}] = 1 | (succeeded << 1) | (failed << {n + 1})", f"return {RUNNING}"]
-    tick, expr = gen.define("_par", body)
+            group += ["        " + line for line in fail]
+        groups.append(group)
+    # the finished children are kept in the slot (`carry`): a block of children leaves
+    # them there for the next one
+    tick, expr = gen.define_children(
+        "_par", prelude, groups, [f"return {RUNNING}"],
+        carry=[f"m[{slot}] = 1 | (succeeded << 1) | (failed << {n + 1})"])
     dense = gen.dense
 
     def halt(m, c) -> None:
