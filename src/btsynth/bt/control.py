@@ -637,6 +637,8 @@ DEFERRED_DEPTH = 100  # deeper trees compile no subtree on first tick: that cost
 
 
 LAZY_NODES = 64  # a subtree this large, with an action in it, is compiled when first ticked
+LAZY_TREE_NODES = 5_000  # ... in a tree this large; smaller ones are compiled whole, as a
+# deferred subtree costs a call on every tick (about 10 % of a 2,000-node tree's ticks)
 
 
 @dataclass(frozen=True)
@@ -728,7 +730,7 @@ def _register_leaves(tree: Node, binding: LeafBinding) -> list:
 
 
 def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
-                    deadline: float | None = None, lazy_nodes: int = LAZY_NODES) -> Program:
+                    deadline: float | None = None, lazy_nodes: int | None = None) -> Program:
     """Compile `tree`'s control structure, with leaves from `binding`. `dense` chooses the
     memory layout (default: dense for small trees, see `codegen`); both behave the same.
 
@@ -736,10 +738,13 @@ def compile_program(tree: Node, binding: LeafBinding, dense: bool | None = None,
     refused before anything runs), in time proportional to the tree. A subtree of at least
     `lazy_nodes` nodes with an action in it is compiled when it is first ticked (or
     halted): a search that ticks a small part of a large tree compiles only that part.
+    `lazy_nodes` None: LAZY_NODES in trees of LAZY_TREE_NODES nodes or more, else never.
     LimitReached at `deadline` (time.monotonic()): a large tree takes seconds to compile."""
     with collector_paused():  # closures and source lines by the hundred thousand
         sizes = _sizes(tree)
         total = sizes[id(tree)]
+        if lazy_nodes is None:
+            lazy_nodes = LAZY_NODES if total.nodes >= LAZY_TREE_NODES else total.nodes + 1
         if total.depth > MAX_DEPTH:
             raise InputError(f"the tree is nested deeper than {MAX_DEPTH} levels")
         registered = _register_leaves(tree, binding)

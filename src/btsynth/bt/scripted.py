@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
-from btsynth.bt.control import LAZY_NODES, RUNNING, Compiled, compile_program, leaf_halt
+from btsynth.bt.control import RUNNING, Compiled, compile_program, leaf_halt
 from btsynth.bt.nodes import Node, Status
 from btsynth.common import Event
 
@@ -111,7 +111,7 @@ def _no_script(index: int) -> int:
 
 
 def compile_scripted(tree: Node, dense: bool | None = None,
-                     lazy_nodes: int = LAZY_NODES) -> ScriptedExecutable:
+                     lazy_nodes: int | None = None) -> ScriptedExecutable:
     """`dense` chooses the memory layout (default: by tree size; see `codegen`);
     subtrees of `lazy_nodes` nodes or more are compiled when first ticked."""
     binding = _ScriptedBinding()

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from btsynth.bt.codegen import Generator, Memory, MemoryLayout
 from btsynth.bt.control import (
     FAILURE,
-    LAZY_NODES,
     NEVER_TEST,
     RUNNING,
     SUCCESS,
@@ -298,7 +297,7 @@ def _no_choice(index: int, n: int) -> int:
 
 def compile_tree(tree: Node, task: GroundTask, failures: str = Failures.DECLARED,
                  source: str | None = None, *, dense: bool | None = None,
-                 deadline: float | None = None, lazy_nodes: int = LAZY_NODES) -> Executable:
+                 deadline: float | None = None, lazy_nodes: int | None = None) -> Executable:
     """Compile `tree` for ticking in `task`'s world (docs/design.md §5).
 
     InputError if a leaf is not a predicate/skill node of the spec, its ports are wrong,
