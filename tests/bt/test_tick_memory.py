@@ -78,6 +78,21 @@ def test_sparse_memory_keeps_only_nonzero_slots_sorted():
     assert seen_nonempty
 
 
+def _world_run(exe, task, seed: int) -> list:
+    """15 ticks in `task`'s world, outcomes drawn from `seed`, restarting after each end:
+    per tick the status, world, running actions and leaf log."""
+    draw = random.Random(seed)
+    world, memory, trace = task.initial, exe.initial_memory, []
+    for _ in range(15):
+        log: list = []
+        status, world, memory = exe.tick(world, memory,
+                                         lambda i, n: draw.randrange(n), log)
+        trace.append((status, world, exe.running_actions(memory), tuple(log)))
+        if status is not Status.RUNNING:
+            world = task.initial
+    return trace
+
+
 def test_world_layouts_agree():
     for seed in range(40):
         rng = random.Random(seed)
@@ -86,16 +101,7 @@ def test_world_layouts_agree():
         runs = []
         for dense in (True, False):
             exe = compile_tree(tree, task, "any", dense=dense)
-            draw = random.Random(seed)
-            world, memory, trace = task.initial, exe.initial_memory, []
-            for _ in range(15):
-                log: list = []
-                status, world, memory = exe.tick(world, memory,
-                                                 lambda i, n, draw=draw: draw.randrange(n), log)
-                trace.append((status, world, exe.running_actions(memory), tuple(log)))
-                if status is not Status.RUNNING:
-                    world = task.initial
-            runs.append(trace)
+            runs.append(_world_run(exe, task, seed))
         assert runs[0] == runs[1], f"seed {seed}"
 
 
@@ -150,16 +156,7 @@ def test_world_trees_compiled_when_first_ticked_run_as_compiled_at_once():
         runs = []
         for lazy_nodes in (2, NEVER_LAZY):
             exe = compile_tree(tree, task, "any", lazy_nodes=lazy_nodes)
-            draw = random.Random(seed)
-            world, memory, trace = task.initial, exe.initial_memory, []
-            for _ in range(15):
-                log: list = []
-                status, world, memory = exe.tick(world, memory,
-                                                 lambda i, n, draw=draw: draw.randrange(n), log)
-                trace.append((status, world, exe.running_actions(memory), tuple(log)))
-                if status is not Status.RUNNING:
-                    world = task.initial
-            runs.append((trace, exe.actions, exe.slots))
+            runs.append((_world_run(exe, task, seed), exe.actions, exe.slots))
         assert runs[0] == runs[1], f"seed {seed}"
 
 
