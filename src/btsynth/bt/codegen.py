@@ -168,22 +168,34 @@ class Generator:
         lines = [f"def {name}({params}):"] + ["    " + line for line in body or ["pass"]]
         source = "\n".join(lines) + "\n"
         self.sources.append(source)
-        namespace = self.namespace
-
-        def compile_on_first_call(*args):
-            function: Any = namespace[name]
-            if function is compile_on_first_call:
-                self.check_deadline()
-                exec(compile(source, f"<tree {name}>", "exec"), namespace)
-                function = namespace[name]
-            return function(*args)
-
-        namespace[name] = compile_on_first_call
         if eager or not self.lazy:
-            exec(compile(source, f"<tree {name}>", "exec"), namespace)
-        function: Callable = namespace[name]  # type: ignore[assignment]  # exec defined it
+            exec(compile(source, f"<tree {name}>", "exec"), self.namespace)
+        else:
+            self._stand_in(name, lambda: source)
+        function: Callable = self.namespace[name]  # type: ignore[assignment]
         self.names[id(function)] = (name, function)
         return function, f"{name}({params})"
+
+    def _stand_in(self, name: str, make_source: Callable[[], str]
+                  ) -> tuple[Callable, Callable[[], Callable]]:
+        """Bind NAME to a stand-in that, on its first call, compiles `make_source()` (on the
+        deadline), which rebinds NAME, and calls the compiled function. Returns the stand-in
+        and `force()`, which compiles without calling and returns the compiled function."""
+        namespace = self.namespace
+
+        def force() -> Callable:
+            function: Any = namespace[name]
+            if function is stand_in:
+                self.check_deadline()
+                exec(compile(make_source(), f"<tree {name}>", "exec"), namespace)
+                function = namespace[name]
+            return function
+
+        def stand_in(*args):
+            return force()(*args)
+
+        namespace[name] = stand_in
+        return stand_in, force
 
     def define_children(self, prefix: str, prelude: list[str], groups: list[list[str]],
                         epilogue: list[str], carry: list[str] | None = None
@@ -221,25 +233,16 @@ class Generator:
         the stand-in function, the expression that calls it, and `force()`, which makes
         and compiles the body without calling it (and returns the compiled function)."""
         name = f"{prefix}{len(self.namespace)}"
-        namespace = self.namespace
 
-        def force() -> Callable:
-            function: Any = namespace[name]
-            if function is make_on_first_call:
-                self.check_deadline()
-                lines = [f"def {name}(m, c):"] + ["    " + line for line in make_body()]
-                source = "\n".join(lines) + "\n"
-                self.sources.append(source)
-                exec(compile(source, f"<tree {name}>", "exec"), namespace)
-                function = namespace[name]
-            return function
+        def make_source() -> str:
+            lines = [f"def {name}(m, c):"] + ["    " + line for line in make_body()]
+            source = "\n".join(lines) + "\n"
+            self.sources.append(source)
+            return source
 
-        def make_on_first_call(m, c):
-            return force()(m, c)
-
-        namespace[name] = make_on_first_call
-        self.names[id(make_on_first_call)] = (name, make_on_first_call)
-        return make_on_first_call, f"{name}(m, c)", force
+        stand_in, force = self._stand_in(name, make_source)
+        self.names[id(stand_in)] = (name, stand_in)
+        return stand_in, f"{name}(m, c)", force
 
     def entry(self, root, statuses: tuple | None = None) -> Callable:
         """`entry(memory, c) -> (status, memory')`: thaw, tick the compiled `root`, freeze;

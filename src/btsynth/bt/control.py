@@ -520,11 +520,11 @@ _LOOP_PORTS = {"RetryUntilSuccessful": "num_attempts", "Repeat": "num_cycles"}
 
 
 def _retry(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
-    return _loop_decorator(node, kids[0], slot, SUCCESS, "num_attempts", gen)
+    return _loop_decorator(node, kids[0], slot, SUCCESS, _LOOP_PORTS[node.kind], gen)
 
 
 def _repeat(node: Node, kids: tuple[Compiled, ...], slot: int, gen: Generator) -> Compiled:
-    return _loop_decorator(node, kids[0], slot, FAILURE, "num_cycles", gen)
+    return _loop_decorator(node, kids[0], slot, FAILURE, _LOOP_PORTS[node.kind], gen)
 
 
 def _keep_running_until_failure(node: Node, kids: tuple[Compiled, ...], slot: int,
