@@ -131,14 +131,14 @@ class WorldAnalysis:
         """`relaxed_plan_cost(state, pos)` as a function of `pos`, fast: each atom's relaxed
         plan as a bitmask of skills, and, when every skill cost is a whole number (sums of
         them are exact in floating point), the union's cost counted per cost value."""
+        by_cost = self._skills_by_cost()
+        if by_cost is None:
+            return partial(self.relaxed_plan_cost, state)
         if state not in self._plan_masks:
             self._plan_masks[state] = tuple(
                 None if support is None else sum(1 << k for k in support)
                 for support in self.supports_from(state))
         masks = self._plan_masks[state]
-        by_cost = self._skills_by_cost()
-        if by_cost is None:
-            return partial(self.relaxed_plan_cost, state)
 
         known: dict[int, float] = {}  # many conditions of one search share their atoms
 
