@@ -132,20 +132,28 @@ def test_deepest_trees_tick_and_halt(kind, ports):
 NEVER_LAZY = 10**9  # no subtree is that large: everything compiled at once
 
 
-@pytest.mark.parametrize("block", range(2))
-def test_subtrees_compiled_when_first_ticked_match_behaviortree_cpp(block):
-    """Every subtree with an action (from two nodes up) compiled on its first tick or halt:
-    the same runs as BehaviorTree.CPP's, in both layouts."""
-    for seed in range(block * 60, (block + 1) * 60):
-        rng = random.Random(5000 + seed)
+def _assert_random_runs_match_behaviortree_cpp(seeds: range, base: int,
+                                               layouts: tuple[tuple[bool, int], ...]) -> None:
+    """For each seed, a random tree of 3-42 nodes under a random script: our runs, in each
+    (dense, lazy_nodes) of `layouts`, tick by tick the same as BehaviorTree.CPP's."""
+    for seed in seeds:
+        rng = random.Random(base + seed)
         tree = random_tree(rng, 3 + seed % 40)
         leaves = compile_scripted(tree).leaves
         script_seed = rng.random()
         theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
-        for dense in (True, False):
+        for dense, lazy_nodes in layouts:
             ours, _ = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS, dense,
-                              lazy_nodes=2)
-            assert ours == theirs, f"seed {seed}, dense {dense}"
+                              lazy_nodes=lazy_nodes)
+            assert ours == theirs, f"seed {seed}, dense {dense}, lazy from {lazy_nodes}"
+
+
+@pytest.mark.parametrize("block", range(2))
+def test_subtrees_compiled_when_first_ticked_match_behaviortree_cpp(block):
+    """Every subtree with an action (from two nodes up) compiled on its first tick or halt:
+    the same runs as BehaviorTree.CPP's, in both layouts."""
+    _assert_random_runs_match_behaviortree_cpp(range(block * 60, (block + 1) * 60), 5000,
+                                               ((True, 2), (False, 2)))
 
 
 def test_world_trees_compiled_when_first_ticked_run_as_compiled_at_once():
@@ -179,16 +187,8 @@ def test_children_ticked_through_block_functions_match_behaviortree_cpp(block, m
     blocks of blocks): the same runs as BehaviorTree.CPP's."""
     monkeypatch.setattr(codegen, "BLOCK_CHILDREN", 2)
     monkeypatch.setattr(control_module, "BLOCK_CHILDREN", 2)
-    for seed in range(block * 40, (block + 1) * 40):
-        rng = random.Random(9000 + seed)
-        tree = random_tree(rng, 3 + seed % 40)
-        leaves = compile_scripted(tree).leaves
-        script_seed = rng.random()
-        theirs = reference_run(tree, Scripts(random.Random(script_seed), leaves), TICKS)
-        for dense, lazy_nodes in ((True, NEVER_LAZY), (False, 2)):
-            ours, _ = our_run(tree, Scripts(random.Random(script_seed), leaves), TICKS, dense,
-                              lazy_nodes=lazy_nodes)
-            assert ours == theirs, f"seed {seed}, dense {dense}"
+    _assert_random_runs_match_behaviortree_cpp(range(block * 40, (block + 1) * 40), 9000,
+                                               ((True, NEVER_LAZY), (False, 2)))
 
 
 def test_a_wide_node_compiles_to_functions_of_bounded_size():
