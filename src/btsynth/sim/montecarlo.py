@@ -198,15 +198,14 @@ def run_once(engine: Engine, task: GroundTask, regime: Regime, rng: random.Rando
 
 def _start_states(task: GroundTask, regime: Regime, max_states: int,
                   deadline: float | None) -> tuple[int, ...]:
-    try:
-        return state_space(task, regime.failures, regime.with_disturbances, None,
-                           max_states, deadline).states
-    except LimitReached as error:
-        if error.limit == "timeout":
-            raise
-        raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
-                           f"to draw start states from (raise `max_states`, or start `from` "
-                           f"init)", "max_states") from None
+    return state_space(task, regime.failures, regime.with_disturbances, None, max_states,
+                       deadline, _too_many_starts).states
+
+
+def _too_many_starts(max_states: int) -> LimitReached:
+    return LimitReached(f"limit reached: more than {max_states:,} reachable world states to "
+                        f"draw start states from (raise `max_states`, or start `from` init)",
+                        "max_states")
 
 
 def simulate(engine: Engine, task: GroundTask, regime: Regime = Regime(), runs: int = 100,

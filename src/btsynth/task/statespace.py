@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import heapq
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from btsynth.common import Failures
@@ -104,13 +104,16 @@ class StateSpace:
 
 def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: bool = False,
                 seeds: Iterable[int] | None = None, max_states: int | None = None,
-                deadline: float | None = None) -> StateSpace:
+                deadline: float | None = None,
+                too_many: Callable[[int], LimitReached] | None = None) -> StateSpace:
     """States reachable from `seeds` (default: the initial state) and which are recoverable.
 
     States get dense ids in discovery order; skill predecessors are kept per id, and the
     recoverable states are those marked by a backward search from the goal states.
     LimitReached when more than `max_states` states are found, or at `deadline`
-    (time.monotonic()), before the enumeration can exhaust memory."""
+    (time.monotonic()), before the enumeration can exhaust memory; `too_many(max_states)`
+    is the error for the first, in the words of the caller's limit (default: the
+    verifier's `max_configurations`)."""
     by_skill = Successors(skill_moves(task))
     by_other = Successors(other_moves(task, failures, disturbances))
     index: dict[int, int] = {}
@@ -124,7 +127,7 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
     i = 0
     while i < len(states):
         if not i & 0xFFF:
-            _check_bounds(len(states), max_states, deadline)
+            _check_bounds(len(states), max_states, deadline, too_many)
         state = states[i]
         for nxt in by_skill(state):
             j = index.get(nxt)
@@ -139,7 +142,7 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
                 states.append(nxt)
                 preds.append([])
         i += 1
-    _check_bounds(len(states), max_states, deadline)
+    _check_bounds(len(states), max_states, deadline, too_many)
     good = bytearray(len(states))
     stack = [j for j, state in enumerate(states) if task.goal_holds(state)]
     for j in stack:
@@ -154,11 +157,16 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
     return StateSpace(tuple(states), recoverable_states)
 
 
-def _check_bounds(found: int, max_states: int | None, deadline: float | None) -> None:
+def _too_many_to_verify(max_states: int) -> LimitReached:
+    return LimitReached(f"limit reached: more than {max_states:,} reachable world states "
+                        "(raise `max_configurations`, or start `from` init)",
+                        "max_configurations")
+
+
+def _check_bounds(found: int, max_states: int | None, deadline: float | None,
+                  too_many: Callable[[int], LimitReached] | None = None) -> None:
     if max_states is not None and found > max_states:
-        raise LimitReached(f"limit reached: more than {max_states:,} reachable world states "
-                           "(raise `max_configurations`, or start `from` init)",
-                           "max_configurations")
+        raise (too_many or _too_many_to_verify)(max_states)
     if deadline is not None and time.monotonic() > deadline:
         raise LimitReached(f"limit reached: `timeout` ran out after enumerating {found:,} "
                            "world states", "timeout")

@@ -96,15 +96,14 @@ def covered_states(task: GroundTask, deadline: Deadline = Deadline(None)) -> tup
     """World states reachable with skills, declared failures and disturbances, sorted.
     The enumeration stops as soon as it finds more than MAX_COVERED_STATES of them (not
     after enumerating them all), and at the deadline (LimitReached either way)."""
-    try:
-        return state_space(task, Failures.DECLARED, True, None, MAX_COVERED_STATES,
-                           deadline.end).states
-    except LimitReached as error:
-        if error.limit == "timeout":
-            raise
-        raise LimitReached(f"limit reached: more than {MAX_COVERED_STATES:,} reachable world "
-                           f"states; covering every one with a plan is not attempted (leave "
-                           f"out `complete`, or use `method` backchain)") from None
+    return state_space(task, Failures.DECLARED, True, None, MAX_COVERED_STATES, deadline.end,
+                       _too_many_to_cover).states
+
+
+def _too_many_to_cover(max_states: int) -> LimitReached:
+    return LimitReached(f"limit reached: more than {max_states:,} reachable world states; "
+                        f"covering every one with a plan is not attempted (leave out "
+                        f"`complete`, or use `method` backchain)")
 
 
 def neighbourhood(task: GroundTask, steps) -> tuple[int, ...]:
