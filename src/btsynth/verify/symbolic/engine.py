@@ -39,6 +39,7 @@ from btsynth.verify.symbolic.model import (
     Group,
     Model,
     check_deadline,
+    closure,
     memory_bits,
     memory_table,
     move_image,
@@ -109,20 +110,10 @@ class _Verification:
     def _closure(self, seeds: Function, groups: tuple[Group, ...], backward: bool,
                  doing: str, within: Function | None = None) -> Function:
         """Everything `groups` lead to from `seeds` (forward), or that leads to them
-        (backward), within `within`: breadth first, each layer from the states the layer
-        before found (no layers are kept: none are asked for)."""
-        w = self.worlds
-        step = move_preimage if backward else move_image
-        found = frontier = seeds
-        while frontier != w.false:
-            new = w.false
-            for g in groups:
-                self._check(doing)
-                moved = step(w, frontier, (g,))
-                new |= moved if within is None else moved & within
-            frontier = new & ~found
-            found |= frontier
-        return found
+        (backward), within `within` (`model.closure`: no layers are kept, none are
+        asked for)."""
+        return closure(self.worlds, seeds, groups, backward, within,
+                       lambda: self._check(doing))
 
     def starts(self) -> Function:
         w, task = self.worlds, self.task

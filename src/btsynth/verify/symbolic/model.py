@@ -16,6 +16,7 @@ reactive nodes: which action runs, and its progress).
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from btsynth.bt.control import RUNNING
@@ -183,6 +184,49 @@ def move_preimage(worlds: WorldVars, states: Function, groups: tuple[Group, ...]
             if g.set | g.clear else states
         out |= g.guard & after
     return out
+
+
+def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backward: bool,
+            within: Function | None = None,
+            check: Callable[[], None] = lambda: None) -> Function:
+    """Everything the moves of `groups` (guards over x only) lead to from `seeds`
+    (forward), or that leads to them (backward), within `within`; `check` is called
+    before each image (a deadline).
+
+    Chaining by levels, a set-level form of saturation: the groups are taken in stages,
+    by the topmost BDD level they read or write, deepest first, and each stage closes the
+    running set under every group met so far (each group applied to the whole set in
+    turn, until a round over them adds nothing). Breadth-first layers of states within k
+    moves of the seeds carry a count of the moves spent and grow wide; closing under the
+    moves of the lower variables first keeps every intermediate set closed below, which
+    is what keeps it small (on the household domain thousands of nodes instead of
+    hundreds of thousands). No layers are kept: nobody asks for them here.
+    """
+    step = move_preimage if backward else move_image
+    stages: dict[int, list[Group]] = {}
+    for g in groups:
+        stages.setdefault(_top_level(worlds, g), []).append(g)
+    found = seeds
+    active: list[Group] = []  # the groups of this stage and of every deeper one
+    for level in sorted(stages, reverse=True):
+        active = stages[level] + active
+        while True:
+            before = found
+            for g in active:
+                check()
+                moved = step(worlds, found, (g,))
+                found |= moved if within is None else moved & within
+            if found == before:
+                break
+    return found
+
+
+def _top_level(worlds: WorldVars, group: Group) -> int:
+    """The topmost BDD level the moves of `group` read or write (below every variable
+    when they read and write nothing)."""
+    bdd = worlds.bdd
+    names = bdd.support(group.guard) | set(worlds.names(group.set | group.clear))
+    return min((bdd.level_of_var(name) for name in names), default=len(bdd.vars))
 
 
 def world_moves(worlds: WorldVars, moves) -> tuple[Group, ...]:
