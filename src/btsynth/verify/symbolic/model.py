@@ -195,38 +195,53 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
 
     Chaining by levels, a set-level form of saturation: the groups are taken in stages,
     by the topmost BDD level they read or write, deepest first, and each stage closes the
-    running set under every group met so far (each group applied to the whole set in
-    turn, until a round over them adds nothing). Breadth-first layers of states within k
-    moves of the seeds carry a count of the moves spent and grow wide; closing under the
-    moves of the lower variables first keeps every intermediate set closed below, which
-    is what keeps it small (on the household domain thousands of nodes instead of
-    hundreds of thousands). No layers are kept: nobody asks for them here.
+    running set under every group met so far, applying each group to the whole set in
+    turn while one may still add states (after a group added some, only the groups that
+    do not commute with it). The breadth-first layers of the states within k moves of the
+    seeds carry a count of the moves spent and grow wide; closing under the moves of the
+    lower variables first keeps every intermediate set closed below, which keeps it small
+    (on the household domain a few thousand nodes, where breadth first needs hundreds of
+    thousands after six layers). No layers are kept: nobody asks for them here.
     """
     step = move_preimage if backward else move_image
-    stages: dict[int, list[Group]] = {}
-    for g in groups:
-        stages.setdefault(_top_level(worlds, g), []).append(g)
+    writes = [g.set | g.clear for g in groups]
+    touches = [worlds.mask(worlds.bdd.support(g.guard)) | writes[k]
+               for k, g in enumerate(groups)]
+    stages: dict[int, list[int]] = {}
+    for k, t in enumerate(touches):
+        stages.setdefault(_top_level(worlds, t), []).append(k)
+    everything = set(range(len(groups)))
     found = seeds
-    active: list[Group] = []  # the groups of this stage and of every deeper one
+    active: list[int] = []  # the groups of this stage and of every deeper one
+    dirty: set[int] = set()  # the active groups the running set may not be closed under
     for level in sorted(stages, reverse=True):
         active = stages[level] + active
-        while True:
-            before = found
-            for g in active:
+        dirty.update(stages[level])
+        while dirty:
+            for k in active:
+                if k not in dirty:
+                    continue
+                dirty.discard(k)
                 check()
-                moved = step(worlds, found, (g,))
-                found |= moved if within is None else moved & within
-            if found == before:
-                break
+                moved = step(worlds, found, (groups[k],))
+                grown = found | (moved if within is None else moved & within)
+                if grown != found:
+                    found = grown
+                    # a group that neither reads nor writes what k writes, and writes
+                    # nothing k reads, commutes with k: the set stays closed under it
+                    # (not so when the images are cut to `within`)
+                    dirty |= everything if within is not None else \
+                        {j for j in everything if writes[k] & touches[j] or
+                         touches[k] & writes[j]} | {k}
+            dirty &= set(active)
     return found
 
 
-def _top_level(worlds: WorldVars, group: Group) -> int:
-    """The topmost BDD level the moves of `group` read or write (below every variable
-    when they read and write nothing)."""
+def _top_level(worlds: WorldVars, touched: int) -> int:
+    """The topmost BDD level of the world bits `touched` (below every variable when it
+    is empty)."""
     bdd = worlds.bdd
-    names = bdd.support(group.guard) | set(worlds.names(group.set | group.clear))
-    return min((bdd.level_of_var(name) for name in names), default=len(bdd.vars))
+    return min((bdd.level_of_var(worlds.x[i]) for i in bits(touched)), default=len(bdd.vars))
 
 
 def world_moves(worlds: WorldVars, moves) -> tuple[Group, ...]:

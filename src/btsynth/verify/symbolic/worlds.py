@@ -30,6 +30,7 @@ class WorldVars:
         self.bdd.declare(*(self.x[i] for i in (range(n_atoms) if order is None else order)))
         self.true, self.false = self.bdd.true, self.bdd.false
         self._cubes: dict[tuple[int, int], Function] = {}
+        self._index = {name: 1 << i for i, name in enumerate(self.x)}
         self.add_memory(0)
 
     def add_memory(self, memory_bits: int) -> None:
@@ -78,6 +79,11 @@ class WorldVars:
         assignment = {self.x[i]: True for i in bits(pos)}
         assignment.update({self.x[i]: False for i in bits(neg)})
         return assignment
+
+    def mask(self, names) -> int:
+        """The world bits of the variables `names` (memory bits are left out)."""
+        index = self._index
+        return sum(index[name] for name in names if name in index)
 
     def names(self, mask: int) -> list[str]:
         return [self.x[i] for i in bits(mask)]
