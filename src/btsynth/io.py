@@ -17,13 +17,12 @@ blocking read.
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import signal
 import stat
 import sys
-import tempfile
 from collections.abc import Iterable, Iterator
-from pathlib import Path
 
 from btsynth.errors import InputError
 from btsynth.limits import MAX_INPUT_BYTES
@@ -36,6 +35,10 @@ HELD_SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SI
                      if hasattr(signal, name))
 
 PathLike = str | os.PathLike
+# Paths are handled with os.path and temporary files are made here: importing pathlib and
+# tempfile (with the modules they import) would cost `generate` about a twentieth of its
+# start-up (benchmarks/startup.py).
+TEMPORARY_ATTEMPTS = 100  # random temporary file names tried, each new with 48 random bits
 
 
 # --------------------------------------------------------------------------- inputs
@@ -91,20 +94,25 @@ def _bounded(handle, name: str, limit: int) -> bytes:
 
 # --------------------------------------------------------------------------- outputs
 
-def _name_max(directory: Path) -> int:
+def _directory_of(path: str) -> str:
+    """The directory a file `path` is in (`.` for a bare name)."""
+    return os.path.dirname(path) or "."
+
+
+def _name_max(directory: str) -> int:
     try:
-        return os.pathconf(directory if directory.is_dir() else ".", "PC_NAME_MAX")
+        return os.pathconf(directory if os.path.isdir(directory) else ".", "PC_NAME_MAX")
     except (OSError, ValueError):
         return DEFAULT_NAME_MAX
 
 
-def _check_name_lengths(target: Path) -> None:
-    limit = _name_max(target.parent if str(target.parent) else Path("."))
-    for part in target.parts:
+def _check_name_lengths(target: str) -> None:
+    limit = _name_max(_directory_of(target))
+    for part in target.split(os.sep):
         size = len(os.fsencode(part))
         if size > limit:
             raise InputError(f"file name too long: {size} bytes, at most {limit}",
-                             str(target)[:80] + ("..." if len(str(target)) > 80 else ""))
+                             target[:80] + ("..." if len(target) > 80 else ""))
 
 
 def _is_stream(mode: int) -> bool:
@@ -114,11 +122,11 @@ def _is_stream(mode: int) -> bool:
 
 def refuse_input_as_output(path: PathLike, inputs: Iterable[PathLike] = ()) -> None:
     """InputError if `path` is (the same file as, or a link to) one of `inputs`."""
-    target = Path(path)
-    if str(path) == STDIO or not target.exists():
+    target = os.fspath(path)
+    if target == STDIO or not os.path.exists(target):
         return
     for source in inputs:
-        if str(source) != STDIO and Path(source).exists() and os.path.samefile(source, target):
+        if str(source) != STDIO and os.path.exists(source) and os.path.samefile(source, target):
             raise InputError(f"output {target} is also an input ({source}); refusing to "
                              f"overwrite it", str(target))
 
@@ -128,7 +136,7 @@ def check_output(path: PathLike, inputs: Iterable[PathLike] = ()) -> None:
     before the work, so a bad output costs nothing."""
     if str(path) == STDIO:
         return
-    target = Path(path)
+    target = os.fspath(path)
     _check_name_lengths(target)
     refuse_input_as_output(path, inputs)
     try:
@@ -144,17 +152,17 @@ def check_output(path: PathLike, inputs: Iterable[PathLike] = ()) -> None:
         raise InputError(f"expected an output file, found {_kind_of(mode)}", str(path))
 
 
-def _resolved(path: PathLike) -> Path:
+def _resolved(path: PathLike) -> str:
     """The file a write to `path` must replace: a symbolic link is followed, so the link
     stays a link to the new content."""
-    target = Path(path)
-    return Path(os.path.realpath(target)) if target.is_symlink() else target
+    target = os.fspath(path)
+    return os.path.realpath(target) if os.path.islink(target) else target
 
 
-def _mode_for(target: Path) -> int:
+def _mode_for(target: str) -> int:
     """The permission bits of the new file: the old file's, else what `open` would give."""
-    if target.exists():
-        return target.stat().st_mode & 0o7777
+    if os.path.exists(target):
+        return os.stat(target).st_mode & 0o7777
     umask = os.umask(0)
     os.umask(umask)
     return 0o666 & ~umask
@@ -184,7 +192,7 @@ def write_atomic_all(files, inputs: Iterable[PathLike] = ()) -> None:
         check_output(path, inputs)
     regular = [(path, data) for path, data in files if not _writes_in_place(path)]
     with _signals_held():
-        written: list[tuple[str, Path, PathLike]] = []
+        written: list[tuple[str, str, PathLike]] = []
         try:
             for path, data in regular:
                 written.append((_write_temporary(path, data), _resolved(path), path))
@@ -250,20 +258,33 @@ def _temporary_prefix(name: str) -> str:
     return f".{name}."
 
 
+def _create_temporary(directory: str, prefix: str) -> tuple[int, str]:
+    """A new file `PREFIX<random>.tmp` in `directory`, open for writing and readable by its
+    owner only (as `tempfile.mkstemp` makes it), and its path."""
+    flags = (os.O_RDWR | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0)
+             | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_BINARY", 0))
+    for _ in range(TEMPORARY_ATTEMPTS):
+        tmp = os.path.join(directory, f"{prefix}{os.urandom(6).hex()}.tmp")
+        try:
+            return os.open(tmp, flags, 0o600), tmp
+        except FileExistsError:
+            continue
+    raise FileExistsError(errno.EEXIST, "every temporary file name tried is taken")
+
+
 def _write_temporary(path: PathLike, data: str | bytes) -> str:
     """A complete, synced temporary copy of the new `path`, beside it, with its final mode."""
     target = _resolved(path)
-    if target.is_dir():
+    if os.path.isdir(target):
         raise InputError("expected an output file, found a directory", str(path))
     payload = _payload(data)
-    directory = target.parent if str(target.parent) else Path(".")
-    if not directory.is_dir():
+    directory = _directory_of(target)
+    if not os.path.isdir(directory):
         raise InputError(f"cannot write {path}: directory {directory} does not exist",
                          str(path))
     mode = _mode_for(target)
     try:
-        fd, tmp = tempfile.mkstemp(prefix=_temporary_prefix(target.name), suffix=".tmp",
-                                   dir=directory)
+        fd, tmp = _create_temporary(directory, _temporary_prefix(os.path.basename(target)))
     except OSError as error:
         raise InputError(f"cannot write into {directory}: {error.strerror}", str(path)) from None
     try:

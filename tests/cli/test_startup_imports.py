@@ -68,11 +68,12 @@ def test_reading_pddl_imports_unified_planning(tmp_path):
 
 
 # what backward chaining on a YAML spec does not use, by module name or package prefix
-NOT_ON_THE_BACKCHAIN_PATH = ("typing", "unified_planning", "btsynth.app", "btsynth.sim",
-                             "btsynth.verify", "btsynth.synth.planner", "btsynth.synth.robust",
-                             "btsynth.domain.pddl_loader", "btsynth.domain.up_bridge",
-                             "btsynth.bt.xml_read", "btsynth.bt.render", "btsynth.progress",
-                             "btsynth_cli.progress")
+# (pathlib and tempfile: `btsynth.io` does without them, for start-up time)
+NOT_ON_THE_BACKCHAIN_PATH = ("typing", "pathlib", "tempfile", "unified_planning", "btsynth.app",
+                             "btsynth.sim", "btsynth.verify", "btsynth.synth.planner",
+                             "btsynth.synth.robust", "btsynth.domain.pddl_loader",
+                             "btsynth.domain.up_bridge", "btsynth.bt.xml_read",
+                             "btsynth.bt.render", "btsynth.progress", "btsynth_cli.progress")
 
 
 def test_backchain_generate_loads_only_what_it_uses(tmp_path):

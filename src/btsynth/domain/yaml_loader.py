@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-from pathlib import Path
 
 from btsynth import registry
 from btsynth.domain import yaml_fields as f
@@ -76,6 +75,8 @@ def _load_over_pddl(root: YNode, path: str) -> Spec:
                  " predicates' parameters, initial and goal come from the PDDL files)")
     files = f.expect_mapping(root.at("pddl"), "pddl")
     f.check_keys(files, ("domain", "problem"), ("domain", "problem"), "pddl")
+    from pathlib import Path  # here only: the plain YAML path starts without pathlib
+
     here = Path(path).parent
     load_pddl = registry.load(registry.READERS, "pddl", "reader")
     base = load_pddl(str(here / f.text(files.at("domain"), "pddl: domain")),
