@@ -76,10 +76,18 @@ NOT_ON_THE_BACKCHAIN_PATH = ("typing", "pathlib", "tempfile", "unified_planning"
                              "btsynth.bt.render", "btsynth.progress", "btsynth_cli.progress")
 
 
+def _loaded_by_python(cwd) -> set[str]:
+    """What `python -c pass` loads before any command: in an editable install, setuptools'
+    finder (and pathlib with it)."""
+    run = subprocess.run([sys.executable, "-c", "import sys; print(*sorted(sys.modules))"],
+                         capture_output=True, text=True, cwd=cwd, check=True)
+    return set(run.stdout.split())
+
+
 def test_backchain_generate_loads_only_what_it_uses(tmp_path):
     modules = _loaded(["generate", str(REPO / "domains" / "pick_place.yaml"),
                        "-o", str(tmp_path / "t.xml")], tmp_path)
     assert "btsynth.synth.backchain.expander" in modules  # the synthesis ran
-    unused = {m for m in modules for name in NOT_ON_THE_BACKCHAIN_PATH
-              if m == name or m.startswith(name + ".")}
+    unused = {m for m in modules - _loaded_by_python(tmp_path)
+              for name in NOT_ON_THE_BACKCHAIN_PATH if m == name or m.startswith(name + ".")}
     assert not unused
