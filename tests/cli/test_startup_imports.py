@@ -68,8 +68,9 @@ def test_reading_pddl_imports_unified_planning(tmp_path):
 
 
 # what backward chaining on a YAML spec does not use, by module name or package prefix
-# (pathlib and tempfile: `btsynth.io` does without them, for start-up time)
-NOT_ON_THE_BACKCHAIN_PATH = ("typing", "pathlib", "tempfile", "unified_planning", "btsynth.app",
+# (pathlib and tempfile: `btsynth.io` does without them, for start-up time; `typing` is
+# used, for the NamedTuple records that cost less to define than dataclasses)
+NOT_ON_THE_BACKCHAIN_PATH = ("pathlib", "tempfile", "unified_planning", "btsynth.app",
                              "btsynth.sim", "btsynth.verify", "btsynth.synth.planner",
                              "btsynth.synth.robust", "btsynth.domain.pddl_loader",
                              "btsynth.domain.up_bridge", "btsynth.bt.xml_read",

@@ -8,7 +8,7 @@ in a fixed order: ports (in their canonical order), then `name`, then `_` metada
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from btsynth.bt.nodes import BUILTINS, Category, Node
 
@@ -22,8 +22,7 @@ def escape_attribute(value: str) -> str:
             .replace("\t", "&#9;"))
 
 
-@dataclass(frozen=True)
-class NodeModel:
+class NodeModel(NamedTuple):
     """A domain node's declaration in `<TreeNodesModel>`."""
 
     kind: str

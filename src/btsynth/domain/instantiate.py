@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import itertools
 import time
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from btsynth.domain.model import ANY, EQUALITY, Atom, Literal, Parameter, Spec
 from btsynth.domain.vocabulary import Vocabulary
@@ -19,14 +19,12 @@ from btsynth.errors import LimitReached
 from btsynth.limits import MAX_INSTANCES
 
 
-@dataclass(frozen=True)
-class GroundEffects:
+class GroundEffects(NamedTuple):
     add: tuple[Atom, ...]
     delete: tuple[Atom, ...]
 
 
-@dataclass(frozen=True)
-class Instance:
+class Instance(NamedTuple):
     """One ground skill or disturbance before atoms are numbered."""
 
     order: int  # index of the lifted skill (or disturbance) in the spec

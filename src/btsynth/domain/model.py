@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from btsynth.common import Regime
 
@@ -19,8 +20,7 @@ EQUALITY = "="  # predicate name of the built-in equality literal (PDDL `(= ?x ?
 ANY = "_"
 
 
-@dataclass(frozen=True)
-class Where:
+class Where(NamedTuple):
     file: str
     line: int
     column: int = 0
@@ -29,8 +29,7 @@ class Where:
         return f"{self.file}:{self.line}"
 
 
-@dataclass(frozen=True, order=True)
-class Atom:
+class Atom(NamedTuple):
     """`predicate(arg, ...)`; args are parameter names (lifted) or object names (ground)."""
 
     predicate: str
@@ -59,8 +58,7 @@ class Literal:
         return ANY in self.atom.args
 
 
-@dataclass(frozen=True)
-class Parameter:
+class Parameter(NamedTuple):
     name: str
     type: str
 
@@ -119,8 +117,7 @@ class Contingency:
     where: Where | None = field(default=None, compare=False, hash=False)
 
 
-@dataclass(frozen=True)
-class TypeDecl:
+class TypeDecl(NamedTuple):
     name: str
     parent: str | None = None
 
@@ -139,8 +136,7 @@ def ancestry(name: str, parents: Mapping[str, str | None]) -> tuple[str, ...]:
     return tuple(chain)
 
 
-@dataclass(frozen=True)
-class ObjectDecl:
+class ObjectDecl(NamedTuple):
     name: str
     type: str
 

@@ -17,7 +17,7 @@ differ by one.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import yaml
 
@@ -32,8 +32,7 @@ _NULL_TAG = "tag:yaml.org,2002:null"
 _LIBYAML = getattr(yaml, "CSafeLoader", None)  # PyYAML built with libyaml, or None
 
 
-@dataclass(frozen=True)
-class YNode:
+class YNode(NamedTuple):
     kind: str  # SCALAR | SEQUENCE | MAPPING
     where: Where
     raw: str = ""  # scalar: its text as written (after YAML unquoting)

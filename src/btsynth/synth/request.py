@@ -5,9 +5,8 @@ Each method reads the fields that apply to it; the command line fills them from 
 
 from __future__ import annotations
 
-import dataclasses
 import time
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from btsynth.limits import MAX_CONFIGURATIONS, MAX_SEARCH_NODES, MAX_TREE_NODES
 
@@ -16,8 +15,7 @@ DEFAULT_SHAPE = "rldc"
 SPENT_TIMEOUT = 1e-9  # seconds: what a request's timeout becomes when its budget is spent
 
 
-@dataclass(frozen=True)
-class Request:
+class Request(NamedTuple):
     """What to synthesize and how; None: the method's default."""
 
     method: str = "backchain"
@@ -52,7 +50,7 @@ class Request:
         if self.timeout is None:
             return self
         left = self.timeout - (time.monotonic() - began)
-        return dataclasses.replace(self, timeout=max(left, SPENT_TIMEOUT))
+        return self._replace(timeout=max(left, SPENT_TIMEOUT))
 
     @property
     def planner(self) -> str:

@@ -2,23 +2,22 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from typing import NamedTuple
 
 from btsynth.bt.nodes import Node, size
 from btsynth.errors import LimitReached
 
 
-@dataclass(frozen=True)
-class Synthesis:
+class Synthesis(NamedTuple):
     method: str  # "backchain" | "planner" (shape in `details`)
     tree: Node
     seconds: float
     # e.g. (("planner", "fast-downward"), ("plan_length", "4"))
-    details: tuple[tuple[str, str], ...] = field(default=())
+    details: tuple[tuple[str, str], ...] = ()
     report: tuple[str, ...] = ()  # lines for the user after the tree (robust synthesis)
 
     def with_report(self, *lines: str) -> Synthesis:
-        return replace(self, report=self.report + lines)
+        return self._replace(report=self.report + lines)
 
 
 def within_size(tree: Node, max_nodes: int | None, stage: str = "synthesis") -> Node:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from btsynth.domain.instantiate import (
     GroundEffects,
@@ -24,8 +25,7 @@ def _applicable(pre_pos: int, pre_neg: int, state: int) -> bool:
     return state & pre_pos == pre_pos and not state & pre_neg
 
 
-@dataclass(frozen=True)
-class GroundOutcome:
+class GroundOutcome(NamedTuple):
     """One declared failure outcome of a ground skill (FAILURE, with these effects)."""
 
     name: str
@@ -37,8 +37,7 @@ class GroundOutcome:
         return (state & ~self.delete) | self.add
 
 
-@dataclass(frozen=True)
-class GroundSkill:
+class GroundSkill(NamedTuple):
     skill: str  # the lifted skill's name
     args: tuple[str, ...]
     pre_pos: int
@@ -60,8 +59,7 @@ class GroundSkill:
         return (state & ~self.delete) | self.add
 
 
-@dataclass(frozen=True)
-class GroundDisturbance:
+class GroundDisturbance(NamedTuple):
     name: str  # the lifted disturbance's name
     args: tuple[str, ...]
     pre_pos: int
@@ -81,8 +79,7 @@ class GroundDisturbance:
         return (state & ~self.delete) | self.add
 
 
-@dataclass(frozen=True)
-class GroundContingency:
+class GroundContingency(NamedTuple):
     name: str
     when_pos: int
     when_neg: int
@@ -271,8 +268,7 @@ class _AtomTable:
         return result
 
 
-@dataclass(frozen=True)
-class _Reached:
+class _Reached(NamedTuple):
     may_be_true: int
     may_be_false: int
     instances: frozenset[int]  # id() of the instances that can apply in some reachable state

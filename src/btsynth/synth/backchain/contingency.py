@@ -20,7 +20,7 @@ fire in, not only from the states of one run.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from btsynth.bt.nodes import Node, control
 from btsynth.domain.model import Literal, Spec
@@ -81,8 +81,7 @@ def _guarded(guard: Node, recovery: Node) -> list[Node]:
     return [guard, recovery]
 
 
-@dataclass(frozen=True)
-class Recovery:
+class Recovery(NamedTuple):
     """A contingency with its recovery steps (regression steps towards `achieve`)."""
 
     name: str

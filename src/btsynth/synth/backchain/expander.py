@@ -33,8 +33,8 @@ from __future__ import annotations
 import time
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass
 from functools import partial
+from typing import NamedTuple
 
 from btsynth.bt.nodes import depth, size
 from btsynth.common import Disturbances, Failures
@@ -90,8 +90,7 @@ ATOM_LEVEL_SKILLS = 1000
 CHEAPEST_CHAIN_NODES = {"with atom level": 5_000, "chain only": 50_000}
 
 
-@dataclass(frozen=True)
-class Violation:
+class Violation(NamedTuple):
     kind: str  # "failure" | "conflict" | "livelock"
     state: int
     tick: Tick

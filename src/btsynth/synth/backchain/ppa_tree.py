@@ -17,7 +17,7 @@ can detect conflicts (Colledanchise & Ögren: an action must not undo what is to
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from btsynth.bt.nodes import Node, Status, control
 from btsynth.synth import idioms as build
@@ -27,19 +27,16 @@ from btsynth.task.ground import GroundTask
 Path = tuple[int, ...]
 
 
-@dataclass(frozen=True)
-class Cond:
+class Cond(NamedTuple):
     lit: GLit
 
 
-@dataclass(frozen=True)
-class Alt:
+class Alt(NamedTuple):
     skill: int  # index into task.skills
     pres: tuple[Sub, ...]
 
 
-@dataclass(frozen=True)
-class Ppa:
+class Ppa(NamedTuple):
     lit: GLit
     alts: tuple[Alt, ...]
 
@@ -51,8 +48,7 @@ Mission = tuple[Sub, ...]
 SUCCESS, FAILURE, ACT = Status.SUCCESS, Status.FAILURE, Status.RUNNING
 
 
-@dataclass(frozen=True)
-class Guard:
+class Guard(NamedTuple):
     """Literal `lit`, child `left` of sequence `seq`, held when child `right` ran the action."""
 
     lit: GLit
@@ -61,8 +57,7 @@ class Guard:
     right: int
 
 
-@dataclass(frozen=True)
-class Failed:
+class Failed(NamedTuple):
     """An unexpanded condition that returned FAILURE, with the PPA literals above it."""
 
     path: Path
@@ -70,8 +65,7 @@ class Failed:
     ancestors: tuple[GLit, ...]
 
 
-@dataclass(frozen=True)
-class Tick:
+class Tick(NamedTuple):
     status: Status  # SUCCESS | FAILURE | ACT
     skill: int = -1
     guards: tuple[Guard, ...] = ()

@@ -14,7 +14,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from btsynth.errors import LimitReached
 from btsynth.synth.backchain.literals import bits
@@ -42,8 +42,7 @@ class Budget:
                                "timeout")
 
 
-@dataclass(frozen=True)
-class Transition:
+class Transition(NamedTuple):
     """One way the world can change: preconditions (positive part) and effects."""
 
     pre: int
@@ -96,8 +95,7 @@ def conjunction_cost(costs: tuple[float, ...], pos: int) -> float:
     return sum(costs[i] for i in bits(pos))
 
 
-@dataclass(frozen=True)
-class Mutexes:
+class Mutexes(NamedTuple):
     reachable: int  # atoms true in some reachable state
     partners: tuple[int, ...]  # partners[p]: atoms that may be true together with p (p included)
 

@@ -25,8 +25,8 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Callable
-from dataclasses import dataclass
 from functools import partial
+from typing import NamedTuple
 
 from btsynth.bt.nodes import Node, control
 from btsynth.synth import idioms as build
@@ -54,8 +54,7 @@ from btsynth.task.ground import GroundTask
 HEURISTIC_WEIGHT = 2.0
 
 
-@dataclass(frozen=True, order=True)
-class Condition:
+class Condition(NamedTuple):
     pos: int
     neg: int
 
@@ -70,8 +69,7 @@ class Condition:
         return lits_of(self.pos, self.neg)
 
 
-@dataclass(frozen=True)
-class Step:
+class Step(NamedTuple):
     """Run `skill` when `condition` holds; it brings the world into `leads_to`."""
 
     condition: Condition
@@ -80,8 +78,7 @@ class Step:
     cost_to_goal: float
 
 
-@dataclass(frozen=True)
-class Regression:
+class Regression(NamedTuple):
     goal: Condition
     steps: tuple[Step, ...]  # in expansion order: nearest the goal first
     covers_start: bool  # the start state satisfies the goal or some step's condition
