@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Callable
-from functools import partial
+from functools import cached_property, partial
 
 from btsynth.synth.backchain.literals import bits
 from btsynth.synth.backchain.reachability import (
@@ -41,14 +41,10 @@ class WorldAnalysis:
         self.atoms, self.skills = task.atoms, task.skills
         self.disturbances, self.initial = task.disturbances, task.initial
         self._task = task
-        self._mutexes: Mutexes | None = None
         self._chain_mutexes: dict[frozenset[int], Mutexes] = {}
-        self._adders: tuple[tuple[int, ...], ...] | None = None
-        self._deleters: tuple[tuple[int, ...], ...] | None = None
         self._costs: dict[int, tuple[float, ...]] = {}
         self._supports: dict[int, tuple[frozenset[int] | None, ...]] = {}
         self._plan_masks: dict[int, tuple[int | None, ...]] = {}
-        self._by_cost: tuple[tuple[float, int], ...] | None = None
         self._pre = tuple(bits(s.pre_pos) for s in task.skills)
         self._add = tuple(bits(s.add) for s in task.skills)
         self.skill_masks = skill_masks(task)  # what the regression search reads per skill
@@ -62,13 +58,11 @@ class WorldAnalysis:
     @property
     def knows_mutexes(self) -> bool:
         """Whether the world's h2 pairs have been computed (some synthesis needed them)."""
-        return self._mutexes is not None
+        return "mutexes" in self.__dict__
 
-    @property
+    @cached_property
     def mutexes(self) -> Mutexes:
-        if self._mutexes is None:
-            self._mutexes = mutexes(self._task)
-        return self._mutexes
+        return mutexes(self._task)
 
     def chain_mutexes(self, skills: frozenset[int]) -> Mutexes:
         """h2 pairs reachable from the initial state by the success outcomes of `skills`
@@ -78,7 +72,9 @@ class WorldAnalysis:
             found = self._chain_mutexes[skills] = skill_mutexes(self._task, skills)
         return found
 
-    def _index(self) -> None:
+    @cached_property
+    def _achievers(self) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
+        """(per atom the skills that add it, per atom the skills that delete it)."""
         n = len(self.atoms)
         adders: list[list[int]] = [[] for _ in range(n)]
         deleters: list[list[int]] = [[] for _ in range(n)]
@@ -87,24 +83,17 @@ class WorldAnalysis:
                 adders[i].append(k)
             for i in bits(skill.delete):
                 deleters[i].append(k)
-        self._adders = tuple(map(tuple, adders))
-        self._deleters = tuple(map(tuple, deleters))
+        return tuple(map(tuple, adders)), tuple(map(tuple, deleters))
 
     @property
     def adders(self) -> tuple[tuple[int, ...], ...]:
         """Per atom: the skills whose success makes it true, in task order."""
-        if self._adders is None:
-            self._index()
-        assert self._adders is not None
-        return self._adders
+        return self._achievers[0]
 
     @property
     def deleters(self) -> tuple[tuple[int, ...], ...]:
         """Per atom: the skills whose success makes it false, in task order."""
-        if self._deleters is None:
-            self._index()
-        assert self._deleters is not None
-        return self._deleters
+        return self._achievers[1]
 
     def preconditions(self, k: int) -> tuple[int, ...]:
         """The positive precondition atoms of skill k."""
@@ -131,7 +120,7 @@ class WorldAnalysis:
         """`relaxed_plan_cost(state, pos)` as a function of `pos`, fast: each atom's relaxed
         plan as a bitmask of skills, and, when every skill cost is a whole number (sums of
         them are exact in floating point), the union's cost counted per cost value."""
-        by_cost = self._skills_by_cost()
+        by_cost = self._skills_by_cost
         if by_cost is None:
             return partial(self.relaxed_plan_cost, state)
         if state not in self._plan_masks:
@@ -160,19 +149,17 @@ class WorldAnalysis:
             return total
         return estimate
 
+    @cached_property
     def _skills_by_cost(self) -> tuple[tuple[float, int], ...] | None:
         """(cost, bitmask of the skills of that cost) per cost value, cheapest first; None
         when some cost is not a whole number."""
-        if self._by_cost is None:
-            costs = [s.cost for s in self.skills]
-            if not all(float(c).is_integer() for c in costs):
-                self._by_cost = ()
-            else:
-                groups: dict[float, int] = {}
-                for k, c in enumerate(costs):
-                    groups[c] = groups.get(c, 0) | 1 << k
-                self._by_cost = tuple(sorted(groups.items()))
-        return self._by_cost or None
+        costs = [s.cost for s in self.skills]
+        if not all(float(c).is_integer() for c in costs):
+            return None
+        groups: dict[float, int] = {}
+        for k, c in enumerate(costs):
+            groups[c] = groups.get(c, 0) | 1 << k
+        return tuple(sorted(groups.items()))
 
     def relaxed_plan_cost(self, state: int, pos: int) -> float:
         """The FF estimate of a conjunction from `state`: the cost of the union of its atoms'
