@@ -44,6 +44,13 @@ def test_help_imports_no_command(tmp_path):
     assert not {m for m in _loaded(["--help"], tmp_path) if m.startswith("btsynth_cli.cmd_")}
 
 
+def test_help_imports_no_records_and_no_yaml(tmp_path):
+    # `typing` (NamedTuple records), dataclasses and PyYAML are what a command's start-up
+    # pays most for; the list of commands needs none of them
+    modules = _loaded(["--help"], tmp_path) - _loaded_by_python(tmp_path)
+    assert not modules & {"typing", "dataclasses", "inspect", "yaml"}
+
+
 def test_a_command_imports_only_its_own_module(tmp_path):
     modules = _loaded(["generate", str(spec_path("two_rooms")), "-o", str(tmp_path / "t.xml")],
                       tmp_path)
