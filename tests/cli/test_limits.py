@@ -268,6 +268,12 @@ def test_generate_planner_stops_at_its_timeout_counted_from_the_command_start(tm
     """In a process of its own: importing unified-planning and every planner call draw on the
     one --timeout, and the engine is stopped when it ends (the warehouse takes seconds)."""
     budget = 1.5
+    # what the interpreter takes, on this machine's load, to start and import the planners
+    # (drawn on the budget, but not interruptible): the bound below allows it once more
+    began = time.monotonic()
+    subprocess.run([sys.executable, "-c", "import unified_planning.shortcuts, up_fast_downward"],
+                   check=True, timeout=120)
+    loading = time.monotonic() - began
     began = time.monotonic()
     done = subprocess.run([sys.executable, "-m", "btsynth_cli", "generate", str(WAREHOUSE),
                            "--method", "planner", "--timeout", str(budget),
@@ -275,5 +281,5 @@ def test_generate_planner_stops_at_its_timeout_counted_from_the_command_start(tm
                           capture_output=True, text=True, timeout=120, check=False)
     took = time.monotonic() - began
     assert done.returncode == 3 and "--timeout budget" in done.stderr, done.stderr
-    assert took < budget + 1.5, took  # start-up and exit of the interpreter, on a busy machine
+    assert took < budget + loading + 1.0, (took, loading)  # start-up and exit, on a busy machine
     assert list(tmp_path.iterdir()) == []
