@@ -13,8 +13,10 @@ Two baselines are printed. `python -c pass` runs the venv's start-up files (.pth
 editable install (`pip install -e .`) those import setuptools' editable finder, which every
 command pays too and which makes the ratios look smaller than in a regular install; the
 first line says which install this is. `python -S -c pass` skips them all (and `site`), the
-interpreter alone. Only the commands that read PDDL, plan (`--method planner`) or export
-PDDL import unified-planning (`btsynth.registry`).
+interpreter alone. Commands run as a user runs them, through the venv's `btsynth` script
+(`python -m btsynth_cli` when there is none, which also pays for `runpy`). Only the
+commands that read PDDL, plan (`--method planner`) or export PDDL import unified-planning
+(`btsynth.registry`).
 """
 
 from __future__ import annotations
@@ -83,6 +85,12 @@ def editable_install(env: dict[str, str]) -> bool:
     return run.stdout.strip() == "True"
 
 
+def entry_point() -> list[str]:
+    """How a user starts btsynth: the venv's console script, else `python -m btsynth_cli`."""
+    script = Path(sys.executable).with_name("btsynth")
+    return [str(script)] if script.is_file() else [sys.executable, "-m", "btsynth_cli"]
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
@@ -92,13 +100,15 @@ def main(argv: list[str] | None = None) -> int:
         print("install: " + ("editable (every python of this venv, `-c pass` included, "
                              "imports setuptools' editable finder)" if editable_install(env)
                              else "regular (no editable finder at start-up)"))
+        btsynth = entry_point()
+        print("command line: " + " ".join(Path(word).name for word in btsynth))
         baseline = best_seconds([sys.executable, "-c", "pass"], args.repeat, env)
         bare = best_seconds([sys.executable, "-S", "-c", "pass"], args.repeat, env)
         print(f"{'command':24s} {'seconds':>8} {'x python -c pass':>17} {'x python -S':>12}")
         print(f"{'python -c pass':24s} {baseline:8.3f} {1.0:17.1f} {baseline / bare:12.1f}")
         print(f"{'python -S -c pass':24s} {bare:8.3f} {bare / baseline:17.1f} {1.0:12.1f}")
         for label, command in commands(Path(scratch)):
-            seconds = best_seconds([sys.executable, "-m", "btsynth_cli", *command],
+            seconds = best_seconds([*btsynth, *command],
                                    args.repeat, env)
             print(f"{label:24s} {seconds:8.3f} {seconds / baseline:17.1f} "
                   f"{seconds / bare:12.1f}", flush=True)
