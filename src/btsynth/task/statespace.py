@@ -13,6 +13,8 @@ import heapq
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from functools import cached_property
+from itertools import compress
 
 from btsynth.common import Failures
 from btsynth.errors import LimitReached
@@ -55,14 +57,16 @@ class Successors:
         self.always = tuple((p, n, ~d, a) for p, n, a, d in always)
         self.chunks = tuple((k, _byte_table(bucket)) for k, bucket in sorted(keyed.items()))
         self.n_bytes = max((k for k, _ in self.chunks), default=-1) + 1
+        self.low_bytes = (1 << (8 * self.n_bytes)) - 1  # the bits the chunks cover
 
     def __bool__(self) -> bool:
         return bool(self.moves)
 
     def __call__(self, state: int) -> list[int]:
+        # (called once per state of a state space: the comprehension only when it has work)
         out = [(state & keep) | add for pre_pos, pre_neg, keep, add in self.always
-               if state & pre_pos == pre_pos and not state & pre_neg]
-        data = (state & ((1 << (8 * self.n_bytes)) - 1)).to_bytes(self.n_bytes, "little")
+               if state & pre_pos == pre_pos and not state & pre_neg] if self.always else []
+        data = (state & self.low_bytes).to_bytes(self.n_bytes, "little")
         for k, table in self.chunks:
             byte = data[k]
             if byte:
@@ -132,10 +136,11 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
         for nxt in by_skill(state):
             j = index.get(nxt)
             if j is None:
-                j = index[nxt] = len(states)
+                index[nxt] = len(states)
                 states.append(nxt)
-                preds.append([])
-            preds[j].append(i)
+                preds.append([i])
+            else:
+                preds[j].append(i)
         for nxt in by_other(state) if has_other else ():
             if nxt not in index:
                 index[nxt] = len(states)
@@ -144,7 +149,10 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
         i += 1
     _check_bounds(len(states), max_states, deadline, too_many)
     good = bytearray(len(states))
-    stack = [j for j, state in enumerate(states) if task.goal_holds(state)]
+    goal_pos, goal_neg = task.goal_pos, task.goal_neg  # task.goal_holds, without two calls
+    stack = [] if task.goal_impossible else [
+        j for j, state in enumerate(states) if state & goal_pos == goal_pos
+        and not state & goal_neg]
     for j in stack:
         good[j] = 1
     while stack:
@@ -152,7 +160,7 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
             if not good[p]:
                 good[p] = 1
                 stack.append(p)
-    recoverable_states = frozenset(state for state, g in zip(states, good, strict=True) if g)
+    recoverable_states = frozenset(compress(states, good))
     states.sort()
     return StateSpace(tuple(states), recoverable_states)
 
@@ -203,18 +211,25 @@ class Recoverability:
         self.space = space
         self.max_states = max_states  # per search; LimitReached beyond it
         self.deadline = deadline  # time.monotonic(); LimitReached after it
-        self.space_states = frozenset(space.states) if space is not None else frozenset()
-        self.successors = Successors(skill_moves(task))
+        self.space_recoverable = space.recoverable if space is not None else frozenset()
         self.good: set[int] = set()
         self.bad: set[int] = set()
+
+    # Built on first use: with a space whose every state is recoverable (or from which no
+    # state outside is asked) the verifier needs neither.
+    @cached_property
+    def space_states(self) -> frozenset[int]:
+        return frozenset(self.space.states) if self.space is not None else frozenset()
+
+    @cached_property
+    def successors(self) -> Successors:
+        return Successors(skill_moves(self.task))
 
     def __contains__(self, state: int) -> bool:
         return self.recoverable(state)
 
     def recoverable(self, state: int) -> bool:
-        if self.space is not None and state in self.space.recoverable:
-            return True
-        if state in self.good:
+        if state in self.space_recoverable or state in self.good:
             return True
         if state in self.bad or self.task.goal_impossible:
             return False
@@ -245,8 +260,7 @@ class Recoverability:
         pushed = 1
         while heap:
             _, _, current = heapq.heappop(heap)
-            if current in good or task.goal_holds(current) or (
-                    self.space is not None and current in self.space.recoverable):
+            if current in good or task.goal_holds(current) or current in self.space_recoverable:
                 node: int | None = current
                 while node is not None:
                     good.add(node)

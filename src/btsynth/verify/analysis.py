@@ -23,9 +23,9 @@ converges: it counts the ticks to the goal after the last failure or disturbance
 
 from __future__ import annotations
 
-from array import array
+from collections.abc import Callable
 from dataclasses import dataclass
-from itertools import accumulate
+from itertools import chain, repeat
 
 from btsynth.bt.nodes import Status
 from btsynth.common import ViolationKind
@@ -36,6 +36,7 @@ from btsynth.verify.explore import UNSEEN, ConfigGraph
 DEAD_END, FALSE_SUCCESS, LIVELOCK = (ViolationKind.DEAD_END, ViolationKind.FALSE_SUCCESS,
                                      ViolationKind.LIVELOCK)
 
+SUCCESS, FAILURE = Status.SUCCESS, Status.FAILURE
 NEVER = -1  # to_goal of a configuration whose nominal continuation misses goal-SUCCESS
 
 
@@ -55,7 +56,6 @@ class Uncovered:
 class Analysis:
     """What the edges of R say, per configuration and per terminal."""
 
-    recoverable: dict[int, bool]  # world -> recoverable, for the worlds asked
     terminal_kinds: tuple[str | None, ...]  # per terminal: DEAD_END, FALSE_SUCCESS or None
     goal_terminals: frozenset[int]  # terminals where the root returns SUCCESS, goal holding
     sources: dict[str, tuple[int, ...]]  # DEAD_END / FALSE_SUCCESS -> configurations ticking
@@ -79,52 +79,74 @@ class Analysis:
 
 def analyse(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> Analysis:
     """The analysis of R. Recoverability is only asked of the world states where it matters:
-    where the root fails, and where the nominal continuation misses goal-SUCCESS (a
-    configuration whose nominal run reaches the goal is in a recoverable world)."""
-    known = dict(rec.of({t.world for t in graph.terminals if t.status == Status.FAILURE}))
-    kinds = _classify_terminals(task, graph, known)
-    goal_terminals = frozenset(t for t, term in enumerate(graph.terminals)
-                               if term.status == Status.SUCCESS and kinds[t] is None)
+    where the root fails, where the nominal continuation misses goal-SUCCESS (a
+    configuration whose nominal run reaches the goal is in a recoverable world), and where
+    a tick into a dead end starts.
+
+    Like the search, it visits every configuration of R: world states are big integers, and
+    set and dictionary operations on them are what costs, so each world is looked up where
+    it is needed rather than gathered into sets first."""
+    recoverable = rec.recoverable
+    kinds, goal_terminals = _classify_terminals(task, graph, recoverable)
     sources = _terminal_sources(graph, kinds)
     nominal_edge = _nominal_edges(graph)
     to_goal, nominal_end = _nominal_runs(graph, nominal_edge, goal_terminals)
     worlds = graph.world
-    missed = [c for c in range(graph.size) if to_goal[c] == NEVER]
-    known.update(rec.of({worlds[c] for c in missed + list(sources[DEAD_END])}
-                        - known.keys()))
-    stuck = tuple(c for c in missed if known[worlds[c]])
-    livelocked = tuple(c for c in stuck if not _ends_in_violation(nominal_end[c], kinds))
-    bad = set(sources[DEAD_END]) | set(sources[FALSE_SUCCESS]) | set(stuck)
+    stuck_list: list[int] = []
+    unrecoverable: set[int] = set()  # of the worlds asked, those the goal is out of reach from
+    for c, d in enumerate(to_goal):
+        if d == NEVER:
+            w = worlds[c]
+            if recoverable(w):
+                stuck_list.append(c)
+            else:
+                unrecoverable.add(w)
+    stuck = tuple(stuck_list)
+    violating_ends = {-1 - t for t, kind in enumerate(kinds) if kind is not None}
+    livelocked = tuple(c for c in stuck if nominal_end[c] not in violating_ends)
+    bad = set(sources[DEAD_END])
+    bad.update(sources[FALSE_SUCCESS])
+    bad.update(stuck)
     region = _region(graph, bad, to_goal)
     converges = not (livelocked or sources[DEAD_END] or sources[FALSE_SUCCESS])
     worst = max((d for d in to_goal if d != NEVER), default=None) if converges else None
-    uncovered = _uncovered(graph, kinds, sources, known, stuck, livelocked)
-    return Analysis(known, tuple(kinds), goal_terminals, sources, tuple(nominal_edge),
+    uncovered = _uncovered(graph, kinds, sources, recoverable, unrecoverable, stuck,
+                           livelocked)
+    return Analysis(tuple(kinds), goal_terminals, sources, tuple(nominal_edge),
                     tuple(to_goal), livelocked, stuck, frozenset(region), worst, uncovered)
 
 
 def _classify_terminals(task: GroundTask, graph: ConfigGraph,
-                        known: dict[int, bool]) -> list[str | None]:
-    """DEAD_END, FALSE_SUCCESS or None per terminal; `known` holds the recoverability of
-    every world where the root returns FAILURE."""
+                        recoverable: Callable[[int], bool]
+                        ) -> tuple[list[str | None], frozenset[int]]:
+    """(DEAD_END, FALSE_SUCCESS or None per terminal, the goal-SUCCESS terminals)."""
     kinds: list[str | None] = []
-    success, goal_holds = Status.SUCCESS, task.goal_holds
-    for status, world in graph.terminals:
-        if status == success:
-            kinds.append(None if goal_holds(world) else FALSE_SUCCESS)
+    goal: list[int] = []
+    goal_holds = task.goal_holds
+    for t, (status, world) in enumerate(graph.terminals):
+        if status == SUCCESS:
+            if goal_holds(world):
+                goal.append(t)
+                kinds.append(None)
+            else:
+                kinds.append(FALSE_SUCCESS)
         else:
-            kinds.append(DEAD_END if known[world] else None)
-    return kinds
+            kinds.append(DEAD_END if recoverable(world) else None)
+    return kinds, frozenset(goal)
+
+
+def _edge_sources(graph: ConfigGraph) -> list[int]:
+    """Per tick edge, the configuration it leaves (edges are stored by configuration)."""
+    return list(chain.from_iterable(map(repeat, range(graph.size), graph.tick_count)))
 
 
 def _terminal_sources(graph: ConfigGraph, kinds: list[str | None]
                       ) -> dict[str, tuple[int, ...]]:
+    """DEAD_END / FALSE_SUCCESS -> the configurations ticking into such a terminal, in id
+    order."""
     found: dict[str, list[int]] = {DEAD_END: [], FALSE_SUCCESS: []}
-    target, first, count = (graph.tick_target.tolist(), graph.tick_first.tolist(),
-                            graph.tick_count.tolist())
-    for c in range(graph.size):
-        f = first[c]
-        for t in target[f:f + count[c]]:
+    if any(kinds):
+        for c, t in zip(_edge_sources(graph), graph.tick_target.tolist(), strict=True):
             if t < 0 and kinds[-1 - t] is not None:
                 found[kinds[-1 - t]].append(c)
     return {kind: tuple(dict.fromkeys(cs)) for kind, cs in found.items()}
@@ -195,111 +217,113 @@ def _nominal_runs(graph: ConfigGraph, nominal_edge: list[int],
     return to_goal, end
 
 
-def _ends_in_violation(end: int, kinds: list[str | None]) -> bool:
-    return end < 0 and kinds[-1 - end] is not None
-
-
-def _reverse(n: int, first: array, count: array, target: array) -> tuple[list, list]:
-    """Predecessor lists in CSR form for the configuration-to-configuration edges: the
-    predecessors of c are preds[offsets[c]:offsets[c + 1]]. (Plain lists: element access
-    is cheaper than on the graph's compact arrays.)"""
-    first_l, count_l, target_l = first.tolist(), count.tolist(), target.tolist()
-    degree = [0] * (n + 1)
-    for t in target_l:
-        if t >= 0:
-            degree[t + 1] += 1
-    offsets = list(accumulate(degree))
-    fill = offsets[:]
-    preds = [0] * offsets[n]
-    for c in range(n):
-        f = first_l[c]
-        for t in target_l[f:f + count_l[c]]:
-            if t >= 0:
-                preds[fill[t]] = c
-                fill[t] += 1
-    return offsets, preds
-
-
 def _region(graph: ConfigGraph, bad: set[int], to_goal: list[int]) -> set[int]:
     """Start worlds whose start configuration reaches goal-SUCCESS nominally and from which
     no run (ticks with any outcome, at most one disturbance between two ticks) reaches a
-    bad configuration."""
+    bad configuration.
+
+    Only the part of R those start configurations reach is searched: forwards from them
+    (with a single start, as from init, the first bad configuration met decides), then, if
+    bad configurations were met, backwards from those within the part reached. Without
+    disturbances both nodes of a configuration have the same (tick) edges, and its
+    tick-reached node stands for both."""
     worlds = graph.world
-    if bad:
-        marked = (_bad_by_node if graph.dist_target else _bad_by_config)(graph, bad)
-        bad_start_worlds = {worlds[c] for c in graph.starts if marked[c]}
-    else:
-        bad_start_worlds = set()
-    return {worlds[c] for c in graph.starts
-            if to_goal[c] != NEVER and worlds[c] not in bad_start_worlds}
+    candidates = [c for c in dict.fromkeys(graph.starts) if to_goal[c] != NEVER]
+    if not bad or not candidates:
+        return {worlds[c] for c in candidates}
+    successors = _node_successors(graph)
+    flag = 0 if graph.dist_target else 1
+    seeds = [2 * c + flag for c in candidates]
+    reached, meets_bad = _reached(seeds, successors, bad)
+    if not meets_bad:
+        return {worlds[c] for c in candidates}
+    if len(seeds) == 1:
+        return set()
+    marked = _reaching_bad(reached, successors, bad)
+    return {worlds[c] for c, seed in zip(candidates, seeds, strict=True) if seed not in marked}
 
 
-def _bad_by_config(graph: ConfigGraph, bad: set[int]) -> bytearray:
-    """c -> a bad configuration is reachable from c by ticks; exact without disturbances,
-    where both nodes of a configuration have the same (tick) edges."""
-    n = graph.size
-    offsets, preds = _reverse(n, graph.tick_first, graph.tick_count, graph.tick_target)
-    marked = bytearray(n)
-    stack = list(bad)
-    for c in stack:
-        marked[c] = 1
+def _node_successors(graph: ConfigGraph) -> Callable[[int], list[int]]:
+    """node 2c + flag -> its successor nodes: a tick of c reaches (t, 1) for each
+    configuration t it leads to; a tick-reached node (c, 1) is also followed by the
+    disturbances of c, each reaching (t, 0). (Plain lists: cheaper to index than the
+    graph's compact arrays.)"""
+    first, count = graph.tick_first.tolist(), graph.tick_count.tolist()
+    target = graph.tick_target.tolist()
+    d_first, d_count = graph.dist_first.tolist(), graph.dist_count.tolist()
+    d_target = graph.dist_target.tolist()
+
+    def successors(node: int) -> list[int]:
+        c = node >> 1
+        f = first[c]
+        found = [2 * t + 1 for t in target[f:f + count[c]] if t >= 0]
+        if node & 1 and d_target:
+            f = d_first[c]
+            found.extend(2 * t for t in d_target[f:f + d_count[c]])
+        return found
+    return successors
+
+
+def _reached(seeds: list[int], successors: Callable[[int], list[int]], bad: set[int]
+             ) -> tuple[list[int], bool]:
+    """(the nodes reachable from the distinct `seeds`, seeds first; whether a node of a bad
+    configuration is among them). With a single seed the search ends at the first bad
+    node: that answers for the seed."""
+    order, seen = list(seeds), set(seeds)
+    meets_bad = any(node >> 1 in bad for node in order)
+    if meets_bad and len(seeds) == 1:
+        return order, True
+    for node in order:  # grows while it is walked
+        for nxt in successors(node):
+            if nxt not in seen:
+                seen.add(nxt)
+                order.append(nxt)
+                if nxt >> 1 in bad:
+                    if len(seeds) == 1:
+                        return order, True
+                    meets_bad = True
+    return order, meets_bad
+
+
+def _reaching_bad(reached: list[int], successors: Callable[[int], list[int]],
+                  bad: set[int]) -> set[int]:
+    """The nodes of `reached` (closed under `successors`) from which a node of a bad
+    configuration is reachable: backwards from the bad ones, over the edges among them."""
+    preds: dict[int, list[int]] = {}
+    for node in reached:
+        for nxt in successors(node):
+            preds.setdefault(nxt, []).append(node)
+    stack = [node for node in reached if node >> 1 in bad]
+    marked = set(stack)
     while stack:  # any order: only the marked set matters
-        c = stack.pop()
-        for p in preds[offsets[c]:offsets[c + 1]]:
-            if not marked[p]:
-                marked[p] = 1
+        for p in preds.get(stack.pop(), ()):
+            if p not in marked:
+                marked.add(p)
                 stack.append(p)
     return marked
 
 
-def _bad_by_node(graph: ConfigGraph, bad: set[int]) -> bytearray:
-    """c -> a bad configuration is reachable from node (c, flag 0), searching the nodes
-    backwards: a tick-reached node from either node of its tick predecessors, a
-    disturbance-reached node from the tick-reached node of its predecessor."""
-    n = graph.size
-    offsets, preds = _reverse(n, graph.tick_first, graph.tick_count, graph.tick_target)
-    dist_offsets, dist_preds = _reverse(n, graph.dist_first, graph.dist_count,
-                                        graph.dist_target)
-    seen = graph.node_parent.tolist()
-    marked = bytearray(2 * n)  # node 2c + flag -> a bad configuration is reachable from it
-    stack = []
-    for c in bad:
-        for node in (2 * c, 2 * c + 1):
-            if seen[node] != UNSEEN:
-                marked[node] = 1
-                stack.append(node)
-    while stack:  # any order: only the marked set matters
-        node = stack.pop()
-        c = node >> 1
-        if node & 1:  # reached by a tick: from either node of a tick predecessor
-            for p in preds[offsets[c]:offsets[c + 1]]:
-                for q in (2 * p, 2 * p + 1):
-                    if not marked[q] and seen[q] != UNSEEN:
-                        marked[q] = 1
-                        stack.append(q)
-        else:  # reached by a disturbance: from the tick-reached node of its predecessor
-            for p in dist_preds[dist_offsets[c]:dist_offsets[c + 1]]:
-                q = 2 * p + 1
-                if not marked[q] and seen[q] != UNSEEN:
-                    marked[q] = 1
-                    stack.append(q)
-    return marked[0::2]
-
-
 def _uncovered(graph: ConfigGraph, kinds: list[str | None], sources: dict,
-               known: dict[int, bool], stuck: tuple[int, ...],
-               livelocked: tuple[int, ...]) -> Uncovered:
-    worlds = graph.world
-    terminal_worlds: dict[str, set[int]] = {DEAD_END: set(), FALSE_SUCCESS: set()}
-    for t, kind in enumerate(kinds):
+               recoverable: Callable[[int], bool], missed_unrecoverable: set[int],
+               stuck: tuple[int, ...], livelocked: tuple[int, ...]) -> Uncovered:
+    """The world states by kind; `missed_unrecoverable` are the unrecoverable worlds of the
+    configurations whose nominal run misses the goal. Terminals are distinct (status, world)
+    pairs, so the worlds of the terminals of one kind are distinct already."""
+    world_of = graph.world.__getitem__
+    unrecoverable = set(missed_unrecoverable)
+    terminal_worlds: dict[str, list[int]] = {DEAD_END: [], FALSE_SUCCESS: []}
+    for (status, world), kind in zip(graph.terminals, kinds, strict=True):
         if kind is not None:
-            terminal_worlds[kind].add(graph.terminals[t].world)
-    unrecoverable = {w for w, recoverable in known.items() if not recoverable}
+            terminal_worlds[kind].append(world)
+        elif status == FAILURE:
+            unrecoverable.add(world)
+    source_worlds = set(map(world_of, sources[DEAD_END]))
+    recoverable_sources = {w for w in source_worlds if recoverable(w)}
+    unrecoverable |= source_worlds - recoverable_sources
     return Uncovered(
         dead_ends=tuple(sorted(terminal_worlds[DEAD_END])),
-        dead_end_sources=tuple(sorted({worlds[c] for c in sources[DEAD_END]
-                                       if known[worlds[c]]})),
-        livelocks=tuple(sorted({worlds[c] for c in livelocked})),
+        dead_end_sources=tuple(sorted(recoverable_sources)),
+        livelocks=tuple(sorted(set(map(world_of, livelocked)))),
         false_successes=tuple(sorted(terminal_worlds[FALSE_SUCCESS])),
         unrecoverable=tuple(sorted(unrecoverable)),
         stuck_configurations=len(stuck))
