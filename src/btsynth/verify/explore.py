@@ -35,7 +35,7 @@ from array import array
 from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import NamedTuple, cast
 
 from btsynth.bt.nodes import Status
 from btsynth.errors import LimitReached
@@ -161,7 +161,7 @@ class ConfigGraph:
                    self.dist_label[first:first + self.dist_count[c]], strict=True)
 
 
-Entry = tuple[tuple[int, int, int, int], ...]  # per outcome: (label, status, flip, memory id)
+Entry = tuple[tuple[int, Status, int, int], ...]  # per outcome: (label, status, flip, memory id)
 
 
 class _Explorer:
@@ -195,8 +195,9 @@ class _Explorer:
         self.dist_target, self.dist_label = array("i"), array("i")
         self.label_ids: dict[tuple[int, ...], int] = {(): 0}
         self.labels: list[tuple[int, ...]] = [()]
-        # terminal (status, world) -> its id; the keys, in id order, are the terminals
-        self.terminal_ids: dict[tuple[int, int], int] = {}
+        # terminal (status, world) -> its id; the keys, in id order, are the terminals (each
+        # stored as a Terminal record, looked up as the equal plain pair)
+        self.terminal_ids: dict[tuple[Status, int], int] = {}
         self.terminal_parent, self.terminal_label = array("i"), array("i")
         self.node_parent, self.node_label = array("i"), array("i")
         self.node_depth = array("i")
@@ -255,7 +256,7 @@ class _Explorer:
 
     def entry(self, choices: tuple[int, ...], status: int, w: int, w2: int, m2) -> tuple:
         """One outcome as the search stores it: (label, status, flip, memory id)."""
-        return (self.label(choices) if choices else 0, int(status), w ^ w2,
+        return (self.label(choices) if choices else 0, _STATUS[status], w ^ w2,
                 self.intern(m2) if status == RUNNING else -1)
 
     def ticked(self, w: int, mid: int) -> Entry:
@@ -281,16 +282,25 @@ class _Explorer:
 
     def add_starts(self, start_worlds: Iterable[int]) -> deque[int]:
         """The start configurations (world, fresh memory), in order, as the first
-        configurations of the graph; returns the queue of their nodes (flag 0)."""
+        configurations of the graph; returns the queue of their nodes (flag 0).
+
+        The fresh memory is the first one interned (id 0), so the key of a start
+        configuration is its world, and the distinct start worlds numbered in order of
+        first appearance are the key table's first entries."""
         worlds = list(start_worlds)
-        # distinct worlds, in order of first appearance -> their config number
-        ids = {w: c for c, w in enumerate(dict.fromkeys(worlds))}
+        fresh = self.intern(self.fresh)
+        ids = dict(zip(worlds, range(len(worlds)), strict=True))
+        if len(ids) == len(worlds):
+            starts = list(range(len(worlds)))
+        else:  # a world repeats
+            distinct = list(dict.fromkeys(worlds))
+            ids = dict(zip(distinct, range(len(distinct)), strict=True))
+            starts = [ids[w] for w in worlds]
         n = len(ids)
         if n > self.limit:
             raise self._limit_reached()
-        fresh = self.intern(self.fresh)
-        shift = self.shift
-        self.key_to_config.update((fresh << shift | w, c) for w, c in ids.items())
+        self.key_to_config = ids if fresh == 0 else {fresh << self.shift | w: c
+                                                      for w, c in ids.items()}
         self.world.extend(ids)
         self.memory_id.extend([fresh] * n)
         if self.disturbance_moves:
@@ -299,7 +309,7 @@ class _Explorer:
         self.node_parent.extend((NO_PARENT, UNSEEN) * n)
         self.node_label.extend(_NO_LABEL_PAIR * n)
         self.node_depth.extend((0, -1) * n)
-        self.starts = [ids[w] for w in worlds]
+        self.starts = starts
         if self.progress is not None and n >= PROGRESS_EVERY:
             self.progress(Step(n, 0, f"{n:,} start configurations"))
         return deque(range(0, 2 * n, 2))
@@ -319,6 +329,7 @@ class _Explorer:
         terminal_ids = self.terminal_ids
         terminal_parent, terminal_label = self.terminal_parent, self.terminal_label
         add_config = self.add_config
+        new_terminal = tuple.__new__  # what Terminal(status, world) does, without its frame
         while queue:
             node = queue.popleft()
             c = node >> 1
@@ -345,7 +356,7 @@ class _Explorer:
                         end = (status, w2)
                         t = terminal_ids.get(end)
                         if t is None:  # a new terminal, first reached from this node
-                            t = terminal_ids[end] = len(terminal_ids)
+                            t = terminal_ids[new_terminal(Terminal, end)] = len(terminal_ids)
                             terminal_parent.append(node)
                             terminal_label.append(label)
                         tick_target.append(-1 - t)
@@ -393,8 +404,7 @@ class _Explorer:
         self.dist_count[c] = n
 
     def terminal_records(self) -> tuple[Terminal, ...]:
-        make = tuple.__new__  # what Terminal(status, world) does, without its Python frame
-        return tuple(make(Terminal, (_STATUS[status], w)) for status, w in self.terminal_ids)
+        return cast("tuple[Terminal, ...]", tuple(self.terminal_ids))
 
     def graph(self) -> ConfigGraph:
         return ConfigGraph(self.world, self.memory_id, tuple(self.memories), tuple(self.starts),

@@ -260,7 +260,7 @@ def _figures(exe, task: GroundTask, regime: Regime, graph: ConfigGraph,
         verdict=DOES_NOT_CONVERGE if violations else CONVERGES, regime=regime,
         configurations=graph.size, world_states=len(set(worlds)),
         region_of_attraction=len(analysis.region),
-        states_considered=len({worlds[c] for c in graph.starts}),
+        states_considered=len(set(graph.starts)),  # one start configuration per world
         worst_case_ticks=analysis.worst_case_ticks,
         violations=violations,
         counterexample=min((v.counterexample for v in violations), key=len, default=()),
