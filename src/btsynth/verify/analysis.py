@@ -23,9 +23,9 @@ converges: it counts the ticks to the goal after the last failure or disturbance
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from itertools import chain, repeat
+from itertools import chain, compress, repeat
 
 from btsynth.bt.nodes import Status
 from btsynth.common import ViolationKind
@@ -110,7 +110,7 @@ def analyse(task: GroundTask, graph: ConfigGraph, rec: Recoverability) -> Analys
     region = _region(graph, bad, to_goal)
     converges = not (livelocked or sources[DEAD_END] or sources[FALSE_SUCCESS])
     worst = max((d for d in to_goal if d != NEVER), default=None) if converges else None
-    uncovered = _uncovered(graph, kinds, sources, recoverable, unrecoverable, stuck,
+    uncovered = _uncovered(graph, kinds, sources, to_goal, recoverable, unrecoverable, stuck,
                            livelocked)
     return Analysis(tuple(kinds), goal_terminals, sources, tuple(nominal_edge),
                     tuple(to_goal), livelocked, stuck, frozenset(region), worst, uncovered)
@@ -135,21 +135,26 @@ def _classify_terminals(task: GroundTask, graph: ConfigGraph,
     return kinds, frozenset(goal)
 
 
-def _edge_sources(graph: ConfigGraph) -> list[int]:
+def _edge_sources(graph: ConfigGraph) -> Sequence[int]:
     """Per tick edge, the configuration it leaves (edges are stored by configuration)."""
-    return list(chain.from_iterable(map(repeat, range(graph.size), graph.tick_count)))
+    count = graph.tick_count
+    if count.count(1) == len(count):  # one tick each (no choice point): edge c leaves c
+        return range(len(count))
+    return list(chain.from_iterable(map(repeat, range(len(count)), count)))
 
 
 def _terminal_sources(graph: ConfigGraph, kinds: list[str | None]
                       ) -> dict[str, tuple[int, ...]]:
     """DEAD_END / FALSE_SUCCESS -> the configurations ticking into such a terminal, in id
-    order."""
-    found: dict[str, list[int]] = {DEAD_END: [], FALSE_SUCCESS: []}
-    if any(kinds):
-        for c, t in zip(_edge_sources(graph), graph.tick_target.tolist(), strict=True):
-            if t < 0 and kinds[-1 - t] is not None:
-                found[kinds[-1 - t]].append(c)
-    return {kind: tuple(dict.fromkeys(cs)) for kind, cs in found.items()}
+    order. (Each kind is one pass over the tick edges, filtered at C speed.)"""
+    found: dict[str, tuple[int, ...]] = {DEAD_END: (), FALSE_SUCCESS: ()}
+    target = graph.tick_target
+    for kind in found:
+        targets = {-1 - t for t, k in enumerate(kinds) if k == kind}  # as tick targets
+        if targets:
+            ticking = compress(_edge_sources(graph), map(targets.__contains__, target))
+            found[kind] = tuple(dict.fromkeys(ticking))
+    return found
 
 
 def _nominal_edges(graph: ConfigGraph) -> list[int]:
@@ -304,12 +309,14 @@ def _reaching_bad(reached: list[int], successors: Callable[[int], list[int]],
 
 
 def _uncovered(graph: ConfigGraph, kinds: list[str | None], sources: dict,
-               recoverable: Callable[[int], bool], missed_unrecoverable: set[int],
-               stuck: tuple[int, ...], livelocked: tuple[int, ...]) -> Uncovered:
+               to_goal: list[int], recoverable: Callable[[int], bool],
+               missed_unrecoverable: set[int], stuck: tuple[int, ...],
+               livelocked: tuple[int, ...]) -> Uncovered:
     """The world states by kind; `missed_unrecoverable` are the unrecoverable worlds of the
-    configurations whose nominal run misses the goal. Terminals are distinct (status, world)
-    pairs, so the worlds of the terminals of one kind are distinct already."""
-    world_of = graph.world.__getitem__
+    configurations whose nominal run misses the goal (every other world of those is
+    recoverable). Terminals are distinct (status, world) pairs, so the worlds of the
+    terminals of one kind are distinct already."""
+    worlds = graph.world
     unrecoverable = set(missed_unrecoverable)
     terminal_worlds: dict[str, list[int]] = {DEAD_END: [], FALSE_SUCCESS: []}
     for (status, world), kind in zip(graph.terminals, kinds, strict=True):
@@ -317,13 +324,20 @@ def _uncovered(graph: ConfigGraph, kinds: list[str | None], sources: dict,
             terminal_worlds[kind].append(world)
         elif status == FAILURE:
             unrecoverable.add(world)
-    source_worlds = set(map(world_of, sources[DEAD_END]))
-    recoverable_sources = {w for w in source_worlds if recoverable(w)}
-    unrecoverable |= source_worlds - recoverable_sources
+    recoverable_sources = set()
+    for c in sources[DEAD_END]:
+        w = worlds[c]
+        if to_goal[c] == NEVER:
+            if w not in missed_unrecoverable:
+                recoverable_sources.add(w)
+        elif recoverable(w):
+            recoverable_sources.add(w)
+        else:
+            unrecoverable.add(w)
     return Uncovered(
         dead_ends=tuple(sorted(terminal_worlds[DEAD_END])),
         dead_end_sources=tuple(sorted(recoverable_sources)),
-        livelocks=tuple(sorted(set(map(world_of, livelocked)))),
+        livelocks=tuple(sorted({worlds[c] for c in livelocked})),
         false_successes=tuple(sorted(terminal_worlds[FALSE_SUCCESS])),
         unrecoverable=tuple(sorted(unrecoverable)),
         stuck_configurations=len(stuck))
