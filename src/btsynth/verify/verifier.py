@@ -14,10 +14,13 @@ from a start configuration that shows it (re-enacted tick by tick with the recor
 so every step says which action was ticked and with which outcome); a livelock's run ends in
 a lasso, its nominal ticks up to the first configuration met twice.
 
-Speed (blocksworld with 7 blocks from all states: 90,278 configurations in about 0.7 s of
-CPU, some 125,000 configurations a second): the state space (`statespace.py`) takes about a
-third, the search about two fifths, the analysis the rest. The search ticks the tree
-for only 2-3% of the configurations: the other ones reuse a memoised tick (`explore.py`).
+Speed (blocksworld with 7 blocks from all states: 90,278 configurations in about 1 s of CPU
+on a shared 2-core machine, some 90,000 configurations a second): the state space
+(`statespace.py`) takes about a third, the search about two fifths, the analysis (with the
+figures) about a fifth. The search ticks the tree for only 2-3% of the configurations: the
+other ones reuse a memoised tick (`explore.py`). World states are big integers whose set and
+dictionary operations cost a cache miss each: the passes over all states or configurations
+keep them few.
 The garbage collector is paused while the graph is built (it would find nothing to free).
 Memory: 160-225 bytes per configuration kept, 325-390 at the peak (`explore.py`).
 """
