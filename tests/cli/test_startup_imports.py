@@ -44,6 +44,13 @@ def test_help_imports_no_command(tmp_path):
     assert not {m for m in _loaded(["--help"], tmp_path) if m.startswith("btsynth_cli.cmd_")}
 
 
+def test_help_imports_no_records_and_no_yaml(tmp_path):
+    # `typing` (NamedTuple records), dataclasses and PyYAML are what a command's start-up
+    # pays most for; the list of commands needs none of them
+    modules = _loaded(["--help"], tmp_path) - _loaded_by_python(tmp_path)
+    assert not modules & {"typing", "dataclasses", "inspect", "yaml"}
+
+
 def test_a_command_imports_only_its_own_module(tmp_path):
     modules = _loaded(["generate", str(spec_path("two_rooms")), "-o", str(tmp_path / "t.xml")],
                       tmp_path)
@@ -68,17 +75,27 @@ def test_reading_pddl_imports_unified_planning(tmp_path):
 
 
 # what backward chaining on a YAML spec does not use, by module name or package prefix
-NOT_ON_THE_BACKCHAIN_PATH = ("typing", "unified_planning", "btsynth.app", "btsynth.sim",
-                             "btsynth.verify", "btsynth.synth.planner", "btsynth.synth.robust",
-                             "btsynth.domain.pddl_loader", "btsynth.domain.up_bridge",
-                             "btsynth.bt.xml_read", "btsynth.bt.render", "btsynth.progress",
-                             "btsynth_cli.progress")
+# (pathlib and tempfile: `btsynth.io` does without them, for start-up time; `typing` is
+# used, for the NamedTuple records that cost less to define than dataclasses)
+NOT_ON_THE_BACKCHAIN_PATH = ("pathlib", "tempfile", "unified_planning", "btsynth.app",
+                             "btsynth.sim", "btsynth.verify", "btsynth.synth.planner",
+                             "btsynth.synth.robust", "btsynth.domain.pddl_loader",
+                             "btsynth.domain.up_bridge", "btsynth.bt.xml_read",
+                             "btsynth.bt.render", "btsynth.progress", "btsynth_cli.progress")
+
+
+def _loaded_by_python(cwd) -> set[str]:
+    """What `python -c pass` loads before any command: in an editable install, setuptools'
+    finder (and pathlib with it)."""
+    run = subprocess.run([sys.executable, "-c", "import sys; print(*sorted(sys.modules))"],
+                         capture_output=True, text=True, cwd=cwd, check=True)
+    return set(run.stdout.split())
 
 
 def test_backchain_generate_loads_only_what_it_uses(tmp_path):
     modules = _loaded(["generate", str(REPO / "domains" / "pick_place.yaml"),
                        "-o", str(tmp_path / "t.xml")], tmp_path)
     assert "btsynth.synth.backchain.expander" in modules  # the synthesis ran
-    unused = {m for m in modules for name in NOT_ON_THE_BACKCHAIN_PATH
-              if m == name or m.startswith(name + ".")}
+    unused = {m for m in modules - _loaded_by_python(tmp_path)
+              for name in NOT_ON_THE_BACKCHAIN_PATH if m == name or m.startswith(name + ".")}
     assert not unused
