@@ -248,7 +248,7 @@ def test_simulate_timeout_bounds_drawing_the_start_states(many_states, capsys):
 
 def test_simulate_timeout_bounds_the_runs_and_prints_no_report(capsys):
     code = main(["simulate", str(HOSPITAL), str(REPO / "generated" / "hospital.backchain.xml"),
-                 "--runs", "10000000", "--timeout", "0.2"])
+                 "--runs", "10000000", "--timeout", "1"])  # enough for compiling on a busy machine
     out, err = capsys.readouterr()
     assert code == EXIT_NEGATIVE, err
     assert re.search(r"limit reached: --timeout ran out after [\d,]+ run\(s\) of 10,000,000$",
