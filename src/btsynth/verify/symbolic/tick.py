@@ -66,7 +66,9 @@ class Results:
     failure: States
 
     def of(self, status: int) -> States:
-        return {RUNNING: self.running, SUCCESS: self.success, FAILURE: self.failure}[status]
+        if status == RUNNING:
+            return self.running
+        return self.success if status == SUCCESS else self.failure
 
 
 def _empty() -> Results:
@@ -173,7 +175,7 @@ class _Node:
             found = ctx.transfers.get((self, own, set_, clear))
             if found is None:
                 found = ctx.transfers[(self, own, set_, clear)] = self._transfer(
-                    memory, set_, clear, ctx)
+                    own, set_, clear, ctx)
             for status, after, set_after, clear_after, made, worlds in found:
                 inside = guard if worlds == ctx.worlds.true else guard & worlds
                 if inside == false:
@@ -183,18 +185,16 @@ class _Node:
                 _add(results.of(status), key, inside)
         return results
 
-    def _transfer(self, memory: Memory, set_: int, clear: int, ctx: _Context) -> Transfer:
+    def _transfer(self, own: Memory, set_: int, clear: int, ctx: _Context) -> Transfer:
+        """The tick from the subtree's own slots `own` alone (it reads no other)."""
         first, end = self.slots
-        i, j = _span(memory, first, end)
-        outside = memory[:i] + memory[j:]
-        results = self.step({(memory, set_, clear, ()): ctx.worlds.true}, ctx)
+        results = self.step({(own, set_, clear, ()): ctx.worlds.true}, ctx)
         out = []
         for status in (RUNNING, SUCCESS, FAILURE):
             for (after, set_after, clear_after, made), worlds in results.of(status).items():
-                i, j = _span(after, first, end)
-                if after[:i] + after[j:] != outside:
+                if after and (after[0][0] < first or after[-1][0] >= end):
                     raise AssertionError("a subtree wrote a memory slot outside its own")
-                out.append((status, after[i:j], set_after, clear_after, made, worlds))
+                out.append((status, after, set_after, clear_after, made, worlds))
         return tuple(out)
 
     def step(self, states: States, ctx: _Context) -> Results:
@@ -392,6 +392,13 @@ class _Reactive(_Node):
 
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
+        self._halted: dict[tuple[int, Memory], Memory] = {}  # (child, memory) -> halted
+
+    def _halt_kid(self, r: int, memory: Memory) -> Memory:
+        found = self._halted.get((r, memory))
+        if found is None:
+            found = self._halted[(r, memory)] = self.kids[r].halt(memory)
+        return found
 
     def step(self, states, ctx):
         results = _empty()
@@ -409,7 +416,7 @@ class _Reactive(_Node):
                     memory = key[0]
                     r = _get(memory, slot) >> 1
                     if r > k:
-                        memory = self.kids[r].halt(memory)
+                        memory = self._halt_kid(r, memory)
                     _add(results.of(status), _with_memory(key, _put(memory, slot, value)),
                          guard)
             current = inner.of(go_on)
