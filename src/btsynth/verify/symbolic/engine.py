@@ -273,11 +273,10 @@ class _Verification:
             configs = reached & w.memory(mid)
             if configs == w.false:
                 continue
+            here = w.bdd.exist(set(w.m), configs)
             for b in row:
                 if b.status == FAILURE:
-                    moved = move_image(w, w.bdd.exist(set(w.m), configs),
-                                       (Group(b.set, b.clear, b.guard),))
-                    out |= moved
+                    out |= move_image(w, here, (Group(b.set, b.clear, b.guard),))
         return out
 
     # ------------------------------------------------------------------ counterexamples

@@ -96,9 +96,14 @@ class Model:
         moves, nominal = [], []
         for mid, (row, target_row) in enumerate(zip(table.branches, table.targets, strict=True)):
             here = worlds.memory(mid)
+            transitions: dict[int, Function] = {}  # target -> memory mid, then target
             for b, target in zip(row, target_row, strict=True):
                 if b.status == RUNNING:
-                    move = (b.set, b.clear, b.guard & here & worlds.memory(target, after=True))
+                    transition = transitions.get(target)
+                    if transition is None:
+                        transition = transitions[target] = \
+                            here & worlds.memory(target, after=True)
+                    move = (b.set, b.clear, b.guard & transition)
                     moves.append(move)
                     if not any(b.choices):
                         nominal.append(move)
@@ -142,13 +147,17 @@ class Model:
         status in `statuses` in a world of `after` (a set of worlds)."""
         w = self.worlds
         out: dict[tuple[int, ...], Function] = {}
+        landings: dict[tuple[int, int], Function] = {}  # (set, clear) -> worlds before
         for mid, row in enumerate(self.table.branches):
             here = w.memory(mid)
             for b in row:
                 if b.status not in statuses or (nominal_only and any(b.choices)):
                     continue
-                landing = w.bdd.let(w.assigned(b.set, b.clear), after) \
-                    if b.set | b.clear else after
+                landing = landings.get((b.set, b.clear))
+                if landing is None:
+                    landing = landings[(b.set, b.clear)] = \
+                        w.bdd.let(w.assigned(b.set, b.clear), after) if b.set | b.clear \
+                        else after
                 source = b.guard & landing
                 if source != w.false:
                     source &= here
@@ -160,9 +169,12 @@ class Model:
         w = self.worlds
         out: dict[tuple[int, ...], Function] = {}
         for mid, row in enumerate(self.table.branches):
-            here = w.memory(mid)
+            guards: dict[tuple[int, ...], Function] = {}  # choices -> worlds, from mid
             for b in row:
-                out[b.choices] = out.get(b.choices, w.false) | (b.guard & here)
+                guards[b.choices] = guards.get(b.choices, w.false) | b.guard
+            here = w.memory(mid)
+            for choices, guard in guards.items():
+                out[choices] = out.get(choices, w.false) | (guard & here)
         return out
 
 

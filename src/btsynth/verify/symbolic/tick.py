@@ -392,13 +392,6 @@ class _Reactive(_Node):
 
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
-        self._halted: dict[tuple[int, Memory], Memory] = {}  # (child, memory) -> halted
-
-    def _halt_kid(self, r: int, memory: Memory) -> Memory:
-        found = self._halted.get((r, memory))
-        if found is None:
-            found = self._halted[(r, memory)] = self.kids[r].halt(memory)
-        return found
 
     def step(self, states, ctx):
         results = _empty()
@@ -416,7 +409,7 @@ class _Reactive(_Node):
                     memory = key[0]
                     r = _get(memory, slot) >> 1
                     if r > k:
-                        memory = self._halt_kid(r, memory)
+                        memory = self.kids[r].halt(memory)
                     _add(results.of(status), _with_memory(key, _put(memory, slot, value)),
                          guard)
             current = inner.of(go_on)
