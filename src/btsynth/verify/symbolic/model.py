@@ -222,7 +222,22 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
     stages: dict[int, list[int]] = {}
     for k, t in enumerate(touches):
         stages.setdefault(_top_level(worlds, t), []).append(k)
-    everything = set(range(len(groups)))
+    everything = frozenset(range(len(groups)))
+    conflicts: dict[int, frozenset[int]] = {}  # k -> the groups that do not commute with k
+    cut = within is not None
+
+    def disturbed_by(k: int) -> frozenset[int]:
+        """The groups a growth by group k may leave the set not closed under: a group that
+        neither reads nor writes what k writes, and writes nothing k reads, commutes with
+        k and the set stays closed under it (not so when the images are cut to `within`)."""
+        if cut:
+            return everything
+        known = conflicts.get(k)
+        if known is None:
+            known = conflicts[k] = frozenset(
+                j for j in everything if writes[k] & touches[j] or touches[k] & writes[j]) | {k}
+        return known
+
     found = seeds
     active: list[int] = []  # the groups of this stage and of every deeper one
     dirty: set[int] = set()  # the active groups the running set may not be closed under
@@ -239,12 +254,7 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
                 grown = found | (moved if within is None else moved & within)
                 if grown != found:
                     found = grown
-                    # a group that neither reads nor writes what k writes, and writes
-                    # nothing k reads, commutes with k: the set stays closed under it
-                    # (not so when the images are cut to `within`)
-                    dirty |= everything if within is not None else \
-                        {j for j in everything if writes[k] & touches[j] or
-                         touches[k] & writes[j]} | {k}
+                    dirty |= disturbed_by(k)
             dirty &= set(active)
     return found
 
