@@ -93,16 +93,22 @@ def _world_run(exe, task, seed: int) -> list:
     return trace
 
 
-def test_world_layouts_agree():
-    for seed in range(40):
+def _assert_world_runs_agree(seeds: range, variants: tuple[dict, ...]) -> None:
+    """For each seed, a random world tree compiled with each of `variants` (keyword
+    arguments of compile_tree): the same runs, actions and memory slots."""
+    for seed in seeds:
         rng = random.Random(seed)
         task = random_task(rng)
         tree = world_leaves(random_tree(rng, 10 + 3 * seed), rng)
         runs = []
-        for dense in (True, False):
-            exe = compile_tree(tree, task, "any", dense=dense)
-            runs.append(_world_run(exe, task, seed))
-        assert runs[0] == runs[1], f"seed {seed}"
+        for options in variants:
+            exe = compile_tree(tree, task, "any", **options)
+            runs.append((_world_run(exe, task, seed), exe.actions, exe.slots))
+        assert all(run == runs[0] for run in runs), f"seed {seed}"
+
+
+def test_world_layouts_agree():
+    _assert_world_runs_agree(range(40), ({"dense": True}, {"dense": False}))
 
 
 def _chain(kind: str, depth: int, **ports) -> Node:
@@ -157,15 +163,7 @@ def test_subtrees_compiled_when_first_ticked_match_behaviortree_cpp(block):
 
 
 def test_world_trees_compiled_when_first_ticked_run_as_compiled_at_once():
-    for seed in range(30):
-        rng = random.Random(seed)
-        task = random_task(rng)
-        tree = world_leaves(random_tree(rng, 10 + 3 * seed), rng)
-        runs = []
-        for lazy_nodes in (2, NEVER_LAZY):
-            exe = compile_tree(tree, task, "any", lazy_nodes=lazy_nodes)
-            runs.append((_world_run(exe, task, seed), exe.actions, exe.slots))
-        assert runs[0] == runs[1], f"seed {seed}"
+    _assert_world_runs_agree(range(30), ({"lazy_nodes": 2}, {"lazy_nodes": NEVER_LAZY}))
 
 
 def test_a_halt_before_the_first_tick_compiles_and_halts_the_subtree():
