@@ -67,6 +67,15 @@ def test_yaml_and_backchain_do_not_import_unified_planning(tmp_path, command):
     assert "unified_planning" not in modules
 
 
+def test_explicit_verify_does_not_load_the_bdd_package(tmp_path):
+    # dd (and networkx with it) loads only when the symbolic engine runs
+    tree = tmp_path / "t.xml"
+    assert _loaded(["generate", str(spec_path("two_rooms")), "-o", str(tree)], tmp_path)
+    verify = ["verify", str(spec_path("two_rooms")), str(tree)]
+    assert not {"dd", "networkx"} & _loaded(verify, tmp_path)
+    assert "dd" in _loaded([*verify, "--engine", "symbolic"], tmp_path)
+
+
 def test_reading_pddl_imports_unified_planning(tmp_path):
     pddl = REPO / "domains" / "pddl" / "blocksworld"
     modules = _imported(["validate", str(pddl / "domain.pddl"), str(pddl / "sussman.pddl")],

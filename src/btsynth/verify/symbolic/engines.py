@@ -18,7 +18,6 @@ from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.progress import Progress
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.verify.symbolic.engine import verify_symbolic
 from btsynth.verify.verifier import Verification, verify
 
 ENGINES = ("explicit", "symbolic", "auto")
@@ -44,7 +43,7 @@ def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime | None
     if engine not in ENGINES:
         raise InputError(f"engine must be one of {', '.join(ENGINES)}; found {engine!r}")
     if engine == "symbolic":
-        return EngineResult(verify_symbolic(task, tree, regime, source, timeout), "symbolic")
+        return EngineResult(_symbolic(task, tree, regime, source, timeout), "symbolic")
     began = time.monotonic()
     try:
         return EngineResult(verify(task, tree, regime, max_configurations, source, timeout,
@@ -55,4 +54,12 @@ def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime | None
         remaining = None if timeout is None else timeout - (time.monotonic() - began)
         if remaining is not None and remaining <= 0:
             raise
-    return EngineResult(verify_symbolic(task, tree, regime, source, remaining), "symbolic")
+    return EngineResult(_symbolic(task, tree, regime, source, remaining), "symbolic")
+
+
+def _symbolic(task: GroundTask, tree: Node, regime: Regime, source: str | None,
+              timeout: float | None) -> Verification:
+    # imported here: dd (and networkx, which dd imports) take longer to load than most
+    # explicit verifications take to run
+    from btsynth.verify.symbolic.engine import verify_symbolic
+    return verify_symbolic(task, tree, regime, source, timeout)
