@@ -92,7 +92,8 @@ def tick_outcomes(tick: Callable, world: int, memory, replay: _Replay | None = N
     `replay` may be passed in to be reused across calls (it is reset here)."""
     runs = _choice_runs(lambda choose: tick(world, memory, choose),
                         _Replay() if replay is None else replay)
-    return [(choices,) + tuple(result) for choices, result in runs]
+    return [(choices, status, after, after_memory)
+            for choices, (status, after, after_memory) in runs]
 
 
 def replay_choices(choices: tuple[int, ...]) -> Callable[[int, int], int]:
