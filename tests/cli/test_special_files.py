@@ -109,9 +109,11 @@ def test_a_socket_is_not_an_output(tmp_path):
 
 
 SIGNAL_SCRIPT = textwrap.dedent("""
-    import os, sys
+    import os, signal, sys
     from btsynth import io as btio
     target, number = sys.argv[1], int(sys.argv[2])
+    # as in a terminal: a process started in the background inherits SIGINT ignored
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     real_fsync = os.fsync
 
     def fsync(fd):  # the signal arrives while the temporary file is being written
