@@ -131,3 +131,22 @@ def test_catalogue_agrees_with_recoverability_as_a_fixpoint(case, monkeypatch):
     task, tree = _task_and_tree(*CASES[case])
     for regime in INIT_REGIMES:
         assert_agree(task, tree, regime)
+
+
+# A small world space is enumerated world by world (`_ENUMERATED`); the symbolic closure a
+# larger one is left to must agree as well.
+@pytest.mark.parametrize("seed", range(5, 500, 50))
+def test_random_case_agrees_with_the_world_space_closed_symbolically(seed, monkeypatch):
+    monkeypatch.setattr(symbolic_engine, "_ENUMERATED", 0)
+    monkeypatch.setattr(symbolic_engine, "_FEW_WORLDS", -1)
+    assert_agree(*random_case(seed))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", range(len(CASES)), ids=IDS)
+def test_catalogue_agrees_with_the_world_space_closed_symbolically(case, monkeypatch):
+    monkeypatch.setattr(symbolic_engine, "_ENUMERATED", 0)
+    monkeypatch.setattr(symbolic_engine, "_FEW_WORLDS", -1)
+    task, tree = _task_and_tree(*CASES[case])
+    for regime in REGIMES:
+        assert_agree(task, tree, regime)

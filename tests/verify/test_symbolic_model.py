@@ -70,3 +70,19 @@ def test_closure_reapplies_a_group_that_writes_what_a_later_one_reads():
     w = WorldVars(2, [0, 1])  # RAISE touches the deeper bit only: it is closed over first
     got = closure(w, w.world(0), world_moves(w, [set_0, RAISE]), backward=False)
     assert sorted(w.members(got)) == [0b00, 0b01, 0b10, 0b11]
+
+
+def test_a_set_of_worlds_built_in_one_pass_is_the_union_of_their_cubes():
+    rng = random.Random(11)
+    for case in range(200):
+        n = rng.randint(0, 12)
+        w = WorldVars(n, rng.sample(range(n), n))  # any variable order
+        w.add_memory(rng.randint(0, 3))  # memory bits above the world bits
+        worlds = [rng.getrandbits(n) if n else 0 for _ in range(rng.randint(0, 40))]
+        union = w.false
+        for world in worlds:
+            union |= w.world(world)
+        assert w.from_worlds(worlds) == union, (case, n, worlds)
+    w = WorldVars(70)  # beyond 64 bits
+    worlds = [1 << 69 | 5, 3, 1 << 64]
+    assert sorted(w.members(w.from_worlds(worlds))) == sorted(worlds)

@@ -34,7 +34,7 @@ from btsynth.errors import LimitReached
 from btsynth.sim.tick import Executable, compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.task.statespace import Recoverability, other_moves, skill_moves
+from btsynth.task.statespace import Recoverability, other_moves, skill_moves, state_space
 from btsynth.verify.symbolic.model import (
     Group,
     Model,
@@ -64,6 +64,7 @@ from btsynth.verify.verifier import (
 _LASSO_LIMIT = 200
 _FEW_WORLDS = 4096  # up to this many worlds asked about from the initial state are
 _SEARCH_BUDGET = 100_000  # decided one by one, each search within this many world states
+_ENUMERATED = 100_000  # a world space up to this size is enumerated world by world
 
 
 def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
@@ -120,18 +121,32 @@ class _Verification:
         initial = w.world(task.initial)
         if self.regime.start == Start.INIT:
             return initial
-        moves = world_moves(w, skill_moves(task) + other_moves(
-            task, self.regime.failures, self.regime.with_disturbances))
-        return self._closure(initial, moves, False, "enumerating the start states")
+        return self.world_space(initial, "enumerating the start states")
 
     def space(self, starts: Function) -> Function:
         """Every world the closed loop can meet: the start worlds and what skills, failure
         outcomes and disturbances lead to (closed under skill successes)."""
         if self.regime.start == Start.ALL:
             return starts
-        moves = world_moves(self.worlds, skill_moves(self.task) + other_moves(
-            self.task, self.regime.failures, self.regime.with_disturbances))
-        return self._closure(starts, moves, False, "enumerating the world states")
+        return self.world_space(starts, "enumerating the world states")
+
+    def world_space(self, seeds: Function, doing: str) -> Function:
+        """The worlds that skills, failure outcomes and disturbances lead to from `seeds`.
+        A small space is enumerated one world at a time, as the explicit engine does, and
+        made a BDD in one pass (faster there than the closure's images); a larger one, at
+        the first world past `_ENUMERATED`, is closed symbolically."""
+        w, task, regime = self.worlds, self.task, self.regime
+        try:
+            listed = state_space(task, regime.failures, regime.with_disturbances,
+                                 w.members(seeds), _ENUMERATED, self.deadline).states
+        except LimitReached as stopped:
+            if stopped.limit == "timeout":
+                raise
+        else:
+            return w.from_worlds(listed)
+        moves = world_moves(w, skill_moves(task) + other_moves(
+            task, regime.failures, regime.with_disturbances))
+        return self._closure(seeds, moves, False, doing)
 
     def recoverable_among(self, asked: Function, starts: Function) -> Function:
         """A set of worlds that agrees with recoverability on `asked`. From the initial

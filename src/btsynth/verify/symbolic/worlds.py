@@ -74,6 +74,55 @@ class WorldVars:
             self._memories[key] = found
         return found
 
+    def from_worlds(self, worlds: Sequence[int]) -> Function:
+        """The set of `worlds` (as integers), built in one pass: the worlds' bits sorted in
+        the BDD's order, then the diagram from the bottom level up, one node per distinct
+        (low, high) pair of a level, so each node is made once (an OR of one cube per
+        world would rebuild the diagram once per world)."""
+        import numpy as np  # only here: a symbolic verification of a small space
+
+        if not worlds:
+            return self.false
+        if not self.n_atoms:
+            return self.true
+        by_level = sorted(range(self.n_atoms), key=lambda i: self.bdd.level_of_var(self.x[i]))
+        size = (self.n_atoms + 7) // 8
+        raw = np.frombuffer(b"".join(w.to_bytes(size, "little") for w in worlds),
+                            dtype=np.uint8).reshape(len(worlds), size)
+        rows = np.unpackbits(raw, axis=1, bitorder="little")[:, by_level]
+        packed = np.ascontiguousarray(np.packbits(rows, axis=1))  # the topmost level first
+        keys = np.unique(packed.view(np.dtype((np.void, packed.shape[1]))).reshape(-1))
+        rows = np.unpackbits(keys.view(np.uint8).reshape(len(keys), -1),
+                             axis=1)[:, :self.n_atoms]  # distinct worlds, sorted
+        # a row begins a new run of the rows that agree above level p when it differs
+        # from the row before it at a level above p
+        differs = np.ones(len(rows), dtype=np.int64) * self.n_atoms
+        changed = rows[1:] != rows[:-1]
+        differs[1:] = np.argmax(changed, axis=1)
+        differs[0] = -1
+        nodes: list[Function] = [self.false, self.true]  # node id -> function
+        ids = np.ones(len(rows), dtype=np.int64)  # per row: the node below the level
+        for p in reversed(range(self.n_atoms)):
+            run = np.cumsum(differs < p) - 1  # per row: its run of rows equal above p
+            low = np.zeros(run[-1] + 1, dtype=np.int64)
+            high = np.zeros(run[-1] + 1, dtype=np.int64)
+            ones = rows[:, p].astype(bool)
+            low[run[~ones]] = ids[~ones]
+            high[run[ones]] = ids[ones]
+            width = len(nodes)
+            pairs, which = np.unique(low * width + high, return_inverse=True)
+            var = self.bdd.var(self.x[by_level[p]])
+            made = np.empty(len(pairs), dtype=np.int64)
+            for k, pair in enumerate(pairs.tolist()):
+                lo, hi = divmod(pair, width)
+                if lo == hi:
+                    made[k] = lo
+                else:
+                    made[k] = len(nodes)
+                    nodes.append(self.bdd.ite(var, nodes[hi], nodes[lo]))
+            ids = made[which.reshape(-1)][run]
+        return nodes[int(ids[0])]
+
     def assigned(self, pos: int, neg: int) -> dict[str, bool]:
         """The substitution that sets the bits of `pos` and clears those of `neg`."""
         assignment = {self.x[i]: True for i in bits(pos)}
