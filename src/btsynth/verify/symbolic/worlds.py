@@ -94,16 +94,16 @@ class WorldVars:
         keys = np.unique(packed.view(np.dtype((np.void, packed.shape[1]))).reshape(-1))
         rows = np.unpackbits(keys.view(np.uint8).reshape(len(keys), -1),
                              axis=1)[:, :self.n_atoms]  # distinct worlds, sorted
-        # a row begins a new run of the rows that agree above level p when it differs
-        # from the row before it at a level above p
-        differs = np.ones(len(rows), dtype=np.int64) * self.n_atoms
-        changed = rows[1:] != rows[:-1]
-        differs[1:] = np.argmax(changed, axis=1)
+        # column p of a row is the world bit at the p-th world level; the rows that agree
+        # on every column before p are a run, and a row starts a new one when the first
+        # column where it differs from the row before it comes before p
+        differs = np.empty(len(rows), dtype=np.int64)
         differs[0] = -1
+        differs[1:] = np.argmax(rows[1:] != rows[:-1], axis=1)
         nodes: list[Function] = [self.false, self.true]  # node id -> function
-        ids = np.ones(len(rows), dtype=np.int64)  # per row: the node below the level
+        ids = np.ones(len(rows), dtype=np.int64)  # per row: its node below column p
         for p in reversed(range(self.n_atoms)):
-            run = np.cumsum(differs < p) - 1  # per row: its run of rows equal above p
+            run = np.cumsum(differs < p) - 1  # per row: its run
             low = np.zeros(run[-1] + 1, dtype=np.int64)
             high = np.zeros(run[-1] + 1, dtype=np.int64)
             ones = rows[:, p].astype(bool)
