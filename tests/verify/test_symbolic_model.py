@@ -1,8 +1,10 @@
 """World moves over BDDs: which moves are undone by others (the shortcut for recoverability
-in state spaces that skills connect both ways)."""
+in state spaces that skills connect both ways), the closure by levels, and a set of worlds
+made a BDD in one pass."""
 
 import random
 
+from btsynth.verify.symbolic import worlds as worlds_module
 from btsynth.verify.symbolic.model import closure, undone_by, world_moves
 from btsynth.verify.symbolic.worlds import WorldVars
 
@@ -72,7 +74,8 @@ def test_closure_reapplies_a_group_that_writes_what_a_later_one_reads():
     assert sorted(w.members(got)) == [0b00, 0b01, 0b10, 0b11]
 
 
-def test_a_set_of_worlds_built_in_one_pass_is_the_union_of_their_cubes():
+def test_a_set_of_worlds_built_in_one_pass_is_the_union_of_their_cubes(monkeypatch):
+    monkeypatch.setattr(worlds_module, "_FEW_WORLDS", 0)  # every set in one pass
     rng = random.Random(11)
     for case in range(200):
         n = rng.randint(0, 12)
@@ -86,3 +89,14 @@ def test_a_set_of_worlds_built_in_one_pass_is_the_union_of_their_cubes():
     w = WorldVars(70)  # beyond 64 bits
     worlds = [1 << 69 | 5, 3, 1 << 64]
     assert sorted(w.members(w.from_worlds(worlds))) == sorted(worlds)
+
+
+def test_few_worlds_and_many_make_the_same_set():
+    rng = random.Random(12)
+    w = WorldVars(14, rng.sample(range(14), 14))
+    worlds = [rng.getrandbits(14) for _ in range(3000)]  # in one pass
+    assert len(worlds) > worlds_module._FEW_WORLDS
+    few = w.false
+    for part in range(0, len(worlds), worlds_module._FEW_WORLDS):  # cube by cube
+        few |= w.from_worlds(worlds[part:part + worlds_module._FEW_WORLDS])
+    assert w.from_worlds(worlds) == few

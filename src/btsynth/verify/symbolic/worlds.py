@@ -17,6 +17,7 @@ import dd.cudd as cudd  # type: ignore[import-not-found]  # compiled, no type in
 Function: TypeAlias = Any  # dd.cudd.Function: a BDD node (&, |, ~, ==; low, high, level)
 and_exists = cudd.and_exists  # (u, v, qvars) -> exists qvars: u and v
 _EXACT_DOUBLES = 2 ** 53  # every integer below it is a double
+_FEW_WORLDS = 1000  # from_worlds ORs up to this many worlds' cubes (20-60 ms)
 
 
 class WorldVars:
@@ -75,14 +76,18 @@ class WorldVars:
         return found
 
     def from_worlds(self, worlds: Sequence[int]) -> Function:
-        """The set of `worlds` (as integers), built in one pass: the worlds' bits sorted in
-        the BDD's order, then the diagram from the bottom level up, one node per distinct
-        (low, high) pair of a level, so each node is made once (an OR of one cube per
-        world would rebuild the diagram once per world)."""
+        """The set of `worlds` (as integers). Many are built in one pass: the worlds' bits
+        sorted in the BDD's order, then the diagram from the bottom level up, one node per
+        distinct (low, high) pair of a level, so each node is made once (an OR of one cube
+        per world rebuilds the diagram once per world). A few are ORed cube by cube:
+        importing numpy costs more than that."""
+        if len(worlds) <= _FEW_WORLDS:
+            out = self.false
+            for world in worlds:
+                out |= self.world(world)
+            return out
         import numpy as np  # only here: a symbolic verification of a small space
 
-        if not worlds:
-            return self.false
         if not self.n_atoms:
             return self.true
         by_level = sorted(range(self.n_atoms), key=lambda i: self.bdd.level_of_var(self.x[i]))
