@@ -181,9 +181,27 @@ def _check_bounds(found: int, max_states: int | None, deadline: float | None,
 
 
 def reachable_states(task: GroundTask, failures: str = Failures.NONE,
-                     disturbances: bool = False) -> tuple[int, ...]:
-    """The world states reachable from the initial state, sorted (start set of `--from all`)."""
-    return state_space(task, failures, disturbances).states
+                     disturbances: bool = False, seeds: Iterable[int] | None = None,
+                     max_states: int | None = None,
+                     deadline: float | None = None) -> tuple[int, ...]:
+    """The world states reachable from `seeds` (default: the initial state), sorted: the
+    start set of `--from all`. The same states as `state_space`, without the predecessors
+    it keeps for recoverability (half its time); LimitReached as there."""
+    successors = Successors(sorted(set(skill_moves(task) + other_moves(task, failures,
+                                                                        disturbances))))
+    found = {task.initial} if seeds is None else set(seeds)
+    stack = list(found)
+    visited = 0
+    while stack:
+        if not visited & 0xFFF:
+            _check_bounds(len(found), max_states, deadline)
+        visited += 1
+        for state in successors(stack.pop()):
+            if state not in found:
+                found.add(state)
+                stack.append(state)
+    _check_bounds(len(found), max_states, deadline)
+    return tuple(sorted(found))
 
 
 def recoverable(task: GroundTask, states: Iterable[int], max_states: int | None = None,

@@ -34,7 +34,12 @@ from btsynth.errors import LimitReached
 from btsynth.sim.tick import Executable, compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
-from btsynth.task.statespace import Recoverability, other_moves, skill_moves, state_space
+from btsynth.task.statespace import (
+    Recoverability,
+    other_moves,
+    reachable_states,
+    skill_moves,
+)
 from btsynth.verify.symbolic.model import (
     Group,
     Model,
@@ -137,8 +142,8 @@ class _Verification:
         the first world past `_ENUMERATED`, is closed symbolically."""
         w, task, regime = self.worlds, self.task, self.regime
         try:
-            listed = state_space(task, regime.failures, regime.with_disturbances,
-                                 w.members(seeds), _ENUMERATED, self.deadline).states
+            listed = reachable_states(task, regime.failures, regime.with_disturbances,
+                                      w.members(seeds), _ENUMERATED, self.deadline)
         except LimitReached as stopped:
             if stopped.limit == "timeout":
                 raise
