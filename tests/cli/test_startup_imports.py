@@ -70,7 +70,7 @@ def test_yaml_and_backchain_do_not_import_unified_planning(tmp_path, command):
 def test_explicit_verify_does_not_load_the_bdd_package(tmp_path):
     # dd (and networkx with it) loads only when the symbolic engine runs
     tree = tmp_path / "t.xml"
-    assert _loaded(["generate", str(spec_path("two_rooms")), "-o", str(tree)], tmp_path)
+    _loaded(["generate", str(spec_path("two_rooms")), "-o", str(tree)], tmp_path)  # exit 0
     verify = ["verify", str(spec_path("two_rooms")), str(tree)]
     assert not {"dd", "networkx"} & _loaded(verify, tmp_path)
     assert "dd" in _loaded([*verify, "--engine", "symbolic"], tmp_path)
