@@ -75,7 +75,7 @@ def test_closure_reapplies_a_group_that_writes_what_a_later_one_reads():
 
 
 def test_a_set_of_worlds_built_in_one_pass_is_the_union_of_their_cubes(monkeypatch):
-    monkeypatch.setattr(worlds_module, "_FEW_WORLDS", 0)  # every set in one pass
+    monkeypatch.setattr(worlds_module, "_CUBE_BY_CUBE", 0)  # every set in one pass
     rng = random.Random(11)
     for case in range(200):
         n = rng.randint(0, 12)
@@ -95,8 +95,8 @@ def test_few_worlds_and_many_make_the_same_set():
     rng = random.Random(12)
     w = WorldVars(14, rng.sample(range(14), 14))
     worlds = [rng.getrandbits(14) for _ in range(3000)]  # in one pass
-    assert len(worlds) > worlds_module._FEW_WORLDS
+    assert len(worlds) > worlds_module._CUBE_BY_CUBE
     few = w.false
-    for part in range(0, len(worlds), worlds_module._FEW_WORLDS):  # cube by cube
-        few |= w.from_worlds(worlds[part:part + worlds_module._FEW_WORLDS])
+    for part in range(0, len(worlds), worlds_module._CUBE_BY_CUBE):  # cube by cube
+        few |= w.from_worlds(worlds[part:part + worlds_module._CUBE_BY_CUBE])
     assert w.from_worlds(worlds) == few

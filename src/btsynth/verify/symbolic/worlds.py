@@ -17,7 +17,7 @@ import dd.cudd as cudd  # type: ignore[import-not-found]  # compiled, no type in
 Function: TypeAlias = Any  # dd.cudd.Function: a BDD node (&, |, ~, ==; low, high, level)
 and_exists = cudd.and_exists  # (u, v, qvars) -> exists qvars: u and v
 _EXACT_DOUBLES = 2 ** 53  # every integer below it is a double
-_FEW_WORLDS = 1000  # from_worlds ORs up to this many worlds' cubes (20-60 ms)
+_CUBE_BY_CUBE = 1000  # from_worlds ORs up to this many worlds' cubes (20-60 ms)
 
 
 class WorldVars:
@@ -81,7 +81,7 @@ class WorldVars:
         distinct (low, high) pair of a level, so each node is made once (an OR of one cube
         per world rebuilds the diagram once per world). A few are ORed cube by cube:
         importing numpy costs more than that."""
-        if len(worlds) <= _FEW_WORLDS:
+        if len(worlds) <= _CUBE_BY_CUBE:
             out = self.false
             for world in worlds:
                 out |= self.world(world)
