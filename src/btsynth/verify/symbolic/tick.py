@@ -303,10 +303,29 @@ def _halt_child(kid: _Node, memory: Memory) -> Memory:
     return kid.halt(memory) if kid.running(memory) else memory
 
 
-class _Chain(_Node):
-    """Sequence (go_on SUCCESS) and Fallback (go_on FAILURE): resume at the RUNNING child."""
+class _Composite(_Node):
+    """A control node whose slot holds (the child it is at << 1) | RUNNING."""
 
     slot: int
+    kids: tuple[_Node, ...]
+    keeps_child = False  # SequenceWithMemory: a halt keeps the child it resumes at
+
+    def by_child(self, states: States) -> dict[int, States]:
+        """`states` split by the child each one is at."""
+        at: dict[int, States] = {}
+        for key, guard in states.items():
+            at.setdefault(_get(key[0], self.slot) >> 1, {})[key] = guard
+        return at
+
+    def halt(self, memory):
+        v = _get(memory, self.slot)
+        memory = _put(memory, self.slot, v & -2 if self.keeps_child else 0)
+        i = v >> 1
+        return _halt_child(self.kids[i], memory) if i < len(self.kids) else memory
+
+
+class _Chain(_Composite):
+    """Sequence (go_on SUCCESS) and Fallback (go_on FAILURE): resume at the RUNNING child."""
 
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
@@ -314,9 +333,7 @@ class _Chain(_Node):
     def step(self, states, ctx):
         results = _empty()
         slot, go_on = self.slot, self.go_on
-        resume: dict[int, States] = {}
-        for key, guard in states.items():
-            resume.setdefault(_get(key[0], slot) >> 1, {})[key] = guard
+        resume = self.by_child(states)
         current: States = {}
         for k, kid in enumerate(self.kids):
             for key, guard in resume.get(k, {}).items():
@@ -331,18 +348,12 @@ class _Chain(_Node):
         _write_slot(results.of(go_on), current, slot, 0)
         return results
 
-    def halt(self, memory):
-        v = _get(memory, self.slot)
-        memory = _put(memory, self.slot, 0)
-        i = v >> 1
-        return _halt_child(self.kids[i], memory) if i < len(self.kids) else memory
 
-
-class _SequenceWithMemory(_Node):
+class _SequenceWithMemory(_Composite):
     """Keeps its child on FAILURE and on halt; BT.CPP's wake-up yield after a child that
     succeeded without having been RUNNING."""
 
-    slot: int
+    keeps_child = True
 
     def __init__(self, slot: int, kids: tuple[_Node, ...]) -> None:
         self.slot, self.kids = slot, kids
@@ -350,9 +361,7 @@ class _SequenceWithMemory(_Node):
     def step(self, states, ctx):
         results = _empty()
         slot, n = self.slot, len(self.kids)
-        resume: dict[int, States] = {}
-        for key, guard in states.items():
-            resume.setdefault(_get(key[0], slot) >> 1, {})[key] = guard
+        resume = self.by_child(states)
         current: States = {}
         for k, kid in enumerate(self.kids):
             for key, guard in resume.get(k, {}).items():
@@ -377,18 +386,10 @@ class _SequenceWithMemory(_Node):
         _write_slot(results.success, current, slot, 0)
         return results
 
-    def halt(self, memory):
-        v = _get(memory, self.slot)
-        memory = _put(memory, self.slot, v & -2)
-        i = v >> 1
-        return _halt_child(self.kids[i], memory) if i < len(self.kids) else memory
 
-
-class _Reactive(_Node):
+class _Reactive(_Composite):
     """ReactiveSequence (go_on SUCCESS) and ReactiveFallback (go_on FAILURE): every tick
     from child 0; the RUNNING child right of the one that stops the node is halted."""
-
-    slot: int
 
     def __init__(self, slot: int, kids: tuple[_Node, ...], go_on: int) -> None:
         self.slot, self.kids, self.go_on = slot, kids, go_on
@@ -415,12 +416,6 @@ class _Reactive(_Node):
             current = inner.of(go_on)
         _write_slot(results.of(go_on), current, slot, 0)
         return results
-
-    def halt(self, memory):
-        v = _get(memory, self.slot)
-        memory = _put(memory, self.slot, 0)
-        i = v >> 1
-        return _halt_child(self.kids[i], memory) if i < len(self.kids) else memory
 
 
 class _Parallel(_Node):
