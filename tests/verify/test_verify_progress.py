@@ -35,3 +35,38 @@ def test_a_small_search_reports_nothing():
     steps: list[Step] = []
     verify(task, tree, Regime(start="all"), progress=steps.append)
     assert steps == []
+
+
+def test_the_symbolic_engine_reports_each_fixpoint_as_it_grows(monkeypatch):
+    from btsynth.verify.symbolic import engine
+    from btsynth.verify.symbolic.engines import verify_with
+
+    task = load_task((DOMAINS_DIR / "warehouse.yaml",))
+    tree = read_xml(REPO / "generated" / "warehouse.backchain.xml")
+    regime = Regime(start="all")
+    monkeypatch.setattr(engine, "_ENUMERATED", 0)  # the start states closed by images
+    quiet = verify_with("symbolic", task, tree, regime)
+    assert quiet.engine == "symbolic"
+    monkeypatch.setattr(engine, "PROGRESS_SECONDS", 0.0)  # every report is told
+    steps: list[Step] = []
+    heard = verify_with("symbolic", task, tree, regime, progress=steps.append).verification
+    assert (heard.verdict, heard.configurations, heard.region_of_attraction) == (
+        quiet.verification.verdict, quiet.verification.configurations,
+        quiet.verification.region_of_attraction)
+    stages = [s for s in steps if s.message.startswith("enumerating the start states, ")]
+    assert stages and all(s.message.endswith(" BDD nodes") for s in stages)
+    assert [s.done for s in stages] == list(range(stages[0].total))
+    depths = [s.done for s in steps if s.message.startswith("exploring the configurations")]
+    assert depths == list(range(1, len(depths) + 1)) and len(depths) > 1
+    closures = [s for s in steps if ", stage by stage, " in s.message]
+    assert all(s.total == 0 for s in steps if s not in closures)
+
+
+def test_a_short_symbolic_run_reports_nothing():
+    from btsynth.verify.symbolic.engines import verify_with
+
+    task = load_task((DOMAINS_DIR / "warehouse.yaml",))
+    tree = read_xml(REPO / "generated" / "warehouse.backchain.xml")
+    steps: list[Step] = []
+    verify_with("symbolic", task, tree, Regime(), progress=steps.append)
+    assert steps == []

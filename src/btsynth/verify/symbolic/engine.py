@@ -31,6 +31,8 @@ from btsynth.bt.control import FAILURE, SUCCESS
 from btsynth.bt.nodes import Node, Status
 from btsynth.common import Start, StepKind
 from btsynth.errors import LimitReached
+from btsynth.progress import Progress
+from btsynth.progress import Step as ProgressStep
 from btsynth.sim.tick import Executable, compile_tree
 from btsynth.task.ground import GroundTask
 from btsynth.task.regime import Regime
@@ -70,19 +72,39 @@ _LASSO_LIMIT = 200
 _FEW_WORLDS = 4096  # up to this many worlds asked about from the initial state are
 _SEARCH_BUDGET = 100_000  # decided one by one, each search within this many world states
 _ENUMERATED = 100_000  # a world space up to this size is enumerated world by world
+PROGRESS_SECONDS = 1.0  # the least time between two progress reports
 
 
 def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
-                    source: str | None = None, timeout: float | None = None) -> Verification:
+                    source: str | None = None, timeout: float | None = None,
+                    progress: Progress | None = None) -> Verification:
     """`verifier.verify` computed symbolically: the same verdict, figures and shortest
     counterexample length, for state spaces far beyond enumeration. LimitReached after
-    `timeout` seconds (no verdict is claimed)."""
+    `timeout` seconds (no verdict is claimed). `progress` hears, every PROGRESS_SECONDS
+    at most, which fixpoint is being computed, how far it got and how large its BDD is."""
     began = time.perf_counter()
     regime = Regime() if regime is None else regime
     deadline = None if timeout is None else time.monotonic() + timeout
     exe = compile_tree(tree, task, regime.failures, source, deadline=deadline)
-    result = _Verification(exe, task, regime, deadline).run()
+    result = _Verification(exe, task, regime, deadline, _Reporter(progress)).run()
     return Verification(seconds=time.perf_counter() - began, **result)
+
+
+class _Reporter:
+    """Tells `progress` a step at most every PROGRESS_SECONDS (a run shorter than that
+    hears nothing): what is done, and the size of the set it grows (counted only then)."""
+
+    def __init__(self, progress: Progress | None) -> None:
+        self.progress = progress
+        self.next = time.monotonic() + PROGRESS_SECONDS
+
+    def __call__(self, done: int, total: int, doing: str, growing: Function) -> None:
+        if self.progress is None:
+            return
+        now = time.monotonic()
+        if now >= self.next:
+            self.next = now + PROGRESS_SECONDS
+            self.progress(ProgressStep(done, total, f"{doing}, {len(growing):,} BDD nodes"))
 
 
 @dataclass(frozen=True)
@@ -95,8 +117,9 @@ class _Node:
 
 class _Verification:
     def __init__(self, exe: Executable, task: GroundTask, regime: Regime,
-                 deadline: float | None) -> None:
+                 deadline: float | None, report: _Reporter) -> None:
         self.exe, self.task, self.regime, self.deadline = exe, task, regime, deadline
+        self.report = report
         self.worlds = w = WorldVars(len(task.atoms), variable_order(task))
         self.tree = SymbolicTree(exe, w, deadline)
         self.table = memory_table(self.tree, deadline)
@@ -118,8 +141,11 @@ class _Verification:
         """Everything `groups` lead to from `seeds` (forward), or that leads to them
         (backward), within `within` (`model.closure`: no layers are kept, none are
         asked for)."""
+        def stage(done: int, total: int, found: Function) -> None:
+            self.report(done, total, f"{doing}, stage by stage", found)
+
         return closure(self.worlds, seeds, groups, backward, within,
-                       lambda: self._check(doing))
+                       lambda: self._check(doing), stage)
 
     def starts(self) -> Function:
         w, task = self.worlds, self.task
@@ -200,6 +226,9 @@ class _Verification:
         self.layers = [(f0, f1)]
         while True:
             self._check("exploring the configurations")
+            depth = len(self.layers)
+            self.report(depth, 0, f"exploring the configurations: depth {depth:,}",
+                        seen0 | seen1)
             ticked = model.tick_image(f0 | f1, model.ticks)
             disturbed = move_image(w, f1, self.disturbances) if self.disturbances else w.false
             f1, f0 = ticked & ~seen1, disturbed & ~seen0
@@ -217,6 +246,8 @@ class _Verification:
         worst = 1 if goal_ticks & reached != w.false else None
         while frontier != w.false:
             self._check("deciding nominal convergence")
+            self.report(k, 0, f"deciding nominal convergence: {k:,} ticks from the goal",
+                        good)
             frontier = model.tick_preimage(frontier, model.nominal) & reached & ~good
             k += 1
             if frontier & reached != w.false:
@@ -228,8 +259,12 @@ class _Verification:
         """The configurations (of `reached`) whose flag-0 node can reach one of `bad`."""
         w, model = self.worlds, self.model
         b0 = b1 = d0 = d1 = bad
+        steps = 0
         while d0 != w.false or d1 != w.false:
             self._check("computing the region of attraction")
+            steps += 1
+            self.report(steps, 0, f"computing the region of attraction: {steps:,} steps "
+                                  f"back from the violations", b0)
             ticked = model.tick_preimage(d1, model.ticks) & reached if d1 != w.false \
                 else w.false
             disturbed = move_preimage(w, d0, self.disturbances) & reached \

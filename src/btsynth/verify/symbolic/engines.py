@@ -38,12 +38,13 @@ def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime | None
                 progress: Progress | None = None) -> EngineResult:
     """Verify with `engine` (one of ENGINES). The configuration limit bounds the explicit
     search only; the time limit bounds both (all of `auto` together); `progress` hears
-    from the explicit search."""
+    from the engine that runs."""
     regime = Regime() if regime is None else regime
     if engine not in ENGINES:
         raise InputError(f"engine must be one of {', '.join(ENGINES)}; found {engine!r}")
     if engine == "symbolic":
-        return EngineResult(_symbolic(task, tree, regime, source, timeout), "symbolic")
+        return EngineResult(_symbolic(task, tree, regime, source, timeout, progress),
+                            "symbolic")
     began = time.monotonic()
     try:
         return EngineResult(verify(task, tree, regime, max_configurations, source, timeout,
@@ -54,12 +55,13 @@ def verify_with(engine: str, task: GroundTask, tree: Node, regime: Regime | None
         remaining = None if timeout is None else timeout - (time.monotonic() - began)
         if remaining is not None and remaining <= 0:
             raise
-    return EngineResult(_symbolic(task, tree, regime, source, remaining), "symbolic")
+    return EngineResult(_symbolic(task, tree, regime, source, remaining, progress),
+                        "symbolic")
 
 
 def _symbolic(task: GroundTask, tree: Node, regime: Regime, source: str | None,
-              timeout: float | None) -> Verification:
+              timeout: float | None, progress: Progress | None) -> Verification:
     # imported here: dd (and networkx, which dd imports) take longer to load than most
     # explicit verifications take to run
     from btsynth.verify.symbolic.engine import verify_symbolic
-    return verify_symbolic(task, tree, regime, source, timeout)
+    return verify_symbolic(task, tree, regime, source, timeout, progress)

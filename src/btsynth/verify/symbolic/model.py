@@ -200,10 +200,13 @@ def move_preimage(worlds: WorldVars, states: Function, groups: tuple[Group, ...]
 
 def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backward: bool,
             within: Function | None = None,
-            check: Callable[[], None] = lambda: None) -> Function:
+            check: Callable[[], None] = lambda: None,
+            stage: Callable[[int, int, Function], None] = lambda done, total, found: None
+            ) -> Function:
     """Everything the moves of `groups` (guards over x only) lead to from `seeds`
     (forward), or that leads to them (backward), within `within`; `check` is called
-    before each image (a deadline).
+    before each image (a deadline), `stage` before each stage with (stages closed, stages,
+    the running set).
 
     Chaining by levels, a set-level form of saturation: the groups are taken in stages,
     by the topmost BDD level they read or write, deepest first, and each stage closes the
@@ -241,7 +244,8 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
     found = seeds
     active: list[int] = []  # the groups of this stage and of every deeper one
     dirty: set[int] = set()  # the active groups the running set may not be closed under
-    for level in sorted(stages, reverse=True):
+    for done, level in enumerate(sorted(stages, reverse=True)):
+        stage(done, len(stages), found)
         active = stages[level] + active
         dirty.update(stages[level])
         while dirty:
