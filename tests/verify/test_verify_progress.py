@@ -55,7 +55,8 @@ def test_the_symbolic_engine_reports_each_fixpoint_as_it_grows(monkeypatch):
         quiet.verification.region_of_attraction)
     stages = [s for s in steps if s.message.startswith("enumerating the start states, ")]
     assert stages and all(s.message.endswith(" BDD nodes") for s in stages)
-    assert [s.done for s in stages] == list(range(stages[0].total))
+    done = [s.done for s in stages]  # told before each image: each stage one or more times
+    assert done == sorted(done) and set(done) == set(range(stages[0].total))
     depths = [s.done for s in steps if s.message.startswith("exploring the configurations")]
     assert depths == list(range(1, len(depths) + 1)) and len(depths) > 1
     closures = [s for s in steps if ", stage by stage, " in s.message]

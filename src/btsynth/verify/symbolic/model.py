@@ -205,8 +205,8 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
             ) -> Function:
     """Everything the moves of `groups` (guards over x only) lead to from `seeds`
     (forward), or that leads to them (backward), within `within`; `check` is called
-    before each image (a deadline), `stage` before each stage with (stages closed, stages,
-    the running set).
+    before each image (a deadline), and `stage` too, with (stages closed, stages, the
+    running set).
 
     Chaining by levels, a set-level form of saturation: the groups are taken in stages,
     by the topmost BDD level they read or write, deepest first, and each stage closes the
@@ -245,7 +245,6 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
     active: list[int] = []  # the groups of this stage and of every deeper one
     dirty: set[int] = set()  # the active groups the running set may not be closed under
     for done, level in enumerate(sorted(stages, reverse=True)):
-        stage(done, len(stages), found)
         active = stages[level] + active
         dirty.update(stages[level])
         while dirty:
@@ -254,6 +253,7 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
                     continue
                 dirty.discard(k)
                 check()
+                stage(done, len(stages), found)
                 moved = step(worlds, found, (groups[k],))
                 grown = found | (moved if within is None else moved & within)
                 if grown != found:
