@@ -39,7 +39,8 @@ def register(sub) -> None:
         description="Read DIR/manifest.yaml, regenerate each generated tree from its domain "
                     "and diff the XML byte for byte, then verify every tree listed (generated "
                     "or hand-written) under the regime its entry states (default: the "
-                    "domain's verify: block). One line per tree; stops at the first problem "
+                    "domain's verify: block), symbolically when the explicit search passes "
+                    "its configuration limit. One line per tree; stops at the first problem "
                     "with the unified diff or the counterexample, exit 1.",
         epilog=MANIFEST_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("directory", nargs="?", default="generated", metavar="DIR",

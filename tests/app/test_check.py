@@ -10,7 +10,9 @@ import pytest
 import yaml
 
 from btsynth.app import check as gate
+from btsynth.domain.load import load_domain
 from btsynth.errors import InputError
+from btsynth.task.ground import ground
 from btsynth_cli.main import main
 from tests.support.catalogue import REPO, spec_path
 
@@ -330,3 +332,18 @@ def test_unified_diff():
     diff = gate.unified_diff("a\nb\n", "a\nc\n", "t.xml")
     assert diff.splitlines() == ["--- t.xml (checked in)", "+++ t.xml (regenerated)",
                                  "@@ -1,2 +1,2 @@", " a", "-b", "+c"]
+
+
+def test_a_tree_past_the_explicit_limit_is_verified_symbolically(tmp_path, updated_gate):
+    generated = _gate(tmp_path, updated_gate)
+    manifest = gate.load_manifest(generated)
+    entry = manifest.trees[0]
+    task = ground(load_domain(list(manifest.domain_paths(entry.domain))))
+    explicit = gate.check_tree(manifest, entry, task)
+    assert explicit.ok and explicit.engine == "explicit"
+    assert "verified symbolically" not in explicit.line()
+    past = gate.check_tree(manifest, entry, task, max_configurations=2)
+    assert past.ok and past.engine == "symbolic"
+    assert past.figures == explicit.figures  # the same region of attraction, worst case
+    assert past.line() == explicit.line().replace(
+        f"{explicit.regime.describe()})", f"{explicit.regime.describe()}; verified symbolically)")

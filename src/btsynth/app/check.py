@@ -36,7 +36,9 @@ why in `weaker_because:`, and `check` prints the weakening on the tree's line.
 diffs the XML byte for byte, compares the picture with the one rendered from the checked-in
 tree, verifies the checked-in tree under the entry's regime, prints one line per tree, and
 stops at the first tree with a problem (exit 1) with the unified diff and/or the
-counterexample. `check --update` first rewrites every generated tree from its domain, every
+counterexample. A tree whose explicit verification stops at its configuration limit is
+verified by the symbolic engine instead (as `verify --engine auto`), and its line says so.
+`check --update` first rewrites every generated tree from its domain, every
 picture from its tree, and every report, then checks. Hand-written trees are never rewritten.
 Compare reports hold synthesis timings, so they are never diffed.
 """
@@ -61,12 +63,14 @@ from btsynth.domain.load import load_domain
 from btsynth.domain.yaml_skills import VERIFY_FIELDS
 from btsynth.errors import InputError, LimitReached, NoTreeError
 from btsynth.io import write_atomic
+from btsynth.limits import MAX_CONFIGURATIONS
 from btsynth.synth.request import Request
 from btsynth.task.ground import GroundTask, ground
 from btsynth.task.regime import Regime, regime_for
 from btsynth.task.regime import weakenings as regime_weakenings
+from btsynth.verify.symbolic.engines import verify_with
 from btsynth.verify.text import run_text
-from btsynth.verify.verifier import CONVERGES, Verification, verify
+from btsynth.verify.verifier import CONVERGES, Verification
 
 # the manifest and the outputs --update may write: `btsynth.app.manifest`
 __all__ = ["CheckResult", "Manifest", "TreeCheck", "load_manifest", "run_check", "update"]
@@ -152,6 +156,7 @@ class TreeCheck:
     counterexample: str = ""  # the shortest failing run, when it does not converge
     empty_region: bool = False  # converges only vacuously: the goal is unreachable from every start
     weakening_unneeded: bool = False  # weakened, yet it converges under the domain's regime too
+    engine: str = "explicit"  # symbolic: the explicit search stopped at its configuration limit
 
     @property
     def ok(self) -> bool:
@@ -179,7 +184,8 @@ class TreeCheck:
             problems.append("does not converge")
         if self.empty_region:
             problems.append("the goal is unreachable from every start state")
-        text = f"{status:4} {self.entry.tree} ({kind}; {self.regime.describe()})"
+        engine = "; verified symbolically" if self.engine == "symbolic" else ""
+        text = f"{status:4} {self.entry.tree} ({kind}; {self.regime.describe()}{engine})"
         if self.figures:
             text += f": {self.figures}"
         if problems:
@@ -242,8 +248,11 @@ def _picture_problem(manifest: Manifest, entry: TreeEntry, tree) -> str:
         "differs from the checked-in tree's rendering"
 
 
-def check_tree(manifest: Manifest, entry: TreeEntry, task: GroundTask) -> TreeCheck:
-    """Regenerate (if generated) and diff one tree, then verify the checked-in file."""
+def check_tree(manifest: Manifest, entry: TreeEntry, task: GroundTask,
+               max_configurations: int = MAX_CONFIGURATIONS) -> TreeCheck:
+    """Regenerate (if generated) and diff one tree, then verify the checked-in file: by
+    the explicit search, or by the symbolic engine when that search stops at
+    `max_configurations` (`verify --engine auto`)."""
     regime, weakened = entry_regime(entry, task.spec, str(manifest.file))
     path = manifest.tree_path(entry)
     if not path.is_file():
@@ -257,23 +266,26 @@ def check_tree(manifest: Manifest, entry: TreeEntry, task: GroundTask) -> TreeCh
                          unreadable=str(error))
     stale = _picture_problem(manifest, entry, tree)
     try:
-        result = verify(task, tree, regime)
+        ran = verify_with("auto", task, tree, regime, max_configurations)
     except LimitReached as error:
         return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree,
                          stale_picture=stale, verdict=LIMIT_REACHED, figures=str(error),
                          counterexample=f"verification stopped at a limit: {error}\n")
+    result = ran.verification
     converges = result.verdict == CONVERGES
     return TreeCheck(entry, regime, weakened, diff=diff, no_tree=no_tree, stale_picture=stale,
                      verdict=result.verdict, figures=verification_figures(result),
                      counterexample="" if converges else counterexample_text(result),
                      empty_region=converges and result.region_of_attraction == 0,
                      weakening_unneeded=bool(weakened) and converges
-                     and _converges_under_domain_regime(task, tree))
+                     and _converges_under_domain_regime(task, tree, max_configurations),
+                     engine=ran.engine)
 
 
-def _converges_under_domain_regime(task: GroundTask, tree) -> bool:
+def _converges_under_domain_regime(task: GroundTask, tree, max_configurations: int) -> bool:
     try:
-        return verify(task, tree, regime_for(task.spec)).verdict == CONVERGES
+        return verify_with("auto", task, tree, regime_for(task.spec),
+                           max_configurations).verification.verdict == CONVERGES
     except LimitReached:
         return False
 
