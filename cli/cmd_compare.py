@@ -78,6 +78,7 @@ def _check_outputs(args) -> None:
 
 def run(args) -> int:
     from btsynth.app import compare as comparison  # imported here: `--help` stays quick
+    from btsynth.app import compare_output as output
     from btsynth.domain.load import load_domain
     from btsynth.io import write_atomic
     from btsynth.task.ground import ground
@@ -89,15 +90,15 @@ def run(args) -> int:
         options = comparison.CompareOptions(args.runs, args.seed, args.start)
         report = comparison.compare(task, options, progress=progress)
     outputs = (
-        (args.json, lambda: json.dumps(comparison.as_json(report), indent=2) + "\n"),
-        (args.markdown, lambda: comparison.as_markdown(report)),
-        (args.plot, lambda: comparison.plot_png(report)),
+        (args.json, lambda: json.dumps(output.as_json(report), indent=2) + "\n"),
+        (args.markdown, lambda: output.as_markdown(report)),
+        (args.plot, lambda: output.plot_png(report)),
     )
     rendered = [(path, make()) for path, make in outputs if path]
     for path, data in rendered:
         write_atomic(path, data, inputs=tuple(args.domain))
     out = text_stream(**{"--json": args.json, "--markdown": args.markdown})
-    out.write(comparison.as_text(report, width=None if args.wide else WIDTH))
+    out.write(output.as_text(report, width=None if args.wide else WIDTH))
     if not any(method.available for method in report.methods):
         print("no method produced a tree", file=sys.stderr)
         return EXIT_NEGATIVE

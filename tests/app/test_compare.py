@@ -7,6 +7,7 @@ import json
 import pytest
 
 from btsynth.app import compare as comparison
+from btsynth.app import compare_output as output
 from btsynth.bt.nodes import BUILTINS, Category
 from btsynth.sim.montecarlo import OurEngine, simulate
 from btsynth.synth.generate import Request, generate
@@ -117,8 +118,8 @@ def two_rooms_report(two_rooms_task):
 
 
 def test_text_fits_100_columns_and_ends_with_a_recommendation(two_rooms_report):
-    lines = comparison.as_text(two_rooms_report).splitlines()
-    assert all(len(line) <= comparison.TEXT_WIDTH for line in lines)
+    lines = output.as_text(two_rooms_report).splitlines()
+    assert all(len(line) <= output.TEXT_WIDTH for line in lines)
     rule = next(i for i, line in enumerate(lines) if set(line) == {"-", " "})
     header = " ".join(lines[:rule])
     for title in ("backward", "chaining", "RLDC", "sequence"):
@@ -126,19 +127,19 @@ def test_text_fits_100_columns_and_ends_with_a_recommendation(two_rooms_report):
     assert any(line.startswith("  both ") and "converges" in line for line in lines)
     assert "start states from which the tree always reaches the goal" in " ".join(lines)
     last_paragraph = lines[len(lines) - lines[::-1].index(""):]
-    recommendation = comparison.recommend(two_rooms_report)
+    recommendation = output.recommend(two_rooms_report)
     assert " ".join(last_paragraph) == recommendation.text
     assert recommendation.text.startswith("recommended: ")
 
 
 def test_wide_text_has_one_line_per_row(two_rooms_report):
-    wide = comparison.as_text(two_rooms_report, width=None).splitlines()
+    wide = output.as_text(two_rooms_report, width=None).splitlines()
     assert any("backward chaining, robust from all" in line for line in wide)
-    assert max(len(line) for line in wide) > comparison.TEXT_WIDTH
+    assert max(len(line) for line in wide) > output.TEXT_WIDTH
 
 
 def test_narrow_text_splits_the_trees_into_blocks(two_rooms_report):
-    lines = comparison.as_text(two_rooms_report, width=60).splitlines()
+    lines = output.as_text(two_rooms_report, width=60).splitlines()
     assert all(len(line) <= 60 for line in lines)
     assert sum(1 for line in lines if line.startswith("  nodes")) >= 2
 
@@ -154,27 +155,27 @@ def test_recommendation_is_the_smallest_converging_tree_then_fewest_ticks():
     def report(*methods):
         return comparison.CompareReport("d", "d.yaml", comparison.Settings(), methods)
 
-    chosen = comparison.recommend(report(method("big", 50, "converges", 3),
+    chosen = output.recommend(report(method("big", 50, "converges", 3),
                                          method("small_slow", 10, "converges", None),
                                          method("small_fast", 10, "converges", 4),
                                          method("tiny_wrong", 3, "does_not_converge", 1)))
     assert chosen.method == "small_fast"
     assert "smallest tree (10 nodes)" in chosen.text and "fewest worst-case ticks" in chosen.text
     assert "failures declared, disturbances declared" in chosen.text
-    none = comparison.recommend(report(method("wrong", 3, "does_not_converge", 1)))
+    none = output.recommend(report(method("wrong", 3, "does_not_converge", 1)))
     assert none.method is None and none.text.startswith("recommended: none")
 
 
 def test_recommendation_follows_the_declared_regime():
     settings = comparison.Settings(Regime(failures="none", disturbances="none"))
-    assert comparison.declared_regime(settings).name == "nominal"
+    assert output.declared_regime(settings).name == "nominal"
     settings = comparison.Settings(Regime(failures="any", disturbances="declared"))
-    assert comparison.declared_regime(settings).name == "both"
+    assert output.declared_regime(settings).name == "both"
 
 
 def test_totals_note_says_why_regimes_count_different_states(two_rooms_report):
     counts = {r.regime: r.states_considered for r in two_rooms_report.methods[0].regimes}
-    note = comparison.totals_note(two_rooms_report)
+    note = output.totals_note(two_rooms_report)
     assert "from init: 1 start state" in note
     for regime, count in counts.items():
         assert f"{count} (" in note and regime in note
@@ -184,8 +185,8 @@ def test_totals_note_says_why_regimes_count_different_states(two_rooms_report):
 def test_compare_is_deterministic_apart_from_timings(two_rooms_task):
     first = comparison.compare(two_rooms_task, comparison.CompareOptions(runs=10, seed=3))
     second = comparison.compare(two_rooms_task, comparison.CompareOptions(runs=10, seed=3))
-    assert comparison.table_rows(first, timings=False) == \
-        comparison.table_rows(second, timings=False)
+    assert output.table_rows(first, timings=False) == \
+        output.table_rows(second, timings=False)
 
 
 def test_a_method_without_a_tree_is_reported_not_raised(two_rooms_task):
@@ -195,7 +196,7 @@ def test_a_method_without_a_tree_is_reported_not_raised(two_rooms_task):
     report = comparison.method_report(two_rooms_task, missing, settings, lambda m: None)
     assert not report.available
     assert "no-such-planner" in report.reason
-    as_json = comparison.as_json(comparison.CompareReport("two_rooms", "x", settings, (report,)))
+    as_json = output.as_json(comparison.CompareReport("two_rooms", "x", settings, (report,)))
     assert as_json["methods"]["planner"]["nodes"] is None
     assert as_json["methods"]["planner"]["verdicts"] is None
 
@@ -236,10 +237,10 @@ def test_recommendation_names_a_tree_with_a_wider_region():
 
     report = comparison.CompareReport("d", "d.yaml", comparison.Settings(),
                                       (method("small", 5, 4), method("universal", 50, 10)))
-    text = comparison.recommend(report).text
+    text = output.recommend(report).text
     assert text.startswith("recommended: small, because")
     assert text.endswith("If runs may start in any reachable world state: universal reaches "
                          "the goal from 10/10 of them (small: 4/10).")
     same = comparison.CompareReport("d", "d.yaml", comparison.Settings(),
                                     (method("small", 5, 10), method("universal", 50, 10)))
-    assert "If runs may start" not in comparison.recommend(same).text
+    assert "If runs may start" not in output.recommend(same).text

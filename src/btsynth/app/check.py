@@ -49,7 +49,8 @@ import difflib
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from btsynth.app.compare import as_markdown, compare, synthesize
+from btsynth.app.compare import compare, synthesize
+from btsynth.app.compare_output import as_markdown
 from btsynth.app.manifest import (
     Manifest,
     TreeEntry,
