@@ -24,6 +24,8 @@ engine's.
 
 from __future__ import annotations
 
+import functools
+import operator
 import time
 from dataclasses import dataclass
 
@@ -92,19 +94,21 @@ def verify_symbolic(task: GroundTask, tree: Node, regime: Regime | None = None,
 
 class _Reporter:
     """Tells `progress` a step at most every PROGRESS_SECONDS (a run shorter than that
-    hears nothing): what is done, and the size of the set it grows (counted only then)."""
+    hears nothing): what is done, and the BDD size of the set it grows, the union of
+    `growing` (made and counted only then)."""
 
     def __init__(self, progress: Progress | None) -> None:
         self.progress = progress
         self.next = time.monotonic() + PROGRESS_SECONDS
 
-    def __call__(self, done: int, total: int, doing: str, growing: Function) -> None:
+    def __call__(self, done: int, total: int, doing: str, *growing: Function) -> None:
         if self.progress is None:
             return
         now = time.monotonic()
         if now >= self.next:
             self.next = now + PROGRESS_SECONDS
-            self.progress(ProgressStep(done, total, f"{doing}, {len(growing):,} BDD nodes"))
+            nodes = len(functools.reduce(operator.or_, growing))
+            self.progress(ProgressStep(done, total, f"{doing}, {nodes:,} BDD nodes"))
 
 
 @dataclass(frozen=True)
@@ -228,7 +232,7 @@ class _Verification:
             self._check("exploring the configurations")
             depth = len(self.layers)
             self.report(depth, 0, f"exploring the configurations: depth {depth:,}",
-                        seen0 | seen1)
+                        seen0, seen1)
             ticked = model.tick_image(f0 | f1, model.ticks)
             disturbed = move_image(w, f1, self.disturbances) if self.disturbances else w.false
             f1, f0 = ticked & ~seen1, disturbed & ~seen0
