@@ -40,7 +40,7 @@ class Stage:
     level: str  # the atom at the stage's level
     images: int = 0
     seconds: float = 0.0
-    nodes: int = 0  # the running set's BDD size at the stage's last image
+    nodes: int = 0  # the running set's BDD size before the stage's last image
 
 
 @dataclass
@@ -60,20 +60,22 @@ def start_state_closure(task: GroundTask, seconds: float) -> Closure:
     deadline = time.monotonic() + seconds
     out = Closure()
     began = last = time.monotonic()
-    levels = sorted({_top_atom(worlds, task, g.set | g.clear | worlds.mask(
-        worlds.bdd.support(g.guard))) for g in groups}, key=lambda pair: -pair[0])
 
-    def stage(done: int, total: int, found: Function) -> None:
+    def charge() -> None:
+        """The time since the last image began, to the stage that image ran in."""
         nonlocal last
         now = time.monotonic()
-        if not out.stages or out.stages[-1].index != done:
-            out.stages.append(Stage(done, levels[done][1]))
-        current = out.stages[-1]
-        current.images += 1
-        current.seconds += now - last
-        current.nodes = len(found)
-        out.total = total
+        if out.stages:
+            out.stages[-1].seconds += now - last
         last = now
+
+    def stage(done: int, total: int, level: int, found: Function) -> None:
+        charge()
+        if not out.stages or out.stages[-1].index != done:
+            out.stages.append(Stage(done, _atom_at(worlds, task, level)))
+        out.stages[-1].images += 1
+        out.stages[-1].nodes = len(found)
+        out.total = total
 
     try:
         closure(worlds, worlds.world(task.initial), groups, False,
@@ -83,17 +85,17 @@ def start_state_closure(task: GroundTask, seconds: float) -> Closure:
         pass
     else:
         out.finished = True
+    charge()
     out.seconds = time.monotonic() - began
     return out
 
 
-def _top_atom(worlds: WorldVars, task: GroundTask, touched: int) -> tuple[int, str]:
-    """(level, atom) of the topmost world bit of `touched` (as `model.closure` stages its
-    groups; a group that touches nothing goes below every variable)."""
-    bdd = worlds.bdd
-    top = min(((bdd.level_of_var(worlds.x[i]), i) for i in range(len(task.atoms))
-               if touched >> i & 1), default=None)
-    return (len(bdd.vars), "(nothing)") if top is None else (top[0], str(task.atoms[top[1]]))
+def _atom_at(worlds: WorldVars, task: GroundTask, level: int) -> str:
+    """The world atom at a BDD level (a stage of groups that touch nothing lies below them
+    all)."""
+    if level >= len(task.atoms):
+        return "(nothing)"
+    return str(task.atoms[worlds.x.index(worlds.bdd.var_at_level(level))])
 
 
 def main(argv: list[str] | None = None) -> int:

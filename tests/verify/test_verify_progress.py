@@ -63,11 +63,15 @@ def test_the_symbolic_engine_reports_each_fixpoint_as_it_grows(monkeypatch):
     assert all(s.total == 0 for s in steps if s not in closures)
 
 
-def test_a_short_symbolic_run_reports_nothing():
+def test_a_run_shorter_than_the_report_interval_reports_nothing(monkeypatch):
+    from btsynth.verify.symbolic import engine
     from btsynth.verify.symbolic.engines import verify_with
 
     task = load_task((DOMAINS_DIR / "warehouse.yaml",))
     tree = read_xml(REPO / "generated" / "warehouse.backchain.xml")
+    monkeypatch.setattr(engine, "_ENUMERATED", 0)  # closures, layers: many chances to report
+    # an interval no run here reaches, however loaded the machine (the default is 1 s)
+    monkeypatch.setattr(engine, "PROGRESS_SECONDS", 3600.0)
     steps: list[Step] = []
-    verify_with("symbolic", task, tree, Regime(), progress=steps.append)
+    verify_with("symbolic", task, tree, Regime(start="all"), progress=steps.append)
     assert steps == []

@@ -145,7 +145,7 @@ class _Verification:
         """Everything `groups` lead to from `seeds` (forward), or that leads to them
         (backward), within `within` (`model.closure`: no layers are kept, none are
         asked for)."""
-        def stage(done: int, total: int, found: Function) -> None:
+        def stage(done: int, total: int, level: int, found: Function) -> None:
             self.report(done, total, f"{doing}, stage by stage", found)
 
         return closure(self.worlds, seeds, groups, backward, within,

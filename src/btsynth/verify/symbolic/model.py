@@ -201,12 +201,12 @@ def move_preimage(worlds: WorldVars, states: Function, groups: tuple[Group, ...]
 def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backward: bool,
             within: Function | None = None,
             check: Callable[[], None] = lambda: None,
-            stage: Callable[[int, int, Function], None] = lambda done, total, found: None
+            stage: Callable[[int, int, int, Function], None] = lambda *told: None
             ) -> Function:
     """Everything the moves of `groups` (guards over x only) lead to from `seeds`
     (forward), or that leads to them (backward), within `within`; `check` is called
     before each image (a deadline), and `stage` too, with (stages closed, stages, the
-    running set).
+    stage's BDD level, the running set).
 
     Chaining by levels, a set-level form of saturation: the groups are taken in stages,
     by the topmost BDD level they read or write, deepest first, and each stage closes the
@@ -253,7 +253,7 @@ def closure(worlds: WorldVars, seeds: Function, groups: tuple[Group, ...], backw
                     continue
                 dirty.discard(k)
                 check()
-                stage(done, len(stages), found)
+                stage(done, len(stages), level, found)
                 moved = step(worlds, found, (groups[k],))
                 grown = found | (moved if within is None else moved & within)
                 if grown != found:
