@@ -48,13 +48,12 @@ class Row:
 def measure(name: str, paths: tuple[str, ...], timeout: float, repeat: int) -> Row:
     try:
         task = ground(load_domain(list(paths)))
-        best, best_cpu, result = None, None, None
-        for _ in range(repeat):
+        best = best_cpu = float("inf")
+        for _ in range(max(1, repeat)):
             began, began_cpu = time.perf_counter(), time.process_time()
             result = synthesize(task, timeout=timeout)
             elapsed, cpu = time.perf_counter() - began, time.process_time() - began_cpu
-            best = elapsed if best is None else min(best, elapsed)
-            best_cpu = cpu if best_cpu is None else min(best_cpu, cpu)
+            best, best_cpu = min(best, elapsed), min(best_cpu, cpu)
     except BtsynthError as error:
         return Row(name, type(error).__name__, None, None, None, None, "-", str(error)[:60])
     details = dict(result.details)

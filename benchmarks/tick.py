@@ -104,12 +104,13 @@ def ours_scripted(tree: Node, script: Script):
 
 def ours_world(tree: Node, task: GroundTask, rng: random.Random):
     exe = compile_tree(tree, task, "any")
-    state = [task.initial, exe.initial_memory]
+    world, memory = task.initial, exe.initial_memory
     choose = lambda i, n: rng.randrange(n)  # noqa: E731
 
     def step() -> None:
-        status, world, memory = exe.tick(state[0], state[1], choose)
-        state[0], state[1] = (world, memory) if status is Status.RUNNING else (task.initial, memory)
+        nonlocal world, memory
+        status, after, memory = exe.tick(world, memory, choose)
+        world = after if status is Status.RUNNING else task.initial
     return step
 
 
@@ -139,6 +140,8 @@ def py_trees_tree(tree: Node, script: Script):
         kids = [convert(c) for c in node.children]
         kind = node.kind
         if kind in (CONDITION_KIND, ACTION_KIND):
+            if node.name is None:
+                raise ValueError("a leaf of a benchmark tree is named L<index>")
             return Leaf(int(node.name[1:]))
         table = {
             "Sequence": lambda: composites.Sequence("seq", memory=True, children=kids),
@@ -154,9 +157,9 @@ def py_trees_tree(tree: Node, script: Script):
             "ForceSuccess": lambda: decorators.FailureIsSuccess("fs", kids[0]),
             "ForceFailure": lambda: decorators.SuccessIsFailure("ff", kids[0]),
             "RetryUntilSuccessful": lambda: decorators.Retry(
-                "retry", kids[0], max(1, int(node.port("num_attempts", "-1")))),
+                "retry", kids[0], max(1, int(node.port("num_attempts") or "-1"))),
             "Repeat": lambda: decorators.Repeat(
-                "repeat", kids[0], max(1, int(node.port("num_cycles", "-1")))),
+                "repeat", kids[0], max(1, int(node.port("num_cycles") or "-1"))),
             "KeepRunningUntilFailure": lambda: decorators.SuccessIsRunning("kruf", kids[0]),
             "SubTree": lambda: kids[0],
             "AlwaysSuccess": lambda: behaviours.Success("ok"),

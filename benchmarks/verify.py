@@ -36,7 +36,7 @@ from btsynth.synth.generate import Request, generate
 from btsynth.task.ground import ground
 from btsynth.task.regime import regime_for
 from btsynth.verify.symbolic.engine import verify_symbolic
-from btsynth.verify.verifier import verify
+from btsynth.verify.verifier import Verification, verify
 from tests.support.catalogue import ALL_DOMAINS, domain_id
 from tests.support.families import blocksworld, write_pair
 
@@ -69,7 +69,7 @@ class Row:
         return self.configurations / self.cpu_seconds if self.cpu_seconds > 0 else float("inf")
 
 
-def _run(engine: str, task, tree, regime, timeout: float | None):
+def _run(engine: str, task, tree, regime, timeout: float | None) -> Verification:
     if engine == "explicit":
         return verify(task, tree, regime, timeout=timeout)
     return verify_symbolic(task, tree, regime, timeout=timeout)
@@ -82,8 +82,8 @@ def measure(name: str, paths: list[str], start: str, repeat: int,
     tree = generate(task, Request(method="backchain")).tree
     regime = regime_for(task.spec, start)
     for engine in engines:
-        best = None
-        for _ in range(repeat):
+        best: tuple[Verification | None, float, float] | None = None
+        for _ in range(max(1, repeat)):
             gc.collect()
             began, cpu = time.perf_counter(), time.process_time()
             try:
@@ -93,6 +93,7 @@ def measure(name: str, paths: list[str], start: str, repeat: int,
             seconds, cpu = time.perf_counter() - began, time.process_time() - cpu
             if best is None or seconds < best[1]:
                 best = (result, seconds, cpu)
+        assert best is not None  # at least one run
         result, seconds, cpu = best
         if result is None:
             yield Row(name, start, engine, "limit", 0, 0, seconds, cpu)
