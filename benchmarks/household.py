@@ -1,5 +1,4 @@
-"""The household task list: backward-chaining time, tree size and plan cost against an optimal
-planner.
+"""The household task list: backward-chaining time, tree size, cost against an optimal plan.
 
     python -m benchmarks.household [--domain domains/household.yaml] [--tasks 1-120]
                                    [--planner fast-downward-opt] [--planner-timeout S]

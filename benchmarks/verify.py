@@ -1,5 +1,6 @@
-"""Verifier speed: configurations per second and seconds, per domain and per size, for the
-explicit and the symbolic engine on the same rows.
+"""Verifier speed, explicit and symbolic engine: configurations per second and seconds.
+
+Per domain and per size, the two engines on the same rows.
 
     python -m benchmarks.verify                 # shipped domains, blocksworld 4-7 --from all,
                                                 # household, blocksworld 10-14 --from all
