@@ -5,10 +5,13 @@ from __future__ import annotations
 
 from btsynth.bt.xml import read_xml
 from btsynth.progress import Step
+from btsynth.synth.generate import Request, generate
+from btsynth.task import statespace
 from btsynth.task.regime import Regime
 from btsynth.verify import explore
 from btsynth.verify.verifier import verify
 from tests.support.catalogue import DOMAINS_DIR, REPO, load_task
+from tests.support.families import blocksworld, write_pair
 
 
 def test_the_search_reports_configurations_explored(monkeypatch):
@@ -27,6 +30,25 @@ def test_the_search_reports_configurations_explored(monkeypatch):
     assert steps[0].message == f"{starts:,} start configurations"
     assert all(s.total == 0 and s.message == f"{s.done:,} configurations explored"
                for s in steps[1:])
+
+
+def test_enumerating_the_start_states_reports_the_world_states_found(monkeypatch, tmp_path):
+    task = load_task(write_pair(blocksworld(6), tmp_path / "blocks"))
+    tree = generate(task, Request(method="backchain")).tree
+    regime = Regime(start="all")
+    quiet = verify(task, tree, regime)
+    assert quiet.states_considered > 4096
+    monkeypatch.setattr(statespace, "PROGRESS_EVERY", 1)  # at every check (each 4,096 expanded)
+    steps: list[Step] = []
+    heard = verify(task, tree, regime, progress=steps.append)
+    assert (heard.verdict, heard.configurations, heard.region_of_attraction) == (
+        quiet.verdict, quiet.configurations, quiet.region_of_attraction)
+    found = [s for s in steps if s.message.endswith(" world states enumerated")]
+    assert len(found) >= 2 and found[0].done == 1  # the first check sees the initial state
+    assert [s.done for s in found] == sorted({s.done for s in found})
+    assert all(s.total == 0 and s.message == f"{s.done:,} world states enumerated"
+               and s.done <= quiet.states_considered for s in found)
+    assert steps[:len(found)] == found  # before the search of the configurations
 
 
 def test_a_small_search_reports_nothing():

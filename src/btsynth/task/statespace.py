@@ -18,9 +18,11 @@ from itertools import compress
 
 from btsynth.common import Failures
 from btsynth.errors import LimitReached
+from btsynth.progress import Progress, Step
 from btsynth.task.ground import GroundTask, set_bits
 
 Move = tuple[int, int, int, int]  # (pre_pos, pre_neg, add, delete)
+PROGRESS_EVERY = 0x10000  # world states found between two progress reports (65,536)
 
 
 def skill_moves(task: GroundTask) -> tuple[Move, ...]:
@@ -109,7 +111,8 @@ class StateSpace:
 def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: bool = False,
                 seeds: Iterable[int] | None = None, max_states: int | None = None,
                 deadline: float | None = None,
-                too_many: Callable[[int], LimitReached] | None = None) -> StateSpace:
+                too_many: Callable[[int], LimitReached] | None = None,
+                progress: Progress | None = None) -> StateSpace:
     """States reachable from `seeds` (default: the initial state) and which are recoverable.
 
     States get dense ids in discovery order; skill predecessors are kept per id, and the
@@ -117,7 +120,8 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
     LimitReached when more than `max_states` states are found, or at `deadline`
     (time.monotonic()), before the enumeration can exhaust memory; `too_many(max_states)`
     is the error for the first, in the words of the caller's limit (default: the
-    verifier's `max_configurations`)."""
+    verifier's `max_configurations`). `progress` hears every PROGRESS_EVERY states found
+    how many there are so far (the total is not known ahead: `Step.total` is 0)."""
     by_skill = Successors(skill_moves(task))
     by_other = Successors(other_moves(task, failures, disturbances))
     index: dict[int, int] = {}
@@ -128,10 +132,14 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
             states.append(seed)
     preds: list[list[int]] = [[] for _ in states]  # skill predecessors, by id
     has_other = bool(by_other)
+    next_report = PROGRESS_EVERY
     i = 0
     while i < len(states):
         if not i & 0xFFF:
             _check_bounds(len(states), max_states, deadline, too_many)
+            if progress is not None and len(states) >= next_report:
+                progress(Step(len(states), 0, f"{len(states):,} world states enumerated"))
+                next_report = len(states) + PROGRESS_EVERY
         state = states[i]
         for nxt in by_skill(state):
             j = index.get(nxt)

@@ -159,10 +159,12 @@ def start_worlds(task: GroundTask, regime: Regime) -> tuple[int, ...]:
 
 
 def regime_space(task: GroundTask, regime: Regime, max_states: int | None = None,
-                 deadline: float | None = None) -> StateSpace:
-    """Every world state the closed loop can see under `regime`, and which are recoverable."""
+                 deadline: float | None = None,
+                 progress: Progress | None = None) -> StateSpace:
+    """Every world state the closed loop can see under `regime`, and which are recoverable
+    (`progress` hears how many were found, now and then)."""
     return state_space(task, regime.failures, regime.with_disturbances, None, max_states,
-                       deadline)
+                       deadline, progress=progress)
 
 
 def verify(task: GroundTask, tree: Node, regime: Regime = Regime(),
@@ -220,7 +222,7 @@ def _verify(exe, task: GroundTask, regime: Regime, max_configurations: int,
     deadline = None if timeout is None else time.monotonic() + timeout
     with collector_paused():
         if regime.start == Start.ALL:
-            space = regime_space(task, regime, max_configurations, deadline)
+            space = regime_space(task, regime, max_configurations, deadline, progress)
             starts = space.states
             recoverability = Recoverability(task, space, max_configurations, deadline)
         else:
