@@ -120,8 +120,8 @@ def state_space(task: GroundTask, failures: str = Failures.NONE, disturbances: b
     LimitReached when more than `max_states` states are found, or at `deadline`
     (time.monotonic()), before the enumeration can exhaust memory; `too_many(max_states)`
     is the error for the first, in the words of the caller's limit (default: the
-    verifier's `max_configurations`). `progress` hears every PROGRESS_EVERY states found
-    how many there are so far (the total is not known ahead: `Step.total` is 0)."""
+    verifier's `max_configurations`). `progress` hears about every PROGRESS_EVERY states
+    found how many there are so far (the total is not known ahead: `Step.total` is 0)."""
     by_skill = Successors(skill_moves(task))
     by_other = Successors(other_moves(task, failures, disturbances))
     index: dict[int, int] = {}
