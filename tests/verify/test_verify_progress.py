@@ -39,6 +39,7 @@ def test_enumerating_the_start_states_reports_the_world_states_found(monkeypatch
     quiet = verify(task, tree, regime)
     assert quiet.states_considered > 4096
     monkeypatch.setattr(statespace, "PROGRESS_EVERY", 1)  # at every check (each 4,096 expanded)
+    monkeypatch.setattr(explore, "PROGRESS_EVERY", 1)  # and the search's reports too
     steps: list[Step] = []
     heard = verify(task, tree, regime, progress=steps.append)
     assert (heard.verdict, heard.configurations, heard.region_of_attraction) == (
@@ -48,7 +49,9 @@ def test_enumerating_the_start_states_reports_the_world_states_found(monkeypatch
     assert [s.done for s in found] == sorted({s.done for s in found})
     assert all(s.total == 0 and s.message == f"{s.done:,} world states enumerated"
                and s.done <= quiet.states_considered for s in found)
-    assert steps[:len(found)] == found  # before the search of the configurations
+    # all of them before the search of the configurations, which reports after them
+    assert steps[:len(found)] == found
+    assert steps[len(found)].message == f"{quiet.states_considered:,} start configurations"
 
 
 def test_a_small_search_reports_nothing():
